@@ -1,0 +1,47 @@
+//! Error type shared by every stage. Bad user input always names the file and the field.
+
+use std::path::PathBuf;
+
+/// Every failure the library reports. User-input problems are [`Error::Input`] or
+/// [`Error::Parse`], which the CLI maps to exit code 2.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A value in an input file is invalid (unknown key, negative mass, out of range...).
+    #[error("{file}: field `{field}`: {message}")]
+    Input { file: String, field: String, message: String },
+    /// A line of a text data file could not be parsed.
+    #[error("{file}:{line}: {message}")]
+    Parse { file: String, line: usize, message: String },
+    /// A requested value lies outside the data (frequency outside the hydrodynamic database...).
+    #[error("{file}: {message}")]
+    OutOfRange { file: String, message: String },
+    /// A numerical failure (singular or non-positive-definite matrix, no convergence, NaN).
+    #[error("numerical error: {0}")]
+    Numerical(String),
+    /// Command-line usage error.
+    #[error("{0}")]
+    Usage(String),
+    /// File-system error with the path involved.
+    #[error("{path}: {source}")]
+    Io { path: PathBuf, source: std::io::Error },
+}
+
+impl Error {
+    /// Shorthand for an [`Error::Input`].
+    pub fn input(file: impl Into<String>, field: impl Into<String>, message: impl Into<String>) -> Self {
+        Error::Input { file: file.into(), field: field.into(), message: message.into() }
+    }
+
+    /// Shorthand for an [`Error::Io`].
+    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        Error::Io { path: path.into(), source }
+    }
+
+    /// True when the error comes from user input (CLI exit code 2).
+    pub fn is_user_error(&self) -> bool {
+        !matches!(self, Error::Numerical(_))
+    }
+}
+
+/// Result alias used across the crate.
+pub type Result<T> = std::result::Result<T, Error>;
