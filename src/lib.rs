@@ -22,3 +22,6 @@ pub use error::{Error, Result};
 
 /// Complex double used for all frequency-domain quantities.
 pub type C64 = num_complex::Complex64;
+pub mod model;
+pub mod fem;
+pub mod statics;

@@ -55,7 +55,10 @@ HALF_B = 11.0         # m       half width along X_P (22 m)  == radius of the en
 HALF_RECT = 11.5      # m       half length of the rectangular middle part along Y_P (23 m)
 RADIUS = 11.0         # m
 ULEN = 1.0            # WAMIT length scale
-Z_LID = -0.01         # m       irregular-frequency lid position
+Z_LID = -0.10         # m       irregular-frequency lid position.  z = -0.01 m was tried
+                      #         first and gave spurious wiggles of B33/A33 at 2.0-2.5 rad/s
+                      #         (lid panels too close to their free-surface image); -0.1 and
+                      #         -0.3 m agree within 1 % and are smooth.
 
 DOF_NAMES = ["Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"]
 
@@ -110,6 +113,23 @@ def print_properties(p):
 # ---------------------------------------------------------------------------
 # Mesh: structured quarter mesh (x >= 0, y >= 0) + two reflection symmetries
 # ---------------------------------------------------------------------------
+STRETCH = 0.5   # 0 = uniform panels; 0.5 = half-way to cosine clustering at the edges
+
+
+def _stretch_end(n, alpha=None):
+    """n+1 nodes on [0,1], clustered towards 1 (blend of uniform and half-cosine)."""
+    alpha = STRETCH if alpha is None else alpha
+    s = np.linspace(0.0, 1.0, n + 1)
+    return (1 - alpha) * s + alpha * np.sin(0.5 * np.pi * s)
+
+
+def _stretch_both(n, alpha=None):
+    """n+1 nodes on [0,1], clustered towards both ends (blend of uniform and cosine)."""
+    alpha = STRETCH if alpha is None else alpha
+    s = np.linspace(0.0, 1.0, n + 1)
+    return (1 - alpha) * s + alpha * 0.5 * (1 - np.cos(np.pi * s))
+
+
 def _plan_quarter(ds, z, nx=None):
     """Quarter of the plan shape (x>=0, y>=0) at height z.
 
@@ -132,7 +152,7 @@ def _plan_quarter(ds, z, nx=None):
         return len(verts) - 1
 
     # rectangle
-    xs = np.linspace(0, a, nx + 1)
+    xs = a * _stretch_end(nx)          # dense towards the wall (x = a) / the arc (r = R)
     ys = np.linspace(0, c, ny + 1)
     idx = np.empty((nx + 1, ny + 1), dtype=int)
     for i in range(nx + 1):
@@ -184,7 +204,7 @@ def _walls_quarter(ds, nxyphi):
     a, c, R, T = HALF_B, HALF_RECT, RADIUS, DRAFT
     ny, nphi = nxyphi["ny"], nxyphi["nphi"]
     nz = max(2, int(math.ceil(T / ds)))
-    zs = np.linspace(0.0, -T, nz + 1)
+    zs = -T * _stretch_both(nz)        # dense towards the free surface and the bilge corner
     # waterline curve: straight x=a, y in [0,c], then arc
     pts = [(a, y) for y in np.linspace(0, c, ny + 1)]
     pts += [(R * math.cos(ph), c + R * math.sin(ph)) for ph in np.linspace(0, 0.5 * math.pi, nphi + 1)[1:]]
@@ -596,7 +616,7 @@ def main():
             print(dsz, mesh_checks(body), info)
     elif mode == "convergence":
         dss = [float(a) for a in sys.argv[2:]] or [1.5, 1.0, 0.7, 0.5]
-        omegas = np.array([0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.7, 2.0])
+        omegas = np.array([0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.7, 2.0, 2.5])
         run_convergence(dss, omegas, np.arange(0, 360, 15.0))
     elif mode == "production":
         dsz = float(sys.argv[2]) if len(sys.argv) > 2 else 0.7

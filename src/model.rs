@@ -1,0 +1,536 @@
+//! Model files: the input description of a floating bridge (`inputs/bridge.toml`).
+//!
+//! Units: kN, tonne, m, s; angles in degrees; the end springs in kN·m/deg as the paper states
+//! them. Arc-length coordinates `s` are measured along the girder from the middle of the bridge
+//! (negative towards End 1). The TOML is read with `deny_unknown_fields`, so a misspelt key is an
+//! error naming the file and the key. Any field can be overridden from the command line with
+//! `--set path.to.field=value` (array elements by index, e.g. `pontoons.3.mass=1353`).
+
+use crate::error::{Error, Result};
+use crate::waves::Depth;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// The whole model file.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BridgeModel {
+    pub environment: Environment,
+    pub girder: Girder,
+    pub ends: Ends,
+    pub damping: Damping,
+    pub pontoon_type: PontoonType,
+    pub pontoons: Vec<PontoonEntry>,
+    #[serde(default)]
+    pub point_masses: Vec<PointMassEntry>,
+    #[serde(default)]
+    pub gauges: Vec<GaugeEntry>,
+    pub positions: Vec<PositionEntry>,
+    #[serde(default)]
+    pub hydrodynamics: Hydrodynamics,
+    #[serde(default)]
+    pub analysis: Analysis,
+}
+
+/// Water and gravity.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Environment {
+    /// Water density [t/m³].
+    pub rho: f64,
+    /// Acceleration of gravity [m/s²].
+    pub g: f64,
+    /// Water depth (`"deep"` or `{ finite = h }`).
+    pub depth: Depth,
+}
+
+/// Horizontally curved girder: a circular arc in the horizontal plane.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Girder {
+    /// Horizontal radius of the arc [m].
+    pub radius: f64,
+    /// Arc length between the two ends [m].
+    pub arc_length: f64,
+    /// Height of the girder centre line above the mean water level [m].
+    pub z: f64,
+    /// Side of the centre of curvature: "negative_y" (the middle bulges towards +Y) or "positive_y".
+    pub curvature_centre: CurvatureSide,
+    /// Target element length [m]; nodes are also forced at every pontoon, mass, gauge and position.
+    pub element_length: f64,
+    /// Modifier on both bending stiffnesses (paper's f_EI).
+    pub f_ei: f64,
+    /// Modifier on the torsional stiffness GJ.
+    #[serde(default = "one")]
+    pub f_gj: f64,
+    /// Cross-section properties per arc-length segment; together they must cover the arc.
+    pub sections: Vec<SectionEntry>,
+}
+
+/// Which side of the girder the centre of curvature lies on.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CurvatureSide {
+    NegativeY,
+    PositiveY,
+}
+
+/// Girder cross-section over `s_from..s_to`.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SectionEntry {
+    pub s_from: f64,
+    pub s_to: f64,
+    /// Mass per length [t/m].
+    pub mass: f64,
+    /// Torsional (polar) mass moment of inertia per length [t·m²/m].
+    pub torsional_inertia: f64,
+    /// Axial stiffness EA [kN].
+    pub ea: f64,
+    /// Weak-axis bending stiffness EI about Y_G (vertical bending) [kN·m²].
+    pub ei_weak: f64,
+    /// Strong-axis bending stiffness EI about Z_G (horizontal bending) [kN·m²].
+    pub ei_strong: f64,
+    /// Torsional stiffness GJ [kN·m²/rad].
+    pub gj: f64,
+}
+
+/// End supports: translations and torsion fixed, rotational springs about Y_G and Z_G.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Ends {
+    /// Rotational spring about Y_G [kN·m/deg].
+    pub spring_y: f64,
+    /// Rotational spring about Z_G [kN·m/deg].
+    pub spring_z: f64,
+    /// Modifier on both springs (paper's f_BC).
+    pub f_bc: f64,
+}
+
+/// Rayleigh damping C = μ M + λ K of the structure (girder, point masses, pontoon bodies; K is
+/// the elastic stiffness of the girder and end springs, not the hydrostatics).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Damping {
+    /// Mass-proportional coefficient μ [1/s].
+    pub mass_coefficient: f64,
+    /// Stiffness-proportional coefficient λ [s].
+    pub stiffness_coefficient: f64,
+}
+
+/// Properties shared by all pontoons unless overridden per pontoon.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PontoonType {
+    /// WAMIT file stem (without .1/.3/.hst), relative to the model file.
+    pub hydro: String,
+    /// Mass incl. attachment frame, without ballast [t].
+    pub mass: f64,
+    /// Mass moments of inertia about the COG in pontoon axes: [roll (X_P), pitch (Y_P), yaw] [t·m²].
+    pub inertia: [f64; 3],
+    /// Height of the COG above the keel [m].
+    pub cog_above_keel: f64,
+    /// Draft [m].
+    pub draft: f64,
+    /// Displaced mass [t].
+    pub displacement: f64,
+    /// Depth of the centre of buoyancy below the waterline [m].
+    pub cob_below_waterline: f64,
+    /// Heave water-plane stiffness ρ g A_wp [kN/m].
+    pub heave_stiffness: f64,
+    /// Roll water-plane stiffness ρ g I_xx (about X_P) [kN·m/rad].
+    pub roll_stiffness: f64,
+    /// Pitch water-plane stiffness ρ g I_yy (about Y_P) [kN·m/rad].
+    pub pitch_stiffness: f64,
+    /// Viscous drag (paper Eq. 5) in pontoon axes.
+    pub drag: DragEntry,
+}
+
+/// Morison drag coefficients and reference areas in pontoon axes (x, y, z).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DragEntry {
+    pub cd: [f64; 3],
+    /// Reference areas [m²] for flow along X_P, Y_P and Z_P.
+    pub area: [f64; 3],
+}
+
+/// One pontoon, at an arc position under the girder, with optional overrides of the type.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PontoonEntry {
+    pub name: String,
+    /// Arc position [m].
+    pub s: f64,
+    /// Rotation of X_P from the girder tangent, counter-clockwise [deg] (0: X_P along the girder).
+    #[serde(default)]
+    pub heading_offset: f64,
+    #[serde(default)]
+    pub hydro: Option<String>,
+    #[serde(default)]
+    pub mass: Option<f64>,
+    #[serde(default)]
+    pub inertia: Option<[f64; 3]>,
+    #[serde(default)]
+    pub heave_stiffness: Option<f64>,
+    #[serde(default)]
+    pub roll_stiffness: Option<f64>,
+    #[serde(default)]
+    pub pitch_stiffness: Option<f64>,
+}
+
+/// A point mass (ballast, instrument) rigidly attached to the girder node at `s`.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointMassEntry {
+    pub name: String,
+    /// Arc position [m].
+    pub s: f64,
+    /// Height of its centre of gravity above the mean water level [m].
+    pub z: f64,
+    /// Mass [t].
+    pub mass: f64,
+    /// Mass moments of inertia about its COG in girder axes [t·m²].
+    #[serde(default)]
+    pub inertia: [f64; 3],
+}
+
+/// A bending/shear force gauge: a box mass on the girder and a stiffened girder length.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GaugeEntry {
+    pub name: String,
+    /// Arc position of its centre [m].
+    pub s: f64,
+    /// Mass [t].
+    pub mass: f64,
+    /// Box dimensions L (along the girder) × W × H [m].
+    pub size: [f64; 3],
+    /// Multiplier on the girder's bending and torsional stiffness over the gauge length.
+    pub stiffness_factor: f64,
+}
+
+/// A named measurement position.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PositionEntry {
+    pub name: String,
+    /// Arc position where displacements are measured [m].
+    pub s: f64,
+    /// Arc position where section forces are measured (the force gauge), if any [m].
+    #[serde(default)]
+    pub force_s: Option<f64>,
+}
+
+/// Hydrodynamic options.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Hydrodynamics {
+    /// Use the coupled multi-body database (inter-pontoon interaction) instead of single bodies.
+    #[serde(default)]
+    pub interaction: bool,
+    /// WAMIT stem of the coupled database, relative to the model file.
+    #[serde(default)]
+    pub coupled: Option<String>,
+    /// Per-DOF multiplier on the pontoons' added mass (surge, sway, heave, roll, pitch, yaw).
+    #[serde(default = "ones6")]
+    pub added_mass_scale: [f64; 6],
+    /// Multiplier on the pontoons' heave water-plane stiffness.
+    #[serde(default = "one")]
+    pub heave_stiffness_scale: f64,
+}
+
+impl Default for Hydrodynamics {
+    fn default() -> Self {
+        Hydrodynamics { interaction: false, coupled: None, added_mass_scale: [1.0; 6], heave_stiffness_scale: 1.0 }
+    }
+}
+
+/// Analysis settings that modify the sea or the loading rather than the structure.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Analysis {
+    /// Lowest and highest wave frequency of the analysis grid [rad/s].
+    #[serde(default = "default_omega_range")]
+    pub omega_range: [f64; 2],
+    /// Number of frequencies on the grid.
+    #[serde(default = "default_n_omega")]
+    pub n_omega: usize,
+    /// Offset added to every sea state's wave direction [deg].
+    #[serde(default)]
+    pub direction_offset: f64,
+    /// Residual short-crestedness of nominally long-crested seas: cos-s exponent (None: none).
+    #[serde(default)]
+    pub residual_spreading: Option<f64>,
+    /// Multiplier on all drag coefficients.
+    #[serde(default = "one")]
+    pub drag_scale: f64,
+    /// Include the Doppler change of wave number with current (wave–current interaction).
+    #[serde(default = "yes")]
+    pub current_wave_interaction: bool,
+}
+
+impl Default for Analysis {
+    fn default() -> Self {
+        Analysis {
+            omega_range: default_omega_range(),
+            n_omega: default_n_omega(),
+            direction_offset: 0.0,
+            residual_spreading: None,
+            drag_scale: 1.0,
+            current_wave_interaction: true,
+        }
+    }
+}
+
+fn one() -> f64 {
+    1.0
+}
+fn yes() -> bool {
+    true
+}
+fn ones6() -> [f64; 6] {
+    [1.0; 6]
+}
+fn default_omega_range() -> [f64; 2] {
+    [0.1, 3.0]
+}
+fn default_n_omega() -> usize {
+    300
+}
+
+/// A loaded model with the file it came from (for error messages and relative paths).
+#[derive(Debug, Clone)]
+pub struct ModelFile {
+    pub path: PathBuf,
+    pub model: BridgeModel,
+}
+
+impl ModelFile {
+    /// Reads a model file, applies `--set` overrides and validates it.
+    pub fn load(path: &Path, overrides: &[String]) -> Result<ModelFile> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let file = path.display().to_string();
+        let mut table: toml::Table = text
+            .parse()
+            .map_err(|e: toml::de::Error| Error::input(&file, "(syntax)", e.to_string()))?;
+        for ov in overrides {
+            apply_override(&mut table, ov).map_err(|m| Error::input(&file, ov, m))?;
+        }
+        let model: BridgeModel = toml::Value::Table(table)
+            .try_into()
+            .map_err(|e: toml::de::Error| Error::input(&file, "(schema)", e.message().to_string()))?;
+        model.validate(&file)?;
+        Ok(ModelFile { path: path.to_path_buf(), model })
+    }
+
+    /// Resolves a path written in the model file relative to the file's directory.
+    pub fn resolve(&self, rel: &str) -> PathBuf {
+        let p = Path::new(rel);
+        if p.is_absolute() {
+            p.to_path_buf()
+        } else {
+            self.path.parent().unwrap_or(Path::new(".")).join(p)
+        }
+    }
+
+    /// Writes the model (e.g. a calibrated one) as TOML.
+    pub fn to_toml(&self) -> Result<String> {
+        toml::to_string_pretty(&self.model).map_err(|e| Error::Numerical(format!("serialising model: {e}")))
+    }
+}
+
+/// Sets `a.b.3.c = value` in a TOML table; the value is parsed as a TOML literal if possible,
+/// otherwise taken as a string. The key must already exist unless its parent is a table.
+pub fn apply_override(table: &mut toml::Table, assignment: &str) -> std::result::Result<(), String> {
+    let (key, raw) = assignment.split_once('=').ok_or("expected KEY=VALUE")?;
+    let value = parse_literal(raw.trim());
+    let parts: Vec<&str> = key.trim().split('.').collect();
+    let mut cur: &mut toml::Value = table
+        .entry(parts[0].to_string())
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    for part in &parts[1..] {
+        cur = match cur {
+            toml::Value::Table(t) => t.entry(part.to_string()).or_insert(toml::Value::Boolean(false)),
+            toml::Value::Array(a) => {
+                let i: usize = part.parse().map_err(|_| format!("`{part}` is not an array index"))?;
+                let n = a.len();
+                a.get_mut(i).ok_or(format!("index {i} out of range (array has {n} elements)"))?
+            }
+            _ => return Err(format!("`{part}`: parent is not a table or array")),
+        };
+    }
+    *cur = value;
+    Ok(())
+}
+
+fn parse_literal(raw: &str) -> toml::Value {
+    let wrapped = format!("v = {raw}");
+    match wrapped.parse::<toml::Table>() {
+        Ok(mut t) => t.remove("v").unwrap_or(toml::Value::String(raw.to_string())),
+        Err(_) => toml::Value::String(raw.to_string()),
+    }
+}
+
+fn check(ok: bool, file: &str, field: impl Into<String>, msg: &str) -> Result<()> {
+    if ok { Ok(()) } else { Err(Error::input(file, field, msg)) }
+}
+
+fn positive(v: f64, file: &str, field: &str) -> Result<()> {
+    check(v.is_finite() && v > 0.0, file, field, &format!("must be a finite positive number, got {v}"))
+}
+
+fn non_negative(v: f64, file: &str, field: &str) -> Result<()> {
+    check(v.is_finite() && v >= 0.0, file, field, &format!("must be finite and non-negative, got {v}"))
+}
+
+impl BridgeModel {
+    /// Half the arc length: the ends sit at s = ±half_length.
+    pub fn half_length(&self) -> f64 {
+        0.5 * self.girder.arc_length
+    }
+
+    /// Checks physical validity; every message names the file and the field.
+    pub fn validate(&self, file: &str) -> Result<()> {
+        let e = &self.environment;
+        positive(e.rho, file, "environment.rho")?;
+        positive(e.g, file, "environment.g")?;
+        if let Depth::Finite(h) = e.depth {
+            positive(h, file, "environment.depth.finite")?;
+        }
+        let gd = &self.girder;
+        positive(gd.radius, file, "girder.radius")?;
+        positive(gd.arc_length, file, "girder.arc_length")?;
+        check(gd.z.is_finite(), file, "girder.z", "must be finite")?;
+        positive(gd.element_length, file, "girder.element_length")?;
+        positive(gd.f_ei, file, "girder.f_ei")?;
+        positive(gd.f_gj, file, "girder.f_gj")?;
+        check(gd.arc_length / gd.radius < std::f64::consts::PI, file, "girder.arc_length", "arc must subtend less than 180 degrees")?;
+        self.validate_sections(file)?;
+        let ends = &self.ends;
+        non_negative(ends.spring_y, file, "ends.spring_y")?;
+        non_negative(ends.spring_z, file, "ends.spring_z")?;
+        positive(ends.f_bc, file, "ends.f_bc")?;
+        non_negative(self.damping.mass_coefficient, file, "damping.mass_coefficient")?;
+        non_negative(self.damping.stiffness_coefficient, file, "damping.stiffness_coefficient")?;
+        self.validate_pontoons(file)?;
+        self.validate_masses(file)?;
+        self.validate_analysis(file)
+    }
+
+    fn on_arc(&self, s: f64) -> bool {
+        s.is_finite() && s.abs() <= self.half_length() + 1e-9
+    }
+
+    fn validate_sections(&self, file: &str) -> Result<()> {
+        let h = self.half_length();
+        check(!self.girder.sections.is_empty(), file, "girder.sections", "at least one section is required")?;
+        let mut sec: Vec<&SectionEntry> = self.girder.sections.iter().collect();
+        sec.sort_by(|a, b| a.s_from.total_cmp(&b.s_from));
+        let mut reach = -h;
+        for (i, s) in self.girder.sections.iter().enumerate() {
+            let f = |n: &str| format!("girder.sections.{i}.{n}");
+            positive(s.mass, file, &f("mass"))?;
+            non_negative(s.torsional_inertia, file, &f("torsional_inertia"))?;
+            positive(s.ea, file, &f("ea"))?;
+            positive(s.ei_weak, file, &f("ei_weak"))?;
+            positive(s.ei_strong, file, &f("ei_strong"))?;
+            positive(s.gj, file, &f("gj"))?;
+            check(s.s_to > s.s_from, file, f("s_to"), "must exceed s_from")?;
+        }
+        for s in sec {
+            check((s.s_from - reach).abs() < 1e-6, file, "girder.sections", &format!("sections must cover the arc from {:.3} to {:.3} m without gaps or overlaps (gap/overlap at s = {:.3})", -h, h, reach))?;
+            reach = s.s_to;
+        }
+        check((reach - h).abs() < 1e-6, file, "girder.sections", &format!("sections end at {reach:.3} m, the arc ends at {h:.3} m"))
+    }
+
+    fn validate_pontoons(&self, file: &str) -> Result<()> {
+        let t = &self.pontoon_type;
+        positive(t.mass, file, "pontoon_type.mass")?;
+        for (i, v) in t.inertia.iter().enumerate() {
+            positive(*v, file, &format!("pontoon_type.inertia.{i}"))?;
+        }
+        positive(t.draft, file, "pontoon_type.draft")?;
+        positive(t.displacement, file, "pontoon_type.displacement")?;
+        non_negative(t.cob_below_waterline, file, "pontoon_type.cob_below_waterline")?;
+        check(t.cog_above_keel.is_finite(), file, "pontoon_type.cog_above_keel", "must be finite")?;
+        positive(t.heave_stiffness, file, "pontoon_type.heave_stiffness")?;
+        positive(t.roll_stiffness, file, "pontoon_type.roll_stiffness")?;
+        positive(t.pitch_stiffness, file, "pontoon_type.pitch_stiffness")?;
+        for k in 0..3 {
+            non_negative(t.drag.cd[k], file, &format!("pontoon_type.drag.cd.{k}"))?;
+            non_negative(t.drag.area[k], file, &format!("pontoon_type.drag.area.{k}"))?;
+        }
+        check(!self.pontoons.is_empty(), file, "pontoons", "at least one pontoon is required")?;
+        for (i, p) in self.pontoons.iter().enumerate() {
+            let f = |n: &str| format!("pontoons.{i}.{n}");
+            check(self.on_arc(p.s), file, f("s"), &format!("pontoon `{}` at s = {} m lies outside the arc (±{:.3} m)", p.name, p.s, self.half_length()))?;
+            check(p.heading_offset.is_finite(), file, f("heading_offset"), "must be finite")?;
+            if let Some(m) = p.mass { positive(m, file, &f("mass"))?; }
+            if let Some(i3) = p.inertia {
+                for (k, v) in i3.iter().enumerate() { positive(*v, file, &format!("pontoons.{i}.inertia.{k}"))?; }
+            }
+            for (n, v) in [("heave_stiffness", p.heave_stiffness), ("roll_stiffness", p.roll_stiffness), ("pitch_stiffness", p.pitch_stiffness)] {
+                if let Some(v) = v { positive(v, file, &f(n))?; }
+            }
+        }
+        let h = &self.hydrodynamics;
+        for (k, v) in h.added_mass_scale.iter().enumerate() {
+            non_negative(*v, file, &format!("hydrodynamics.added_mass_scale.{k}"))?;
+        }
+        positive(h.heave_stiffness_scale, file, "hydrodynamics.heave_stiffness_scale")?;
+        check(!h.interaction || h.coupled.is_some(), file, "hydrodynamics.coupled", "interaction = true needs the coupled database stem")
+    }
+
+    fn validate_masses(&self, file: &str) -> Result<()> {
+        for (i, m) in self.point_masses.iter().enumerate() {
+            let f = |n: &str| format!("point_masses.{i}.{n}");
+            check(self.on_arc(m.s), file, f("s"), &format!("`{}` at s = {} m lies outside the arc", m.name, m.s))?;
+            positive(m.mass, file, &f("mass"))?;
+            check(m.z.is_finite(), file, f("z"), "must be finite")?;
+            for (k, v) in m.inertia.iter().enumerate() { non_negative(*v, file, &format!("point_masses.{i}.inertia.{k}"))?; }
+        }
+        for (i, g) in self.gauges.iter().enumerate() {
+            let f = |n: &str| format!("gauges.{i}.{n}");
+            check(self.on_arc(g.s - 0.5 * g.size[0]) && self.on_arc(g.s + 0.5 * g.size[0]), file, f("s"), &format!("gauge `{}` does not fit on the arc", g.name))?;
+            positive(g.mass, file, &f("mass"))?;
+            positive(g.stiffness_factor, file, &f("stiffness_factor"))?;
+            for (k, v) in g.size.iter().enumerate() { positive(*v, file, &format!("gauges.{i}.size.{k}"))?; }
+        }
+        for (i, p) in self.positions.iter().enumerate() {
+            check(self.on_arc(p.s), file, format!("positions.{i}.s"), &format!("position `{}` lies outside the arc", p.name))?;
+            if let Some(fs) = p.force_s {
+                check(self.on_arc(fs), file, format!("positions.{i}.force_s"), &format!("position `{}` force gauge lies outside the arc", p.name))?;
+            }
+        }
+        Ok(())
+    }
+
+    fn validate_analysis(&self, file: &str) -> Result<()> {
+        let a = &self.analysis;
+        check(a.omega_range[0] > 0.0 && a.omega_range[1] > a.omega_range[0] && a.omega_range[1].is_finite(), file, "analysis.omega_range", "must be [low, high] with 0 < low < high")?;
+        check(a.n_omega >= 2, file, "analysis.n_omega", "must be at least 2")?;
+        check(a.direction_offset.is_finite(), file, "analysis.direction_offset", "must be finite")?;
+        if let Some(s) = a.residual_spreading { positive(s, file, "analysis.residual_spreading")?; }
+        non_negative(a.drag_scale, file, "analysis.drag_scale")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn overrides_set_nested_and_indexed_fields() {
+        let mut t: toml::Table = "[a]\nb = 1.0\n[[c]]\nd = 2\n[[c]]\nd = 3\n".parse().unwrap();
+        apply_override(&mut t, "a.b=1.16").unwrap();
+        apply_override(&mut t, "c.1.d=7").unwrap();
+        apply_override(&mut t, "a.name=hello").unwrap();
+        assert_eq!(t["a"]["b"].as_float(), Some(1.16));
+        assert_eq!(t["c"][1]["d"].as_integer(), Some(7));
+        assert_eq!(t["a"]["name"].as_str(), Some("hello"));
+        assert!(apply_override(&mut t, "c.5.d=1").is_err());
+        assert!(apply_override(&mut t, "nokey").is_err());
+    }
+}
