@@ -25,3 +25,4 @@ pub type C64 = num_complex::Complex64;
 pub mod model;
 pub mod fem;
 pub mod statics;
+pub mod modal;

@@ -113,7 +113,7 @@ def print_properties(p):
 # ---------------------------------------------------------------------------
 # Mesh: structured quarter mesh (x >= 0, y >= 0) + two reflection symmetries
 # ---------------------------------------------------------------------------
-STRETCH = 0.5   # 0 = uniform panels; 0.5 = half-way to cosine clustering at the edges
+STRETCH = 0.0   # 0 = uniform panels (used); 0.5 = half-way to cosine clustering at the edges (tested: only ~0.5 % gain on B33)
 
 
 def _stretch_end(n, alpha=None):
