@@ -26,3 +26,6 @@ pub mod model;
 pub mod fem;
 pub mod statics;
 pub mod modal;
+pub mod layout;
+pub mod response;
+pub mod solve;

@@ -1,3 +1,44 @@
-fn main() {
-    println!("floatbridge: CLI under construction");
+//! `floatbridge` command-line interface: a thin layer over the library.
+
+mod cli;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Frequency-domain stochastic response analyser for hydroelastic floating structures.
+/// Units: kN, tonne, m, s; angles in degrees. Default model: the paper's curved pontoon bridge.
+#[derive(Debug, Parser)]
+#[command(name = "floatbridge", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Static point-load tests (the paper's static tests).
+    Static(cli::statics::Args),
+    /// Modal analysis with frequency-dependent added mass.
+    Modes(cli::modes::Args),
+    /// Check the pontoon layout against the mass balance.
+    Layout(cli::layout::Args),
+}
+
+fn run(cli: &Cli) -> floatbridge::Result<()> {
+    match &cli.command {
+        Command::Static(a) => cli::statics::run(a),
+        Command::Modes(a) => cli::modes::run(a),
+        Command::Layout(a) => cli::layout::run(a),
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(&cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(if e.is_user_error() { 2 } else { 1 })
+        }
+    }
 }

@@ -20,6 +20,7 @@ pub struct BridgeModel {
     pub ends: Ends,
     pub damping: Damping,
     pub pontoon_type: PontoonType,
+    #[serde(default)]
     pub pontoons: Vec<PontoonEntry>,
     #[serde(default)]
     pub point_masses: Vec<PointMassEntry>,
@@ -193,6 +194,10 @@ pub struct PointMassEntry {
     /// Mass moments of inertia about its COG in girder axes [t·m²].
     #[serde(default)]
     pub inertia: [f64; 3],
+    /// The mass stands on the pontoon at the same arc position (its weight is carried by that
+    /// pontoon's buoyancy directly, not by the girder).
+    #[serde(default)]
+    pub on_pontoon: bool,
 }
 
 /// A bending/shear force gauge: a box mass on the girder and a stiffened girder length.
@@ -238,11 +243,17 @@ pub struct Hydrodynamics {
     /// Multiplier on the pontoons' heave water-plane stiffness.
     #[serde(default = "one")]
     pub heave_stiffness_scale: f64,
+    /// WAMIT length scale ULEN of the database files [m].
+    #[serde(default = "one")]
+    pub ulen: f64,
+    /// The database files are dimensional (t, kN, m, s) rather than WAMIT non-dimensional.
+    #[serde(default)]
+    pub dimensional: bool,
 }
 
 impl Default for Hydrodynamics {
     fn default() -> Self {
-        Hydrodynamics { interaction: false, coupled: None, added_mass_scale: [1.0; 6], heave_stiffness_scale: 1.0 }
+        Hydrodynamics { interaction: false, coupled: None, added_mass_scale: [1.0; 6], heave_stiffness_scale: 1.0, ulen: 1.0, dimensional: false }
     }
 }
 
@@ -462,7 +473,6 @@ impl BridgeModel {
             non_negative(t.drag.cd[k], file, &format!("pontoon_type.drag.cd.{k}"))?;
             non_negative(t.drag.area[k], file, &format!("pontoon_type.drag.area.{k}"))?;
         }
-        check(!self.pontoons.is_empty(), file, "pontoons", "at least one pontoon is required")?;
         for (i, p) in self.pontoons.iter().enumerate() {
             let f = |n: &str| format!("pontoons.{i}.{n}");
             check(self.on_arc(p.s), file, f("s"), &format!("pontoon `{}` at s = {} m lies outside the arc (±{:.3} m)", p.name, p.s, self.half_length()))?;
@@ -480,6 +490,7 @@ impl BridgeModel {
             non_negative(*v, file, &format!("hydrodynamics.added_mass_scale.{k}"))?;
         }
         positive(h.heave_stiffness_scale, file, "hydrodynamics.heave_stiffness_scale")?;
+        positive(h.ulen, file, "hydrodynamics.ulen")?;
         check(!h.interaction || h.coupled.is_some(), file, "hydrodynamics.coupled", "interaction = true needs the coupled database stem")
     }
 
@@ -490,6 +501,7 @@ impl BridgeModel {
             positive(m.mass, file, &f("mass"))?;
             check(m.z.is_finite(), file, f("z"), "must be finite")?;
             for (k, v) in m.inertia.iter().enumerate() { non_negative(*v, file, &format!("point_masses.{i}.inertia.{k}"))?; }
+            check(!m.on_pontoon || self.pontoons.iter().any(|p| (p.s - m.s).abs() < 0.05), file, f("on_pontoon"), &format!("`{}` is marked on_pontoon but no pontoon is at s = {} m", m.name, m.s))?;
         }
         for (i, g) in self.gauges.iter().enumerate() {
             let f = |n: &str| format!("gauges.{i}.{n}");

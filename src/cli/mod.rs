@@ -1,0 +1,37 @@
+//! Command implementations of the `floatbridge` binary: each parses nothing itself (clap does),
+//! calls the library and writes its outputs.
+
+pub mod layout;
+pub mod modes;
+pub mod statics;
+
+use floatbridge::fem::Bridge;
+use floatbridge::model::ModelFile;
+use floatbridge::Result;
+use std::path::PathBuf;
+
+/// Default model file: the paper's bridge, shipped with the crate.
+pub fn default_model() -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/inputs/bridge.toml"))
+}
+
+/// Options shared by every command that builds the bridge.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ModelArgs {
+    /// Model file (TOML). Default: the paper's bridge, inputs/bridge.toml.
+    #[arg(long, value_name = "FILE")]
+    pub model: Option<PathBuf>,
+    /// Override any model field, e.g. --set girder.f_ei=1.16 (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+}
+
+impl ModelArgs {
+    pub fn load(&self) -> Result<ModelFile> {
+        ModelFile::load(&self.model.clone().unwrap_or_else(default_model), &self.set)
+    }
+
+    pub fn bridge(&self) -> Result<Bridge> {
+        Bridge::build(&self.load()?)
+    }
+}

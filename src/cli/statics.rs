@@ -1,0 +1,40 @@
+//! `floatbridge static`: the paper's static load tests.
+
+use super::ModelArgs;
+use floatbridge::output::{fmt_f64, CsvTable};
+use floatbridge::statics::{self, StaticLoad};
+use floatbridge::Result;
+use std::path::PathBuf;
+
+/// Static point loads in girder axes; prints and writes the displacements at every position.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Load as POSITION:COMP=VALUE[,COMP=VALUE] with COMP in FX FY FZ MX MY MZ [kN, kNm],
+    /// POSITION a name (Pos1..Pos5, End1, End2) or s=ARC (m). Repeatable.
+    #[arg(long, required = true, value_name = "SPEC")]
+    pub load: Vec<String>,
+    /// Output directory for static.csv.
+    #[arg(long, default_value = "outputs/static")]
+    pub out: PathBuf,
+}
+
+pub fn run(args: &Args) -> Result<()> {
+    let bridge = args.model.bridge()?;
+    let loads: Vec<StaticLoad> = args.load.iter().map(|l| statics::parse_load(l)).collect::<Result<Vec<_>>>()?.concat();
+    let f = statics::load_vector(&bridge, &loads)?;
+    let sol = statics::solve(&bridge, &f)?;
+    let mut t = CsvTable::new(["position", "s_m", "xg_m", "yg_m", "zg_m", "rxg_deg", "ryg_deg", "rzg_deg"]);
+    println!("{:>6} {:>9} {:>10} {:>10} {:>10} {:>10}", "pos", "s [m]", "YG [m]", "ZG [m]", "RXG [deg]", "RZG [deg]");
+    for p in &bridge.positions {
+        let u = |k: usize| sol.displacement[6 * p.node + k];
+        let s = bridge.nodes[p.node].s;
+        println!("{:>6} {:>9.1} {:>10.4} {:>10.4} {:>10.4} {:>10.4}", p.name, s, u(1), u(2), u(3).to_degrees(), u(5).to_degrees());
+        t.push_row([p.name.clone(), fmt_f64(s), fmt_f64(u(0)), fmt_f64(u(1)), fmt_f64(u(2)), fmt_f64(u(3).to_degrees()), fmt_f64(u(4).to_degrees()), fmt_f64(u(5).to_degrees())]);
+    }
+    let path = args.out.join("static.csv");
+    t.write(&path)?;
+    println!("wrote {}", path.display());
+    Ok(())
+}

@@ -1,0 +1,203 @@
+//! Frequency-domain solution: for every ω,
+//! S(ω) = −ω²(M + A(ω)) + iω(C + B(ω) + B_lin) + K,  S(ω) x = F(ω, θ).
+//!
+//! The structure is a chain of girder nodes, so M, C, K are block tridiagonal (6×6 blocks) and
+//! each pontoon's own hydrodynamic terms fall in the diagonal blocks. Per frequency the block LU
+//! is computed once and solved for unit loads at the 6P pontoon DOFs, G = S⁻¹P. Inter-pontoon
+//! terms (coupled database, coupled drag) are added exactly by the Woodbury identity on those 6P
+//! DOFs. What is kept per frequency is the response per unit pontoon force, Z(ω) = R(ω) G E
+//! (n_resp × 6P), so that any number of wave directions costs one small matrix product:
+//! H(ω, θ) = Z(ω) F(ω, θ). Frequencies are solved in parallel (rayon).
+
+pub mod pontoons;
+
+use crate::error::{Error, Result};
+use crate::fem::blocktri::{BlockLu, BlockTridiag};
+use crate::fem::Bridge;
+use crate::response::Response;
+use crate::C64;
+use nalgebra::{DMatrix, DVector, Matrix6};
+pub use pontoons::{PontoonHydro, Radiation};
+use rayon::prelude::*;
+
+/// Everything a frequency-domain solve needs.
+pub struct System<'a> {
+    pub bridge: &'a Bridge,
+    pub hydro: &'a PontoonHydro,
+    pub responses: &'a [Response],
+    /// Additional linear damping on the pontoon DOFs (6P × 6P, node DOFs), e.g. linearised drag.
+    pub extra_damping: Option<&'a DMatrix<f64>>,
+}
+
+/// The solution at one frequency.
+#[derive(Debug, Clone)]
+pub struct FrequencySolution {
+    pub omega: f64,
+    /// Response per unit force at each pontoon DOF (n_resp × 6P).
+    pub z: DMatrix<C64>,
+    /// Pontoon node DOF motion per unit force at each pontoon DOF (6P × 6P).
+    pub pontoon: DMatrix<C64>,
+}
+
+/// Transfer functions per unit pontoon force over the frequency grid.
+#[derive(Debug, Clone)]
+pub struct TransferFunctions {
+    pub responses: Vec<Response>,
+    pub frequencies: Vec<FrequencySolution>,
+}
+
+/// Response transfer functions for a set of wave directions: per ω, n_resp × n_dir complex
+/// amplitudes per metre of wave amplitude.
+#[derive(Debug, Clone)]
+pub struct DirectionalTransfer {
+    pub omegas: Vec<f64>,
+    /// Wave directions [rad].
+    pub directions: Vec<f64>,
+    pub values: Vec<DMatrix<C64>>,
+}
+
+impl System<'_> {
+    /// S(ω) with the pontoons' own (diagonal-block) hydrodynamic terms, constraints applied, and
+    /// the inter-pontoon part H_off (6P × 6P) if any.
+    fn assemble(&self, omega: f64, rad: &Radiation) -> (BlockTridiag<C64>, Option<DMatrix<C64>>) {
+        let m = &self.bridge.matrices;
+        let k = m.stiffness();
+        let mut s = BlockTridiag::<C64>::combine(&[(&k, C64::new(1.0, 0.0)), (&m.damping, C64::new(0.0, omega)), (&m.mass, C64::new(-omega * omega, 0.0))]);
+        let np = self.hydro.n_pontoons();
+        let h = DMatrix::from_fn(6 * np, 6 * np, |r, c| {
+            let b = rad.damping[(r, c)] + self.extra_damping.map_or(0.0, |d| d[(r, c)]);
+            C64::new(-omega * omega * rad.added_mass[(r, c)], omega * b)
+        });
+        let mut off = h.clone();
+        let mut any_off = false;
+        for i in 0..np {
+            for j in 0..np {
+                let blk = Matrix6::from_fn(|r, c| h[(6 * i + r, 6 * j + c)]);
+                if i == j {
+                    s.diag[self.hydro.nodes[i]] += blk;
+                    off.view_mut((6 * i, 6 * i), (6, 6)).fill(C64::new(0.0, 0.0));
+                } else if blk.iter().any(|v| v.norm() > 0.0) {
+                    any_off = true;
+                }
+            }
+        }
+        s.constrain(&self.bridge.fixed);
+        (s, any_off.then_some(off))
+    }
+
+    fn pontoon_dofs(&self) -> Vec<usize> {
+        self.hydro.nodes.iter().flat_map(|&n| (0..6).map(move |r| 6 * n + r)).collect()
+    }
+
+    /// G = S⁻¹P (n × 6P), zero at constrained DOFs.
+    fn unit_load_solution(&self, s: &BlockTridiag<C64>) -> Result<DMatrix<C64>> {
+        let lu = BlockLu::factor(s)?;
+        let dofs = self.pontoon_dofs();
+        let mut g = DMatrix::<C64>::zeros(s.n_dof(), dofs.len());
+        for (j, &d) in dofs.iter().enumerate() {
+            if !self.bridge.fixed.contains(&d) {
+                g[(d, j)] = C64::new(1.0, 0.0);
+            }
+        }
+        lu.solve_in_place(&mut g);
+        Ok(g)
+    }
+
+    /// Solves one frequency.
+    pub fn solve_frequency(&self, omega: f64) -> Result<FrequencySolution> {
+        let rad = self.hydro.radiation(omega)?;
+        let (s, off) = self.assemble(omega, &rad);
+        let g = self.unit_load_solution(&s)?;
+        let dofs = self.pontoon_dofs();
+        let gp = DMatrix::from_fn(dofs.len(), dofs.len(), |r, c| g[(dofs[r], c)]);
+        let np6 = dofs.len();
+        // Woodbury: u_p = W f with W = (I + G_p H_off)⁻¹ G_p; u = G (I − H_off W) f.
+        let (e, w) = match off {
+            Some(h) => {
+                let lhs = DMatrix::<C64>::identity(np6, np6) + &gp * &h;
+                let w = lhs.lu().solve(&gp).ok_or_else(|| Error::Numerical(format!("singular interaction system at ω = {omega}")))?;
+                (Some(DMatrix::<C64>::identity(np6, np6) - h * &w), w)
+            }
+            None => (None, gp),
+        };
+        let rg = DMatrix::from_fn(self.responses.len(), np6, |i, j| {
+            self.responses[i].terms.iter().map(|t| C64::new(t.k - omega * omega * t.m, omega * t.c) * g[(t.dof, j)]).sum::<C64>()
+        });
+        let z = match e {
+            Some(e) => rg * e,
+            None => rg,
+        };
+        if z.iter().any(|v| !v.re.is_finite() || !v.im.is_finite()) {
+            return Err(Error::Numerical(format!("non-finite transfer function at ω = {omega}")));
+        }
+        Ok(FrequencySolution { omega, z, pontoon: w })
+    }
+
+    /// Solves every frequency, in parallel when `parallel`.
+    pub fn solve(&self, omegas: &[f64], parallel: bool) -> Result<TransferFunctions> {
+        let frequencies: Result<Vec<FrequencySolution>> = if parallel {
+            omegas.par_iter().map(|&w| self.solve_frequency(w)).collect()
+        } else {
+            omegas.iter().map(|&w| self.solve_frequency(w)).collect()
+        };
+        Ok(TransferFunctions { responses: self.responses.to_vec(), frequencies: frequencies? })
+    }
+
+    /// Full DOF solution for a given pontoon force vector (6P), by one dense solve of the whole
+    /// system: the reference against which the fast path is tested.
+    pub fn solve_dense(&self, omega: f64, f_pontoon: &DVector<C64>) -> Result<DVector<C64>> {
+        let rad = self.hydro.radiation(omega)?;
+        let (s, off) = self.assemble(omega, &rad);
+        let mut a = s.to_dense();
+        let dofs = self.pontoon_dofs();
+        if let Some(h) = off {
+            for (r, &dr) in dofs.iter().enumerate() {
+                for (c, &dc) in dofs.iter().enumerate() {
+                    if !self.bridge.fixed.contains(&dr) && !self.bridge.fixed.contains(&dc) {
+                        a[(dr, dc)] += h[(r, c)];
+                    }
+                }
+            }
+        }
+        let mut f = DVector::zeros(a.nrows());
+        for (j, &d) in dofs.iter().enumerate() {
+            if !self.bridge.fixed.contains(&d) {
+                f[d] += f_pontoon[j];
+            }
+        }
+        a.lu().solve(&f).ok_or_else(|| Error::Numerical(format!("singular system at ω = {omega}")))
+    }
+}
+
+impl TransferFunctions {
+    pub fn omegas(&self) -> Vec<f64> {
+        self.frequencies.iter().map(|f| f.omega).collect()
+    }
+
+    /// Combines the unit-force solutions with the excitation of each wave direction.
+    /// `excitation(ω, θ)` returns the 6P pontoon force vector per metre of wave amplitude.
+    pub fn for_directions<F>(&self, directions: &[f64], excitation: F) -> Result<DirectionalTransfer>
+    where
+        F: Fn(f64, f64) -> Result<DVector<C64>> + Sync,
+    {
+        let values: Result<Vec<DMatrix<C64>>> = self
+            .frequencies
+            .par_iter()
+            .map(|fs| {
+                let np6 = fs.z.ncols();
+                let mut f = faer::Mat::<C64>::zeros(np6, directions.len());
+                for (j, &th) in directions.iter().enumerate() {
+                    let x = excitation(fs.omega, th)?;
+                    for r in 0..np6 {
+                        f[(r, j)] = x[r];
+                    }
+                }
+                let z = faer::Mat::<C64>::from_fn(fs.z.nrows(), np6, |i, j| fs.z[(i, j)]);
+                let mut h = faer::Mat::<C64>::zeros(fs.z.nrows(), directions.len());
+                faer::linalg::matmul::matmul(h.as_mut(), faer::Accum::Replace, z.as_ref(), f.as_ref(), C64::new(1.0, 0.0), faer::Par::Seq);
+                Ok(DMatrix::from_fn(h.nrows(), h.ncols(), |i, j| h[(i, j)]))
+            })
+            .collect();
+        Ok(DirectionalTransfer { omegas: self.omegas(), directions: directions.to_vec(), values: values? })
+    }
+}

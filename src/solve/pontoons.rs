@@ -1,0 +1,211 @@
+//! The pontoons' hydrodynamics attached to the bridge: added mass, radiation damping and wave
+//! excitation of every pontoon, transformed from the hydrodynamic database (pontoon axes about
+//! the waterline centre, or global axes for the coupled multi-body database) to the girder node
+//! DOFs through each pontoon's rigid link.
+
+use crate::error::{Error, Result};
+use crate::fem::rigid::block_rotation;
+use crate::fem::geometry::frame_from_angle;
+use crate::fem::Bridge;
+use crate::hydro::{HydroDatabase, WamitConvention};
+use crate::C64;
+use nalgebra::{DMatrix, DVector, Matrix6, Vector6};
+use std::collections::HashMap;
+use std::path::Path;
+use std::sync::Arc;
+
+/// One pontoon's link to its database.
+#[derive(Debug, Clone)]
+struct Attached {
+    db: Arc<HydroDatabase>,
+    /// G: node DOFs → pontoon-axes DOFs at the waterline centre.
+    link: Matrix6<f64>,
+    /// G in global axes at the waterline centre (for the coupled database).
+    link_global: Matrix6<f64>,
+    heading: f64,
+    x: f64,
+    y: f64,
+}
+
+/// Hydrodynamic model of all pontoons, in girder-node DOFs (6 per pontoon, pontoon order).
+#[derive(Debug, Clone)]
+pub struct PontoonHydro {
+    pontoons: Vec<Attached>,
+    coupled: Option<Arc<HydroDatabase>>,
+    /// Node of each pontoon.
+    pub nodes: Vec<usize>,
+    /// √ of the per-DOF added-mass scale, applied symmetrically in pontoon axes.
+    scale_sqrt: [f64; 6],
+}
+
+/// Radiation matrices (6P × 6P, node DOFs).
+#[derive(Debug, Clone)]
+pub struct Radiation {
+    pub added_mass: DMatrix<f64>,
+    pub damping: DMatrix<f64>,
+}
+
+fn convention(bridge: &Bridge) -> WamitConvention {
+    let m = bridge.model();
+    if m.hydrodynamics.dimensional {
+        WamitConvention::dimensional()
+    } else {
+        WamitConvention::nondimensional(m.environment.rho, m.environment.g, m.hydrodynamics.ulen)
+    }
+}
+
+fn read(stem: &Path, conv: &WamitConvention) -> Result<HydroDatabase> {
+    HydroDatabase::read_wamit(stem, conv)
+}
+
+impl PontoonHydro {
+    /// Loads every pontoon's database (each distinct file once) and, if interaction is on, the
+    /// coupled database.
+    pub fn load(bridge: &Bridge) -> Result<PontoonHydro> {
+        let conv = convention(bridge);
+        let mut cache: HashMap<std::path::PathBuf, Arc<HydroDatabase>> = HashMap::new();
+        let mut pontoons = Vec::new();
+        for p in &bridge.pontoons {
+            let db = match cache.get(&p.hydro) {
+                Some(db) => db.clone(),
+                None => {
+                    let db = Arc::new(read(&p.hydro, &conv)?);
+                    if db.n_modes() != 6 {
+                        return Err(Error::input(p.hydro.display().to_string(), "modes", format!("a single-pontoon database needs 6 modes, found {}", db.n_modes())));
+                    }
+                    cache.insert(p.hydro.clone(), db.clone());
+                    db
+                }
+            };
+            let link_global = block_rotation(&frame_from_angle(p.heading)) * p.link;
+            pontoons.push(Attached { db, link: p.link, link_global, heading: p.heading, x: p.reference.x, y: p.reference.y });
+        }
+        let h = &bridge.model().hydrodynamics;
+        let coupled = match (&h.interaction, &h.coupled) {
+            (true, Some(stem)) => {
+                let db = read(&bridge.file.resolve(stem), &conv)?;
+                if db.n_modes() != 6 * pontoons.len() {
+                    return Err(Error::input(stem.clone(), "modes", format!("the coupled database has {} modes, the model has {} pontoons", db.n_modes(), pontoons.len())));
+                }
+                Some(Arc::new(db))
+            }
+            _ => None,
+        };
+        let s = h.added_mass_scale;
+        Ok(PontoonHydro {
+            pontoons,
+            coupled,
+            nodes: bridge.pontoons.iter().map(|p| p.node).collect(),
+            scale_sqrt: s.map(f64::sqrt),
+        })
+    }
+
+    pub fn n_pontoons(&self) -> usize {
+        self.pontoons.len()
+    }
+
+    pub fn is_coupled(&self) -> bool {
+        self.coupled.is_some()
+    }
+
+    /// Frequency range covered by all databases [rad/s].
+    pub fn omega_range(&self) -> (f64, f64) {
+        let mut r = (0.0f64, f64::INFINITY);
+        let dbs = self.pontoons.iter().map(|p| &p.db).chain(self.coupled.iter());
+        for db in dbs {
+            let (lo, hi) = db.omega_range();
+            r = (r.0.max(lo), r.1.min(hi));
+        }
+        r
+    }
+
+    fn scaled(&self, a: &DMatrix<f64>, i: usize, j: usize) -> Matrix6<f64> {
+        Matrix6::from_fn(|r, c| a[(6 * i + r, 6 * j + c)] * self.scale_sqrt[r] * self.scale_sqrt[c])
+    }
+
+    /// Added mass and radiation damping at ω, 6P × 6P in node DOFs. With the coupled database
+    /// the inter-pontoon blocks are filled; otherwise the matrix is block diagonal.
+    pub fn radiation(&self, omega: f64) -> Result<Radiation> {
+        let n = 6 * self.pontoons.len();
+        let mut a = DMatrix::zeros(n, n);
+        let mut b = DMatrix::zeros(n, n);
+        match &self.coupled {
+            Some(db) => {
+                let (ac, bc) = (db.added_mass(omega)?, db.damping(omega)?);
+                for (i, pi) in self.pontoons.iter().enumerate() {
+                    for (j, pj) in self.pontoons.iter().enumerate() {
+                        let gi = pi.link_global.transpose();
+                        a.view_mut((6 * i, 6 * j), (6, 6)).copy_from(&(gi * self.scaled(&ac, i, j) * pj.link_global));
+                        let bij = Matrix6::from_fn(|r, c| bc[(6 * i + r, 6 * j + c)]);
+                        b.view_mut((6 * i, 6 * j), (6, 6)).copy_from(&(gi * bij * pj.link_global));
+                    }
+                }
+            }
+            None => {
+                for (i, p) in self.pontoons.iter().enumerate() {
+                    let (al, bl) = (p.db.added_mass(omega)?, p.db.damping(omega)?);
+                    let bl = Matrix6::from_fn(|r, c| bl[(r, c)]);
+                    a.view_mut((6 * i, 6 * i), (6, 6)).copy_from(&(p.link.transpose() * self.scaled(&al, 0, 0) * p.link));
+                    b.view_mut((6 * i, 6 * i), (6, 6)).copy_from(&(p.link.transpose() * bl * p.link));
+                }
+            }
+        }
+        Ok(Radiation { added_mass: a, damping: b })
+    }
+
+    /// Infinite-frequency added mass (6P × 6P node DOFs), if every database has it.
+    pub fn added_mass_inf(&self) -> Option<DMatrix<f64>> {
+        let n = 6 * self.pontoons.len();
+        let mut a = DMatrix::zeros(n, n);
+        match &self.coupled {
+            Some(db) => {
+                let ac = db.a_inf()?;
+                for (i, pi) in self.pontoons.iter().enumerate() {
+                    for (j, pj) in self.pontoons.iter().enumerate() {
+                        a.view_mut((6 * i, 6 * j), (6, 6)).copy_from(&(pi.link_global.transpose() * self.scaled(ac, i, j) * pj.link_global));
+                    }
+                }
+            }
+            None => {
+                for (i, p) in self.pontoons.iter().enumerate() {
+                    let al = p.db.a_inf()?;
+                    a.view_mut((6 * i, 6 * i), (6, 6)).copy_from(&(p.link.transpose() * self.scaled(al, 0, 0) * p.link));
+                }
+            }
+        }
+        Some(a)
+    }
+
+    /// Wave excitation (6P node DOFs) per metre of wave amplitude for wave direction θ [rad]
+    /// with wave number k [rad/m], phase relative to the incident crest at the global origin.
+    pub fn excitation(&self, omega: f64, theta: f64, k: f64) -> Result<DVector<C64>> {
+        let n = 6 * self.pontoons.len();
+        let mut f = DVector::zeros(n);
+        match &self.coupled {
+            Some(db) => {
+                let x = db.excitation(omega, theta.rem_euclid(std::f64::consts::TAU))?;
+                for (i, p) in self.pontoons.iter().enumerate() {
+                    let xi: Vector6<C64> = Vector6::from_fn(|r, _| x[6 * i + r]);
+                    put(&mut f, i, &p.link_global, &xi);
+                }
+            }
+            None => {
+                for (i, p) in self.pontoons.iter().enumerate() {
+                    let beta = (theta - p.heading).rem_euclid(std::f64::consts::TAU);
+                    let phase = C64::from_polar(1.0, -k * (p.x * theta.cos() + p.y * theta.sin()));
+                    let x = p.db.excitation(omega, beta)?;
+                    let xi: Vector6<C64> = Vector6::from_fn(|r, _| x[r] * phase);
+                    put(&mut f, i, &p.link, &xi);
+                }
+            }
+        }
+        Ok(f)
+    }
+}
+
+/// f[6i..6i+6] = Gᵀ x: a body force moved to the node DOFs.
+fn put(f: &mut DVector<C64>, i: usize, g: &Matrix6<f64>, x: &Vector6<C64>) {
+    for r in 0..6 {
+        f[6 * i + r] = (0..6).map(|c| x[c] * g[(c, r)]).sum();
+    }
+}
