@@ -198,8 +198,22 @@ mod tests {
     #[test]
     fn fmt_f64_round_trips_and_is_compact() {
         let values = [
-            0.0, -0.0, 1.0, -3.0, 0.1, 1.0 / 3.0, 1e-4, 9.99e-5, 1e-300, 5e-324, 1e15, 123456.789,
-            f64::MAX, f64::MIN_POSITIVE, -2.5e-9, std::f64::consts::PI,
+            0.0,
+            -0.0,
+            1.0,
+            -3.0,
+            0.1,
+            1.0 / 3.0,
+            1e-4,
+            9.99e-5,
+            1e-300,
+            5e-324,
+            1e15,
+            123456.789,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            -2.5e-9,
+            std::f64::consts::PI,
         ];
         for &v in &values {
             let s = fmt_f64(v);
