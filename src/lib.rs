@@ -29,3 +29,5 @@ pub mod modal;
 pub mod layout;
 pub mod response;
 pub mod solve;
+pub mod irregular;
+pub mod figures;

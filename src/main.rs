@@ -22,6 +22,12 @@ enum Command {
     Modes(cli::modes::Args),
     /// Check the pontoon layout against the mass balance.
     Layout(cli::layout::Args),
+    /// Regular-wave RAOs of the paper's response quantities.
+    Rao(cli::rao::Args),
+    /// Irregular-sea response statistics and spectra of the paper's tests.
+    Stats(cli::stats::Args),
+    /// Response standard deviations against the main wave direction.
+    Sweep(cli::stats::SweepArgs),
 }
 
 fn run(cli: &Cli) -> floatbridge::Result<()> {
@@ -29,6 +35,9 @@ fn run(cli: &Cli) -> floatbridge::Result<()> {
         Command::Static(a) => cli::statics::run(a),
         Command::Modes(a) => cli::modes::run(a),
         Command::Layout(a) => cli::layout::run(a),
+        Command::Rao(a) => cli::rao::run(a),
+        Command::Stats(a) => cli::stats::run(a),
+        Command::Sweep(a) => cli::stats::run_sweep(a),
     }
 }
 

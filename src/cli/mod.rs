@@ -3,6 +3,8 @@
 
 pub mod layout;
 pub mod modes;
+pub mod rao;
+pub mod stats;
 pub mod statics;
 
 use floatbridge::fem::Bridge;

@@ -143,6 +143,27 @@ impl System<'_> {
         Ok(TransferFunctions { responses: self.responses.to_vec(), frequencies: frequencies? })
     }
 
+    /// Full DOF solution u = S(ω)⁻¹ f for an arbitrary force vector over all DOFs (node frames).
+    pub fn solve_vector(&self, omega: f64, f: &DVector<C64>) -> Result<DVector<C64>> {
+        let rad = self.hydro.radiation(omega)?;
+        let (s, off) = self.assemble(omega, &rad);
+        let mut rhs = f.clone();
+        for &d in &self.bridge.fixed {
+            rhs[d] = C64::new(0.0, 0.0);
+        }
+        let lu = BlockLu::factor(&s)?;
+        let u0 = lu.solve(&rhs);
+        let Some(h) = off else { return Ok(u0) };
+        // Woodbury: u = u0 − G (I + G_p H)⁻¹ H u0_p.
+        let g = self.unit_load_solution(&s)?;
+        let dofs = self.pontoon_dofs();
+        let gp = DMatrix::from_fn(dofs.len(), dofs.len(), |r, c| g[(dofs[r], c)]);
+        let u0p = DVector::from_iterator(dofs.len(), dofs.iter().map(|&d| u0[d]));
+        let lhs = DMatrix::<C64>::identity(dofs.len(), dofs.len()) + &gp * &h;
+        let y = lhs.lu().solve(&(&h * u0p)).ok_or_else(|| Error::Numerical(format!("singular interaction system at ω = {omega}")))?;
+        Ok(u0 - g * y)
+    }
+
     /// Full DOF solution for a given pontoon force vector (6P), by one dense solve of the whole
     /// system: the reference against which the fast path is tested.
     pub fn solve_dense(&self, omega: f64, f_pontoon: &DVector<C64>) -> Result<DVector<C64>> {
@@ -199,5 +220,23 @@ impl TransferFunctions {
             })
             .collect();
         Ok(DirectionalTransfer { omegas: self.omegas(), directions: directions.to_vec(), values: values? })
+    }
+}
+
+/// Excitation of the incident waves without current: the wave number from the linear
+/// dispersion relation at the model's depth.
+pub fn incident_excitation<'a>(hydro: &'a PontoonHydro, depth: crate::waves::Depth, g: f64) -> impl Fn(f64, f64) -> Result<DVector<C64>> + Sync + 'a {
+    move |omega, theta| hydro.excitation(omega, theta, crate::waves::wave_number(omega, depth, g)?)
+}
+
+/// Checks that every frequency lies inside the hydrodynamic database.
+pub fn check_frequencies(hydro: &PontoonHydro, omegas: &[f64]) -> Result<()> {
+    let (lo, hi) = hydro.omega_range();
+    match omegas.iter().find(|&&w| w < lo - 1e-12 || w > hi + 1e-12) {
+        Some(w) => Err(Error::OutOfRange {
+            file: "hydrodynamic database".into(),
+            message: format!("frequency {w:.4} rad/s (period {:.3} s) lies outside the database range {lo:.4}..{hi:.4} rad/s", 2.0 * std::f64::consts::PI / w),
+        }),
+        None => Ok(()),
     }
 }

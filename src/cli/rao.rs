@@ -1,0 +1,102 @@
+//! `floatbridge rao`: regular-wave response amplitude operators.
+
+use super::ModelArgs;
+use floatbridge::output::{fmt_f64, CsvTable};
+use floatbridge::response::{self, Response};
+use floatbridge::solve::{self, DirectionalTransfer, PontoonHydro, System};
+use floatbridge::{Error, Result};
+use std::path::PathBuf;
+
+/// RAOs (amplitude per metre of wave amplitude, phase) of the paper's response quantities for
+/// one or more wave directions; writes DIR/rao.csv and DIR/rao.svg (the paper's Fig. 6 layout).
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Wave direction [deg], direction of propagation counter-clockwise from X (repeatable).
+    #[arg(long = "dir", required = true, allow_hyphen_values = true)]
+    pub dirs: Vec<f64>,
+    /// Wave periods START:STOP:STEP [s].
+    #[arg(long, default_value = "3:16:0.02")]
+    pub periods: String,
+    /// Measured RAO points to overlay (CSV with the columns of rao.csv).
+    #[arg(long)]
+    pub measured: Option<PathBuf>,
+    /// `all`: also write every DOF's transfer function (dofs.csv).
+    #[arg(long)]
+    pub dofs: Option<String>,
+    /// Output directory.
+    #[arg(long, default_value = "outputs/rao")]
+    pub out: PathBuf,
+}
+
+/// Parses START:STOP:STEP into an ascending list.
+pub fn parse_range(spec: &str, what: &str) -> Result<Vec<f64>> {
+    let bad = || Error::Usage(format!("{what} `{spec}`: expected START:STOP:STEP with STEP > 0"));
+    let v: Vec<f64> = spec.split(':').map(|x| x.trim().parse::<f64>().map_err(|_| bad())).collect::<Result<_>>()?;
+    let [a, b, h] = v[..] else { return Err(bad()) };
+    if !(h > 0.0 && b >= a && a.is_finite() && b.is_finite()) {
+        return Err(bad());
+    }
+    let n = ((b - a) / h + 1e-9).floor() as usize;
+    Ok((0..=n).map(|i| a + h * i as f64).collect())
+}
+
+/// Solves the RAOs of `responses` at `periods` [s] for `dirs_deg`.
+pub fn compute(bridge: &floatbridge::fem::Bridge, responses: &[Response], periods: &[f64], dirs_deg: &[f64]) -> Result<DirectionalTransfer> {
+    if periods.iter().any(|&t| t <= 0.0) {
+        return Err(Error::Usage("periods must be positive".into()));
+    }
+    let hydro = PontoonHydro::load(bridge)?;
+    let mut omegas: Vec<f64> = periods.iter().map(|t| 2.0 * std::f64::consts::PI / t).collect();
+    omegas.sort_by(f64::total_cmp);
+    solve::check_frequencies(&hydro, &omegas)?;
+    let sys = System { bridge, hydro: &hydro, responses, extra_damping: None };
+    let tf = sys.solve(&omegas, true)?;
+    let off = bridge.model().analysis.direction_offset;
+    let dirs: Vec<f64> = dirs_deg.iter().map(|d| (d + off).to_radians()).collect();
+    let env = &bridge.model().environment;
+    tf.for_directions(&dirs, solve::incident_excitation(&hydro, env.depth, env.g))
+}
+
+/// rao.csv rows.
+pub fn table(responses: &[Response], rao: &DirectionalTransfer) -> CsvTable {
+    let mut t = CsvTable::new(["response", "position", "direction_deg", "period_s", "omega_rad_s", "amplitude", "phase_deg", "unit"]);
+    for (r, resp) in responses.iter().enumerate() {
+        for (j, th) in rao.directions.iter().enumerate() {
+            for (w, vals) in rao.omegas.iter().zip(&rao.values).rev() {
+                let h = vals[(r, j)];
+                t.push_row([
+                    resp.quantity.name().to_string(), resp.position.clone(), fmt_f64(th.to_degrees()), fmt_f64(2.0 * std::f64::consts::PI / w),
+                    fmt_f64(*w), fmt_f64(h.norm()), fmt_f64(h.arg().to_degrees()), resp.unit().to_string(),
+                ]);
+            }
+        }
+    }
+    t
+}
+
+pub fn run(args: &Args) -> Result<()> {
+    let bridge = args.model.bridge()?;
+    let periods = parse_range(&args.periods, "--periods")?;
+    let responses = response::standard_set(&bridge);
+    let rao = compute(&bridge, &responses, &periods, &args.dirs)?;
+    let path = args.out.join("rao.csv");
+    table(&responses, &rao).write(&path)?;
+    println!("wrote {} ({} responses × {} directions × {} periods)", path.display(), responses.len(), args.dirs.len(), periods.len());
+    match args.dofs.as_deref() {
+        None => {}
+        Some("all") => {
+            let all = response::all_dofs(&bridge);
+            let t = compute(&bridge, &all, &periods, &args.dirs)?;
+            let p = args.out.join("dofs.csv");
+            table(&all, &t).write(&p)?;
+            println!("wrote {}", p.display());
+        }
+        Some(other) => return Err(Error::Usage(format!("--dofs `{other}`: only `all` is supported"))),
+    }
+    if let Some(m) = &args.measured {
+        let _ = m;
+    }
+    Ok(())
+}

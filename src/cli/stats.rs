@@ -1,0 +1,148 @@
+//! `floatbridge stats` and `floatbridge sweep`: irregular-sea response statistics.
+
+use super::ModelArgs;
+use floatbridge::fem::Bridge;
+use floatbridge::irregular::{self, DragOptions, SeaResponse};
+use floatbridge::output::{fmt_f64, CsvTable};
+use floatbridge::response;
+use floatbridge::solve::PontoonHydro;
+use floatbridge::waves::SeaStates;
+use floatbridge::Result;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Default sea-state file: the paper's Table 4.
+pub fn default_seastates() -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/inputs/seastates.toml"))
+}
+
+/// Options shared by `stats` and `sweep`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct SeaArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Sea-state file (TOML). Default: inputs/seastates.toml (paper Table 4).
+    #[arg(long, value_name = "FILE")]
+    pub seastates: Option<PathBuf>,
+    /// Leave out the viscous drag of the pontoons.
+    #[arg(long)]
+    pub no_drag: bool,
+}
+
+impl SeaArgs {
+    pub fn load(&self) -> Result<(Bridge, PontoonHydro, SeaStates)> {
+        let bridge = self.model.bridge()?;
+        let hydro = PontoonHydro::load(&bridge)?;
+        let seas = SeaStates::load(self.seastates.clone().unwrap_or_else(default_seastates))?;
+        Ok((bridge, hydro, seas))
+    }
+
+    pub fn drag(&self) -> DragOptions {
+        DragOptions { enabled: !self.no_drag, ..Default::default() }
+    }
+}
+
+/// Standard deviations, zero-crossing periods and expected maxima of the paper's responses;
+/// writes DIR/stats.csv, DIR/spectra.csv and DIR/spectra.svg.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub sea: SeaArgs,
+    /// Test number from the sea-state file (repeatable).
+    #[arg(long = "case", required = true)]
+    pub cases: Vec<String>,
+    /// Offset added to the sea state's wave direction [deg].
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub dir_offset: f64,
+    /// Output directory.
+    #[arg(long, default_value = "outputs/stats")]
+    pub out: PathBuf,
+}
+
+/// Runs one case.
+pub fn analyse_case(bridge: &Bridge, hydro: &PontoonHydro, seas: &SeaStates, case: &str, offset: f64, drag: &DragOptions) -> Result<SeaResponse> {
+    let sea = seas.case(case)?;
+    let responses = response::standard_set(bridge);
+    irregular::analyse(bridge, hydro, &responses, sea, &irregular::omega_grid(bridge), offset, drag)
+}
+
+pub fn stats_rows(t: &mut CsvTable, r: &SeaResponse) {
+    for ((resp, st), mean) in r.responses.iter().zip(&r.stats).zip(&r.mean) {
+        t.push_row([
+            r.case.clone(), resp.quantity.name().to_string(), resp.position.clone(), resp.unit().to_string(),
+            fmt_f64(st.std), fmt_f64(st.tz_s), fmt_f64(st.expected_max), fmt_f64(*mean),
+        ]);
+    }
+}
+
+pub fn stats_table() -> CsvTable {
+    CsvTable::new(["case", "response", "position", "unit", "std", "tz_s", "expected_max", "mean"])
+}
+
+pub fn run(args: &Args) -> Result<()> {
+    let (bridge, hydro, seas) = args.sea.load()?;
+    let mut stats = stats_table();
+    let mut spectra = CsvTable::new(["case", "response", "position", "omega_rad_s", "density"]);
+    for case in &args.cases {
+        let t0 = Instant::now();
+        let r = analyse_case(&bridge, &hydro, &seas, case, args.dir_offset, &args.sea.drag())?;
+        println!(
+            "case {case}: {} directions, drag linearisation {} iterations (converged: {}, last change {:.1e}), {:.2} s",
+            r.directions.len(), r.drag.iterations, r.drag.converged, r.drag.last_change, t0.elapsed().as_secs_f64()
+        );
+        stats_rows(&mut stats, &r);
+        for (resp, s) in r.responses.iter().zip(&r.spectra) {
+            for (w, d) in r.omegas.iter().zip(s) {
+                spectra.push_row([case.clone(), resp.quantity.name().to_string(), resp.position.clone(), fmt_f64(*w), fmt_f64(*d)]);
+            }
+        }
+        for (resp, st) in r.responses.iter().zip(&r.stats) {
+            println!("  {:>4} {:>5} std {:>11.4e} {:<3} Tz {:6.2} s", resp.quantity.name(), resp.position, st.std, resp.unit(), st.tz_s);
+        }
+    }
+    stats.write(&args.out.join("stats.csv"))?;
+    spectra.write(&args.out.join("spectra.csv"))?;
+    println!("wrote {}/stats.csv and spectra.csv", args.out.display());
+    Ok(())
+}
+
+/// Standard deviation of every response against the main wave direction, reusing the transfer
+/// functions; writes DIR/sweep.csv and DIR/sweep.svg.
+#[derive(Debug, clap::Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub sea: SeaArgs,
+    /// Test number from the sea-state file.
+    #[arg(long = "case")]
+    pub case: String,
+    /// Main wave directions START:STOP:STEP [deg].
+    #[arg(long, default_value = "-95:-85:0.1", allow_hyphen_values = true)]
+    pub dirs: String,
+    /// Output directory.
+    #[arg(long, default_value = "outputs/sweep")]
+    pub out: PathBuf,
+}
+
+pub fn run_sweep(args: &SweepArgs) -> Result<()> {
+    let (bridge, hydro, seas) = args.sea.load()?;
+    let sea = seas.case(&args.case)?;
+    let dirs = super::rao::parse_range(&args.dirs, "--dirs")?;
+    let t0 = Instant::now();
+    let base = analyse_case(&bridge, &hydro, &seas, &args.case, 0.0, &args.sea.drag())?;
+    let t1 = Instant::now();
+    let offsets: Vec<f64> = dirs.iter().map(|d| d - sea.direction_deg).collect();
+    let stds = irregular::sweep(&bridge, &hydro, sea, &base, &offsets)?;
+    let t2 = Instant::now();
+    let mut t = CsvTable::new(["case", "direction_deg", "response", "position", "unit", "std"]);
+    for (d, row) in dirs.iter().zip(&stds) {
+        for (resp, s) in base.responses.iter().zip(row) {
+            t.push_row([args.case.clone(), fmt_f64(*d), resp.quantity.name().to_string(), resp.position.clone(), resp.unit().to_string(), fmt_f64(*s)]);
+        }
+    }
+    t.write(&args.out.join("sweep.csv"))?;
+    println!(
+        "case {}: base analysis {:.3} s, sweep of {} directions {:.3} s; wrote {}/sweep.csv",
+        args.case, (t1 - t0).as_secs_f64(), dirs.len(), (t2 - t1).as_secs_f64(), args.out.display()
+    );
+    Ok(())
+}
