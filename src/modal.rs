@@ -393,3 +393,11 @@ fn damped_pole(
     }
     Ok((2.0 * PI / wd, zeta))
 }
+
+/// Modal analysis of a built bridge with its pontoons' hydrodynamic databases.
+pub fn analyse_bridge(bridge: &Bridge, n_modes: usize, frequency_dependent: bool) -> Result<Vec<Mode>> {
+    let hydro = crate::solve::PontoonHydro::load(bridge)?;
+    let rad = |w: f64| hydro.radiation(w).map(|r| (r.added_mass, r.damping));
+    let att = HydroAttachment { nodes: hydro.nodes.clone(), radiation: &rad, a_inf: hydro.added_mass_inf() };
+    analyse(bridge, &att, &ModalOptions { n_modes, frequency_dependent, ..Default::default() })
+}

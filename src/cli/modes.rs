@@ -1,10 +1,8 @@
 //! `floatbridge modes`: natural periods, labels, damping of the hydroelastic system.
 
 use super::ModelArgs;
-use floatbridge::fem::Bridge;
-use floatbridge::modal::{self, HydroAttachment, ModalOptions, Mode};
+use floatbridge::modal::{self, Mode};
 use floatbridge::output::{fmt_f64, CsvTable};
-use floatbridge::solve::PontoonHydro;
 use floatbridge::Result;
 use std::path::{Path, PathBuf};
 
@@ -23,14 +21,6 @@ pub struct Args {
     /// Output directory.
     #[arg(long, default_value = "outputs/modes")]
     pub out: PathBuf,
-}
-
-/// Runs the modal analysis of a built bridge.
-pub fn compute(bridge: &Bridge, n: usize, frequency_dependent: bool) -> Result<Vec<Mode>> {
-    let hydro = PontoonHydro::load(bridge)?;
-    let rad = |w: f64| hydro.radiation(w).map(|r| (r.added_mass, r.damping));
-    let att = HydroAttachment { nodes: hydro.nodes.clone(), radiation: &rad, a_inf: hydro.added_mass_inf() };
-    modal::analyse(bridge, &att, &ModalOptions { n_modes: n, frequency_dependent, ..Default::default() })
 }
 
 /// Writes modes.csv.
@@ -52,7 +42,7 @@ pub fn write_csv(modes: &[Mode], path: &Path) -> Result<()> {
 
 pub fn run(args: &Args) -> Result<()> {
     let bridge = args.model.bridge()?;
-    let modes = compute(&bridge, args.n, !args.a_inf_only)?;
+    let modes = modal::analyse_bridge(&bridge, args.n, !args.a_inf_only)?;
     println!("{:>3} {:>6} {:>9} {:>9} {:>9} {:>8} {:>8}", "n", "label", "T [s]", "T_d [s]", "T_A∞ [s]", "ζ_pot", "ζ_pole");
     for (i, m) in modes.iter().enumerate() {
         println!("{:>3} {:>6} {:>9.3} {:>9.3} {:>9.3} {:>8.3} {:>8.3}", i + 1, m.label, m.period, m.damped_period, m.period_start, m.potential_damping_ratio, m.damping_ratio);

@@ -3,7 +3,7 @@
 use super::ModelArgs;
 use floatbridge::output::{fmt_f64, CsvTable};
 use floatbridge::response::{self, Response};
-use floatbridge::solve::{self, DirectionalTransfer, PontoonHydro, System};
+use floatbridge::solve::{self, DirectionalTransfer};
 use floatbridge::{Error, Result};
 use std::path::PathBuf;
 
@@ -42,23 +42,6 @@ pub fn parse_range(spec: &str, what: &str) -> Result<Vec<f64>> {
     Ok((0..=n).map(|i| a + h * i as f64).collect())
 }
 
-/// Solves the RAOs of `responses` at `periods` [s] for `dirs_deg`.
-pub fn compute(bridge: &floatbridge::fem::Bridge, responses: &[Response], periods: &[f64], dirs_deg: &[f64]) -> Result<DirectionalTransfer> {
-    if periods.iter().any(|&t| t <= 0.0) {
-        return Err(Error::Usage("periods must be positive".into()));
-    }
-    let hydro = PontoonHydro::load(bridge)?;
-    let mut omegas: Vec<f64> = periods.iter().map(|t| 2.0 * std::f64::consts::PI / t).collect();
-    omegas.sort_by(f64::total_cmp);
-    solve::check_frequencies(&hydro, &omegas)?;
-    let sys = System { bridge, hydro: &hydro, responses, extra_damping: None };
-    let tf = sys.solve(&omegas, true)?;
-    let off = bridge.model().analysis.direction_offset;
-    let dirs: Vec<f64> = dirs_deg.iter().map(|d| (d + off).to_radians()).collect();
-    let env = &bridge.model().environment;
-    tf.for_directions(&dirs, solve::incident_excitation(&hydro, env.depth, env.g))
-}
-
 /// rao.csv rows.
 pub fn table(responses: &[Response], rao: &DirectionalTransfer) -> CsvTable {
     let mut t = CsvTable::new(["response", "position", "direction_deg", "period_s", "omega_rad_s", "amplitude", "phase_deg", "unit"]);
@@ -80,7 +63,7 @@ pub fn run(args: &Args) -> Result<()> {
     let bridge = args.model.bridge()?;
     let periods = parse_range(&args.periods, "--periods")?;
     let responses = response::standard_set(&bridge);
-    let rao = compute(&bridge, &responses, &periods, &args.dirs)?;
+    let rao = solve::raos(&bridge, &responses, &periods, &args.dirs)?;
     let path = args.out.join("rao.csv");
     table(&responses, &rao).write(&path)?;
     println!("wrote {} ({} responses × {} directions × {} periods)", path.display(), responses.len(), args.dirs.len(), periods.len());
@@ -88,7 +71,7 @@ pub fn run(args: &Args) -> Result<()> {
         None => {}
         Some("all") => {
             let all = response::all_dofs(&bridge);
-            let t = compute(&bridge, &all, &periods, &args.dirs)?;
+            let t = solve::raos(&bridge, &all, &periods, &args.dirs)?;
             let p = args.out.join("dofs.csv");
             table(&all, &t).write(&p)?;
             println!("wrote {}", p.display());

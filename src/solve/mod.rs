@@ -240,3 +240,21 @@ pub fn check_frequencies(hydro: &PontoonHydro, omegas: &[f64]) -> Result<()> {
         None => Ok(()),
     }
 }
+
+/// RAOs of `responses` at wave periods `periods` [s] for directions `dirs_deg` [deg] (the model's
+/// direction offset added), without current.
+pub fn raos(bridge: &Bridge, responses: &[Response], periods: &[f64], dirs_deg: &[f64]) -> Result<DirectionalTransfer> {
+    if periods.iter().any(|&t| !(t > 0.0 && t.is_finite())) {
+        return Err(Error::Usage("periods must be positive".into()));
+    }
+    let hydro = PontoonHydro::load(bridge)?;
+    let mut omegas: Vec<f64> = periods.iter().map(|t| 2.0 * std::f64::consts::PI / t).collect();
+    omegas.sort_by(f64::total_cmp);
+    check_frequencies(&hydro, &omegas)?;
+    let sys = System { bridge, hydro: &hydro, responses, extra_damping: None };
+    let tf = sys.solve(&omegas, true)?;
+    let off = bridge.model().analysis.direction_offset;
+    let dirs: Vec<f64> = dirs_deg.iter().map(|d| (d + off).to_radians()).collect();
+    let env = &bridge.model().environment;
+    tf.for_directions(&dirs, incident_excitation(&hydro, env.depth, env.g))
+}
