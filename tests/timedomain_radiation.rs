@@ -370,3 +370,31 @@ fn regular_wave_six_dof_reduced_system_equals_frequency_domain() {
         }
     }
 }
+
+#[test]
+fn passivity_check_accepts_passive_fit_and_flags_active_one() {
+    let body = Synthetic::new();
+    let dense: Vec<f64> = (0..400).map(|k| 0.01 * 1.02f64.powi(k)).collect(); // 0.01 … ~27 rad/s
+    let model = RadiationModel::fit(&body.data(&grid(), true), &body.a_inf, &FitOptions::default()).unwrap();
+    let (ratio, _) = model.passivity(&dense);
+    assert!(ratio > -1e-8, "passive synthetic body judged active: {ratio}");
+    // A causal but active heave term (negative residue, sharp at 1.5 rad/s) added to A and B.
+    let extra = Term { c: -210.0, w0: 1.5, zeta: 0.05 };
+    let omega = grid();
+    let with_extra = |w: f64, m: DMatrix<f64>, part: fn(C64, f64) -> f64| {
+        let mut m = m;
+        m[(2, 2)] += part(extra.transfer(w), w);
+        m
+    };
+    let active = RadiationData::new(
+        omega.clone(),
+        omega.iter().map(|w| with_extra(*w, body.added_mass(*w), |k, w| k.im / w)).collect(),
+        omega.iter().map(|w| with_extra(*w, body.damping(*w), |k, _| k.re)).collect(),
+        None,
+    )
+    .unwrap();
+    let model = RadiationModel::fit(&active, &body.a_inf, &FitOptions::default()).unwrap();
+    let (ratio, at) = model.passivity(&dense);
+    println!("active band: ratio {ratio:.3}, at ω = {at:.2}");
+    assert!(ratio < -0.05 && (at - 1.5).abs() < 0.5);
+}

@@ -10,7 +10,7 @@ use crate::error::{Error, Result};
 /// Period and damping identified from a free-decay record.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DecayEstimate {
-    /// Damped period T_d [s]: (t_last − t_first)/(crossings − 1) over upward zero crossings.
+    /// Damped period T_d \[s\]: (t_last − t_first)/(crossings − 1) over upward zero crossings.
     pub period: f64,
     /// ζ = δ/√(4π² + δ²), δ the least-squares slope of −ln(peak) per cycle.
     pub damping_ratio: f64,
@@ -66,7 +66,7 @@ pub fn estimate_decay(time: &[f64], x: &[f64]) -> Result<DecayEstimate> {
 }
 
 /// Releases the system from rest at displacement `shape` (system DOFs) and integrates free
-/// motion for `duration` [s], recording rᵀu with r = `response` or, by default,
+/// motion for `duration` \[s\], recording rᵀu with r = `response` or, by default,
 /// shape/‖shape‖² (the amplitude along the shape). Returns the estimate and the record.
 pub fn decay_test(
     sim: &mut Simulator,

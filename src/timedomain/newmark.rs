@@ -119,9 +119,9 @@ pub fn ramp(t: f64, duration: f64) -> f64 {
 /// Options of one simulation.
 #[derive(Debug, Clone)]
 pub struct RunOptions {
-    /// Simulated time [s] (rounded to whole steps).
+    /// Simulated time \[s\] (rounded to whole steps).
     pub duration: f64,
-    /// Load-ramp duration [s] (0: no ramp).
+    /// Load-ramp duration \[s\] (0: no ramp).
     pub ramp: f64,
     /// Output every this many steps (t = 0 is always sampled).
     pub output_every: usize,
@@ -189,7 +189,7 @@ fn check_square(m: &DMatrix<f64>, n: usize, field: &str) -> Result<()> {
 }
 
 impl Simulator {
-    /// Precomputes the step matrices for time step `dt` [s].
+    /// Precomputes the step matrices for time step `dt` \[s\].
     pub fn new(system: &StructuralSystem, bodies: Option<&Bodies>, dt: f64, params: NewmarkParams) -> Result<Self> {
         let n = system.mass.nrows();
         check_square(&system.mass, n, "mass")?;
@@ -259,7 +259,7 @@ impl Simulator {
         self.n_b
     }
 
-    /// Time step [s].
+    /// Time step \[s\].
     pub fn dt(&self) -> f64 {
         self.dt
     }
@@ -279,8 +279,7 @@ impl Simulator {
         opts: &RunOptions,
         mut progress: Option<&mut dyn FnMut(usize, usize)>,
     ) -> Result<Output> {
-        let (n, n_b, h) = (self.n, self.n_b, self.dt);
-        let (beta, gamma) = (self.params.beta, self.params.gamma);
+        let n = self.n;
         if response.ncols() != n {
             return Err(Error::input("run options", "response", format!("must have {n} columns")));
         }
@@ -288,113 +287,150 @@ impl Simulator {
         if opts.output_every == 0 || !valid(opts.duration) || !valid(opts.ramp) {
             return Err(Error::input("run options", "duration/ramp/output_every", "must be >= 0 (output_every >= 1)"));
         }
-        let n_steps = (opts.duration / h).round() as usize;
-        let n_out = n_steps / opts.output_every + 1;
         let init = |v: &Option<DVector<f64>>, name: &str| match v {
             None => Ok(DVector::zeros(n)),
             Some(x) if x.len() == n => Ok(x.clone()),
             Some(_) => Err(Error::input("run options", name, format!("must have {n} entries"))),
         };
-        let mut u = init(&opts.initial_displacement, "initial_displacement")?;
-        let mut v = init(&opts.initial_velocity, "initial_velocity")?;
-        let nonlinear = loads.has_nonlinear();
-
-        // Buffers: x = [−ũ; −ṽ; body force], all preallocated.
-        let mut x = vec![0.0; 2 * n + n_b];
-        let mut acc = vec![0.0; n];
-        let mut vb = vec![0.0; n_b];
-        let mut vb_lin = vec![0.0; n_b];
-        let mut fb = vec![0.0; n_b];
-        let mut f_nl = vec![0.0; n_b];
-        let mut f_tmp = vec![0.0; n_b];
-        let mut mu_hat = vec![0.0; n_b];
-        let mut tmp = vec![0.0; n];
-        let mut y = vec![0.0; response.nrows()];
+        let u = init(&opts.initial_displacement, "initial_displacement")?;
+        let v = init(&opts.initial_velocity, "initial_velocity")?;
+        let n_steps = (opts.duration / self.dt).round() as usize;
+        let n_out = n_steps / opts.output_every + 1;
+        let mut ws = Workspace::new(n, self.n_b, response.nrows());
+        let mut state = self.initial_state(u, v, loads, &mut ws, opts.ramp)?;
         let mut out = DMatrix::zeros(n_out, response.nrows());
         let mut time = Vec::with_capacity(n_out);
-
-        // Initial acceleration from equilibrium with the memory at rest.
-        gemv(&self.map, v.as_slice(), &mut vb);
-        loads.excitation(0.0, &mut fb);
-        let r0 = ramp(0.0, opts.ramp);
-        fb.iter_mut().for_each(|f| *f *= r0);
-        if nonlinear {
-            loads.nonlinear(0.0, r0, &vb, &mut f_nl);
-            fb.iter_mut().zip(&f_nl).for_each(|(a, b)| *a += b);
-        }
-        let mut rhs0 = self.map.transpose() * DVector::from_column_slice(&fb) - &self.damping * &v - &self.stiffness * &u;
-        if !self.mass_lu.solve_mut(&mut rhs0) {
-            return Err(Error::Numerical("newmark: singular mass matrix".into()));
-        }
-        let mut a = rhs0;
-        if let Some(mem) = self.memory.as_mut() {
-            mem.reset();
-        }
-        record(response, u.as_slice(), &mut y, &mut out, 0);
+        record(response, state.u.as_slice(), &mut ws.y, &mut out, 0);
         time.push(0.0);
-
-        let (cu, cv, cau, cav) = (h * h * (0.5 - beta), h * (1.0 - gamma), beta * h * h, gamma * h);
         let report_every = (n_steps / 100).max(1);
-        let sbt_off = 2 * n * n;
         for step in 1..=n_steps {
-            let t1 = step as f64 * h;
-            let (us, vs, as_) = (u.as_mut_slice(), v.as_mut_slice(), a.as_slice());
-            for i in 0..n {
-                x[i] = -(us[i] + h * vs[i] + cu * as_[i]);
-                x[n + i] = -(vs[i] + cv * as_[i]);
-            }
-            let fbody = &mut x[2 * n..];
-            fbody.fill(0.0);
-            loads.excitation(t1, fbody);
-            let r = ramp(t1, opts.ramp);
-            if let Some(mem) = self.memory.as_mut() {
-                mem.predict(&vb, &mut mu_hat);
-                fbody.iter_mut().zip(&mu_hat).for_each(|(f, m)| *f = r * *f - m);
-            } else {
-                fbody.iter_mut().for_each(|f| *f *= r);
-            }
-            gemv(&self.step_matrix, &x, &mut acc);
-            if nonlinear {
-                // Linear body velocity, then the fixed-point iteration on f_nl.
-                for i in 0..n {
-                    tmp[i] = -x[n + i] + cav * acc[i];
-                }
-                gemv(&self.map, &tmp, &mut vb_lin);
-                for _ in 0..=opts.corrector_iterations {
-                    gemv(&self.h_body, &f_nl, &mut vb);
-                    vb.iter_mut().zip(&vb_lin).for_each(|(v, l)| *v = l + cav * *v);
-                    f_tmp.fill(0.0);
-                    loads.nonlinear(t1, r, &vb, &mut f_tmp);
-                    f_nl.copy_from_slice(&f_tmp);
-                }
-                gemv_acc(&self.step_matrix.as_slice()[sbt_off..], n, &f_nl, &mut acc);
-                gemv(&self.h_body, &f_nl, &mut vb);
-                vb.iter_mut().zip(&vb_lin).for_each(|(v, l)| *v = l + cav * *v);
-            }
-            let (us, vs) = (u.as_mut_slice(), v.as_mut_slice());
-            for i in 0..n {
-                us[i] = -x[i] + cau * acc[i];
-                vs[i] = -x[n + i] + cav * acc[i];
-            }
-            a.as_mut_slice().copy_from_slice(&acc);
-            if !nonlinear {
-                gemv(&self.map, vs, &mut vb);
-            }
-            if let Some(mem) = self.memory.as_mut() {
-                mem.correct(&vb);
-            }
+            let t = step as f64 * self.dt;
+            self.step(&mut state, &mut ws, loads, t, ramp(t, opts.ramp), opts.corrector_iterations);
             if step % opts.output_every == 0 {
-                record(response, u.as_slice(), &mut y, &mut out, time.len());
-                time.push(t1);
+                record(response, state.u.as_slice(), &mut ws.y, &mut out, time.len());
+                time.push(t);
             }
             if let Some(p) = progress.as_mut().filter(|_| step % report_every == 0 || step == n_steps) {
                 p(step, n_steps);
             }
         }
-        if !u.iter().all(|x| x.is_finite()) {
+        if !state.u.iter().all(|x| x.is_finite()) {
             return Err(Error::Numerical("newmark: response became non-finite".into()));
         }
-        Ok(Output { time, responses: out, final_state: State { u, v, a } })
+        Ok(Output { time, responses: out, final_state: state })
+    }
+
+    /// State at t = 0: acceleration from equilibrium with the memory at rest (μ = 0); also sets
+    /// the body velocity and the nonlinear force in the workspace.
+    fn initial_state<L: BodyLoads + ?Sized>(
+        &mut self,
+        u: DVector<f64>,
+        v: DVector<f64>,
+        loads: &mut L,
+        ws: &mut Workspace,
+        ramp_duration: f64,
+    ) -> Result<State> {
+        gemv(&self.map, v.as_slice(), &mut ws.vb);
+        let mut fb = vec![0.0; self.n_b];
+        loads.excitation(0.0, &mut fb);
+        let r0 = ramp(0.0, ramp_duration);
+        fb.iter_mut().for_each(|f| *f *= r0);
+        if loads.has_nonlinear() {
+            loads.nonlinear(0.0, r0, &ws.vb, &mut ws.f_nl);
+            fb.iter_mut().zip(&ws.f_nl).for_each(|(a, b)| *a += b);
+        }
+        let mut a = self.map.transpose() * DVector::from_vec(fb) - &self.damping * &v - &self.stiffness * &u;
+        if !self.mass_lu.solve_mut(&mut a) {
+            return Err(Error::Numerical("newmark: singular mass matrix".into()));
+        }
+        if let Some(mem) = self.memory.as_mut() {
+            mem.reset();
+        }
+        Ok(State { u, v, a })
+    }
+
+    /// One step to time `t` with ramp factor `r` (see the module documentation). No allocation.
+    #[inline]
+    fn step<L: BodyLoads + ?Sized>(&mut self, st: &mut State, ws: &mut Workspace, loads: &mut L, t: f64, r: f64, correctors: usize) {
+        let (n, h) = (self.n, self.dt);
+        let (beta, gamma) = (self.params.beta, self.params.gamma);
+        let (cu, cv) = (h * h * (0.5 - beta), h * (1.0 - gamma));
+        let (u, v, a) = (st.u.as_mut_slice(), st.v.as_mut_slice(), st.a.as_mut_slice());
+        // x = [−ũ; −ṽ; r f − μ̂].
+        for i in 0..n {
+            ws.x[i] = -(u[i] + h * v[i] + cu * a[i]);
+            ws.x[n + i] = -(v[i] + cv * a[i]);
+        }
+        let fbody = &mut ws.x[2 * n..];
+        fbody.fill(0.0);
+        loads.excitation(t, fbody);
+        fbody.iter_mut().for_each(|f| *f *= r);
+        if let Some(mem) = self.memory.as_mut() {
+            mem.predict(&ws.vb, &mut ws.mu_hat);
+            fbody.iter_mut().zip(&ws.mu_hat).for_each(|(f, m)| *f -= m);
+        }
+        gemv(&self.step_matrix, &ws.x, a);
+        let nonlinear = loads.has_nonlinear();
+        if nonlinear {
+            self.add_nonlinear(ws, a, loads, t, r, correctors);
+        }
+        let (cau, cav) = (beta * h * h, gamma * h);
+        for i in 0..n {
+            u[i] = -ws.x[i] + cau * a[i];
+            v[i] = -ws.x[n + i] + cav * a[i];
+        }
+        if !nonlinear {
+            gemv(&self.map, v, &mut ws.vb);
+        }
+        if let Some(mem) = self.memory.as_mut() {
+            mem.correct(&ws.vb);
+        }
+    }
+
+    /// Fixed-point treatment of f_nl given the linear acceleration `a`: v_b = v_b,lin + γh H f,
+    /// starting from the previous step's f; adds M_eff⁻¹ Bᵀ f to `a` and leaves the consistent
+    /// new body velocity in `ws.vb`.
+    fn add_nonlinear<L: BodyLoads + ?Sized>(&self, ws: &mut Workspace, a: &mut [f64], loads: &mut L, t: f64, r: f64, correctors: usize) {
+        let (n, cav) = (self.n, self.params.gamma * self.dt);
+        for ((t, x), ai) in ws.tmp.iter_mut().zip(&ws.x[n..2 * n]).zip(a.iter()) {
+            *t = -x + cav * ai;
+        }
+        gemv(&self.map, &ws.tmp, &mut ws.vb_lin);
+        let body_velocity = |ws: &mut Workspace| {
+            gemv(&self.h_body, &ws.f_nl, &mut ws.vb);
+            ws.vb.iter_mut().zip(&ws.vb_lin).for_each(|(v, l)| *v = l + cav * *v);
+        };
+        for _ in 0..=correctors {
+            body_velocity(ws);
+            ws.f_tmp.fill(0.0);
+            loads.nonlinear(t, r, &ws.vb, &mut ws.f_tmp);
+            std::mem::swap(&mut ws.f_nl, &mut ws.f_tmp);
+        }
+        gemv_acc(&self.step_matrix.as_slice()[2 * n * n..], n, &ws.f_nl, a);
+        body_velocity(ws);
+    }
+}
+
+/// Preallocated per-run buffers.
+struct Workspace {
+    /// [−ũ; −ṽ; body force] (2n + n_b).
+    x: Vec<f64>,
+    /// Body velocity B v (n_b), the linear-step body velocity, the nonlinear force and a spare.
+    vb: Vec<f64>,
+    vb_lin: Vec<f64>,
+    f_nl: Vec<f64>,
+    f_tmp: Vec<f64>,
+    /// Memory force from the predicted states (n_b).
+    mu_hat: Vec<f64>,
+    /// Scratch (n) and sampled responses (n_r).
+    tmp: Vec<f64>,
+    y: Vec<f64>,
+}
+
+impl Workspace {
+    fn new(n: usize, n_b: usize, n_r: usize) -> Self {
+        let z = |k| vec![0.0; k];
+        Self { x: z(2 * n + n_b), vb: z(n_b), vb_lin: z(n_b), f_nl: z(n_b), f_tmp: z(n_b), mu_hat: z(n_b), tmp: z(n), y: z(n_r) }
     }
 }
 

@@ -45,10 +45,10 @@ pub enum Tail {
 /// Time grid and tail treatment of the retardation functions.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RetardationOptions {
-    /// Time step [s]; `None` chooses min(0.05, π/(20 Ω)), 40 samples per period of the highest
+    /// Time step \[s\]; `None` chooses min(0.05, π/(20 Ω)), 40 samples per period of the highest
     /// data frequency, which keeps the piecewise-linear sine transform accurate to ~0.3 %.
     pub dt: Option<f64>,
-    /// Memory length t_max [s]: k is evaluated on [0, t_max] and taken as zero beyond.
+    /// Memory length t_max \[s\]: k is evaluated on [0, t_max] and taken as zero beyond.
     pub t_max: f64,
     /// Continuation of B(ω) above the last frequency.
     pub tail: Tail,
@@ -80,7 +80,7 @@ impl Retardation {
         self.n_dof
     }
 
-    /// Time grid t_m = m Δt, m = 0..=n [s].
+    /// Time grid t_m = m Δt, m = 0..=n \[s\].
     pub fn time(&self) -> &[f64] {
         &self.time
     }

@@ -2,7 +2,7 @@
 //! with the memory length.
 //!
 //! Each non-negligible kernel transfer function K_ij(iω) = B_ij(ω) + iω(A_ij(ω) − A∞_ij) is
-//! identified in the frequency domain by vector fitting ([`super::vecfit`]) as a strictly proper
+//! identified in the frequency domain by vector fitting (module `vecfit`) as a strictly proper
 //! rational function with stable poles. The frequency-domain route is chosen over a Hankel/ERA
 //! realisation of sampled k(t) because it fits the data that are actually given (no Fourier
 //! truncation, no tail assumption), measures the error in the quantity the response depends on,
@@ -199,7 +199,43 @@ impl RadiationModel {
         (a, b)
     }
 
-    /// Discrete-time memory for time step `dt` [s] (first-order-hold exact).
+    /// Passivity of the fitted memory on the frequencies `omega`: the radiation damping matrix
+    /// Re K_fit(iω) (symmetric part) must be positive semi-definite, otherwise the memory can
+    /// feed energy into the motion. The matrix is made dimensionless as S B S with
+    /// S = diag(1/√max_ω B_ii), so that translations and rotations weigh alike. Returns
+    /// (min_ω λ_min(S B S), ω at that minimum): a negative value flags a non-passive band, e.g.
+    /// −0.1 is a negative damping of 10 % of the peak diagonal damping.
+    pub fn passivity(&self, omega: &[f64]) -> (f64, f64) {
+        let n = self.n_dof();
+        let damping_at = |w: f64| {
+            let mut b = DMatrix::<f64>::zeros(n, n);
+            for k in &self.kernels {
+                let re = k.transfer(w).re;
+                b[(k.i, k.j)] += 0.5 * re;
+                b[(k.j, k.i)] += 0.5 * re;
+            }
+            b
+        };
+        let mut peak = vec![0.0f64; n];
+        for &w in omega {
+            let b = damping_at(w);
+            for (i, p) in peak.iter_mut().enumerate() {
+                *p = p.max(b[(i, i)].abs());
+            }
+        }
+        let scale: Vec<f64> = peak.iter().map(|p| if *p > 0.0 { 1.0 / p.sqrt() } else { 0.0 }).collect();
+        let (mut worst, mut at) = (0.0, omega.first().copied().unwrap_or(0.0));
+        for &w in omega {
+            let b = damping_at(w);
+            let lo = DMatrix::from_fn(n, n, |i, j| scale[i] * b[(i, j)] * scale[j]).symmetric_eigenvalues().min();
+            if lo < worst {
+                (worst, at) = (lo, w);
+            }
+        }
+        (worst, at)
+    }
+
+    /// Discrete-time memory for time step `dt` \[s\] (first-order-hold exact).
     pub fn discretize(&self, dt: f64) -> Result<MemoryStepper> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(Error::input("radiation model", "dt", "must be > 0"));
