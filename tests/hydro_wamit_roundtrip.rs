@@ -81,14 +81,15 @@ fn nondimensional_period_files_round_trip_with_limits_and_asymmetric_term() {
 
 #[test]
 fn dimensional_frequency_column_multibody_round_trip() {
-    // Two bodies (12 modes), headings on a half circle, no limits, no hydrostatics.
+    // Eight bodies (48 modes, as the coupled bridge database), headings on a half circle, no
+    // limits, no hydrostatics.
     let betas: Vec<f64> = (0..=12).map(|k| (15.0 * k as f64).to_radians()).collect();
-    let db = s::database(12, &s::omegas(7, 0.3, 1.8), &betas, false, false);
+    let db = s::database(48, &s::omegas(5, 0.3, 1.8), &betas, false, false);
     let dir = s::scratch("hydro_roundtrip_dim");
-    let stem = dir.join("pair.v2");
+    let stem = dir.join("group.v2");
     let conv = WamitConvention::dimensional().with_first_column(FirstColumn::AngularFrequency);
     db.write_wamit(&stem, &conv).unwrap();
-    assert!(dir.join("pair.v2.1").exists() && !dir.join("pair.v2.hst").exists());
+    assert!(dir.join("group.v2.1").exists() && !dir.join("group.v2.hst").exists());
     let back = HydroDatabase::read_wamit(&stem, &conv).unwrap();
     assert_same(&back, &db, 1e-8);
     assert!(!back.excitation_table().covers_full_circle());
