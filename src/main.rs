@@ -28,6 +28,8 @@ enum Command {
     Stats(cli::stats::Args),
     /// Response standard deviations against the main wave direction.
     Sweep(cli::stats::SweepArgs),
+    /// Benchmark of the frequency-domain solver (prints timings and ratios).
+    Bench(cli::bench::Args),
 }
 
 fn run(cli: &Cli) -> floatbridge::Result<()> {
@@ -38,6 +40,7 @@ fn run(cli: &Cli) -> floatbridge::Result<()> {
         Command::Rao(a) => cli::rao::run(a),
         Command::Stats(a) => cli::stats::run(a),
         Command::Sweep(a) => cli::stats::run_sweep(a),
+        Command::Bench(a) => cli::bench::run(a),
     }
 }
 

@@ -1,6 +1,7 @@
 //! Command implementations of the `floatbridge` binary: each parses nothing itself (clap does),
 //! calls the library and writes its outputs.
 
+pub mod bench;
 pub mod layout;
 pub mod modes;
 pub mod rao;
