@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 
 use floatbridge::hydro::{HydroDatabase, PontoonProps, WamitConvention};
 use floatbridge::waves::{Depth, wave_number};
+use nalgebra::DMatrix;
 
 fn dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/hydro/pontoon")
@@ -89,52 +90,89 @@ fn hydrostatics_match_paper_table_2() {
 const PARITY_Y: [f64; 6] = [1.0, -1.0, 1.0, -1.0, 1.0, -1.0];
 const PARITY_X: [f64; 6] = [-1.0, 1.0, 1.0, 1.0, -1.0, -1.0];
 
+/// Every A(ω) and B(ω) of the database with a label; A(0) and A(∞) included.
+fn radiation_matrices(db: &HydroDatabase) -> Vec<(String, f64, &DMatrix<f64>)> {
+    let mut mats = Vec::new();
+    for p in db.radiation_points() {
+        mats.push((format!("A({:.3})", p.omega), p.omega, &p.added_mass));
+        mats.push((format!("B({:.3})", p.omega), p.omega, &p.damping));
+    }
+    mats.extend(db.a_zero().map(|a| ("A(0)".to_string(), 0.0, a)));
+    mats.extend(db.a_inf().map(|a| ("A(inf)".to_string(), f64::INFINITY, a)));
+    mats
+}
+
+/// sqrt(|M_ii M_jj|): the natural scale of a coupling term.
+fn coupling_scale(m: &DMatrix<f64>, i: usize, j: usize) -> f64 {
+    (m[(i, i)] * m[(j, j)]).abs().sqrt().max(1e-12 * m.amax())
+}
+
 #[test]
 fn radiation_matrices_have_the_double_symmetry() {
+    // Terms coupling modes of opposite parity under either reflection vanish: only the diagonal,
+    // surge-pitch (1,5)/(5,1) and sway-roll (2,4)/(4,2) remain.
     let db = database();
-    let mut mats: Vec<(String, &nalgebra::DMatrix<f64>)> = Vec::new();
-    for p in db.radiation_points() {
-        mats.push((format!("A({:.3})", p.omega), &p.added_mass));
-        mats.push((format!("B({:.3})", p.omega), &p.damping));
-    }
-    mats.extend(db.a_zero().map(|a| ("A(0)".to_string(), a)));
-    mats.extend(db.a_inf().map(|a| ("A(inf)".to_string(), a)));
-    assert!(mats.len() > 160, "expected ≥ 80 frequencies");
-    let mut coupling_15: f64 = 0.0;
-    for (name, m) in &mats {
+    let mats = radiation_matrices(&db);
+    assert!(
+        mats.len() >= 2 * 80 + 2,
+        "expected ≥ 80 frequencies and both limits"
+    );
+    for (name, _, m) in &mats {
         for i in 0..6 {
             for j in 0..6 {
-                let scale = (m[(i, i)].abs() * m[(j, j)].abs())
-                    .sqrt()
-                    .max(1e-12 * m.amax());
-                // Reciprocity of potential flow: M_ij = M_ji.
-                assert!(
-                    (m[(i, j)] - m[(j, i)]).abs() <= 1e-3 * scale,
-                    "{name} ({i},{j}) not symmetric"
-                );
                 if PARITY_X[i] * PARITY_X[j] < 0.0 || PARITY_Y[i] * PARITY_Y[j] < 0.0 {
+                    let v = m[(i, j)];
+                    let ok = v.abs() <= 1e-6 * coupling_scale(m, i, j);
                     assert!(
-                        m[(i, j)].abs() <= 1e-4 * scale,
-                        "{name} ({},{}) = {} must vanish",
+                        ok,
+                        "{name} ({},{}) = {v} must vanish by symmetry",
                         i + 1,
-                        j + 1,
-                        m[(i, j)]
+                        j + 1
                     );
                 }
             }
         }
-        coupling_15 = coupling_15.max(m[(0, 4)].abs() / (m[(0, 0)] * m[(4, 4)]).sqrt().max(1e-300));
     }
-    // The allowed couplings surge-pitch and sway-roll are really there (about the water plane).
-    assert!(
-        coupling_15 > 0.01,
-        "A15/B15 coupling unexpectedly absent: {coupling_15}"
-    );
-    let a = &db.radiation_points()[40].added_mass;
-    assert!(
-        a[(1, 3)].abs() > 0.01 * (a[(1, 1)] * a[(3, 3)]).sqrt(),
-        "A24 coupling absent"
-    );
+    // The allowed couplings are really there (coefficients are about the water-plane centre).
+    let p = db.radiation(0.6).unwrap();
+    for (i, j) in [(0, 4), (1, 3)] {
+        for m in [&p.added_mass, &p.damping] {
+            assert!(
+                m[(i, j)].abs() > 0.05 * coupling_scale(m, i, j),
+                "({},{}) coupling",
+                i + 1,
+                j + 1
+            );
+        }
+    }
+}
+
+#[test]
+fn radiation_matrices_are_reciprocal_where_the_mesh_is_converged() {
+    // Potential-flow reciprocity M_ij = M_ji holds up to the BEM discretisation error: within
+    // 0.5 % (A) and 1.5 % (B) of sqrt(M_ii M_jj) up to 1.5 rad/s (T ≥ 4.2 s, the paper's range).
+    // Above 2 rad/s the raw data lose it (README: up to 2 % for A; B15 vs B51 far worse at
+    // 3 rad/s, where pitch damping is tiny).
+    let db = database();
+    for (name, w, m) in radiation_matrices(&db) {
+        if w > 1.5 {
+            continue;
+        }
+        let tol = if name.starts_with('A') { 5e-3 } else { 1.5e-2 };
+        for i in 0..6 {
+            for j in 0..i {
+                let d = (m[(i, j)] - m[(j, i)]).abs() / coupling_scale(m, i, j);
+                assert!(
+                    d <= tol,
+                    "{name} ({},{}) vs ({},{}): {d:.2e}",
+                    i + 1,
+                    j + 1,
+                    j + 1,
+                    i + 1
+                );
+            }
+        }
+    }
 }
 
 #[test]
@@ -151,18 +189,18 @@ fn excitation_has_the_double_symmetry() {
     );
     let find = |b: f64| {
         let b = b.rem_euclid(TAU);
+        let same = |h: &f64| (h - b).abs() < 1e-6 || (h - b).abs() > TAU - 1e-6;
         hs.iter()
-            .position(|h| (h - b).abs() < 1e-6 || (h - b).abs() > TAU - 1e-6)
+            .position(same)
             .expect("mirrored heading in the table")
     };
-    for iw in 0..t.omegas().len() {
-        let scale: Vec<f64> = (0..6)
-            .map(|m| {
-                (0..hs.len())
-                    .map(|ib| t.value(iw, ib)[m].norm())
-                    .fold(0.0, f64::max)
-            })
-            .collect();
+    for (iw, w) in t.omegas().iter().enumerate() {
+        let peak = |m: usize| {
+            (0..hs.len())
+                .map(|ib| t.value(iw, ib)[m].norm())
+                .fold(0.0, f64::max)
+        };
+        let heave = peak(2);
         for (ib, &b) in hs.iter().enumerate() {
             let (x, xy, xx) = (
                 t.value(iw, ib),
@@ -170,19 +208,13 @@ fn excitation_has_the_double_symmetry() {
                 t.value(iw, find(PI - b)),
             );
             for m in 0..6 {
-                let tol = 1e-4 * scale[m].max(1e-9 * scale[2]);
-                assert!(
-                    (xy[m] - x[m] * PARITY_Y[m]).norm() <= tol,
-                    "ω {} β {b}: X{}(−β)",
-                    t.omegas()[iw],
-                    m + 1
+                let tol = 1e-5 * peak(m).max(1e-6 * heave);
+                let (dy, dx) = (
+                    (xy[m] - x[m] * PARITY_Y[m]).norm(),
+                    (xx[m] - x[m] * PARITY_X[m]).norm(),
                 );
-                assert!(
-                    (xx[m] - x[m] * PARITY_X[m]).norm() <= tol,
-                    "ω {} β {b}: X{}(π−β)",
-                    t.omegas()[iw],
-                    m + 1
-                );
+                assert!(dy <= tol, "ω {w} β {b}: X{}(−β) off by {dy:.2e}", m + 1);
+                assert!(dx <= tol, "ω {w} β {b}: X{}(π−β) off by {dx:.2e}", m + 1);
             }
         }
     }
@@ -190,32 +222,55 @@ fn excitation_has_the_double_symmetry() {
 
 #[test]
 fn low_frequency_heave_excitation_tends_to_the_hydrostatic_force() {
+    // Long waves: X3 → ρ g A_wp − ω² (ρ∇ + A33(0)) (Froude–Krylov with the pressure decay over
+    // the draft, plus the diffraction force A33 × fluid acceleration). At the lowest frequency,
+    // 0.1 rad/s, the ω² term is still 1.6 % of ρ g A_wp: compare with the expansion within
+    // 0.5 % (it also holds the 0.1–0.2 % water-plane deficit of the chord mesh), and with the
+    // limit itself within 2 %.
     let db = database();
     let p = props();
     let t = db.excitation_table();
-    let w = t.omegas()[0];
-    assert!(w <= 0.1 + 1e-9, "lowest frequency {w}");
     let rga = p.rho * p.g * p.waterplane_area_m2;
-    for ib in 0..t.headings().len() {
-        let x3 = t.value(0, ib)[2];
-        within(
-            x3.norm(),
-            rga,
-            0.01,
-            "|X3| at the lowest frequency vs ρ g A_wp",
-        );
-        assert!(
-            x3.arg().abs() < 0.05,
-            "heave force in phase with the crest at low frequency: {}",
-            x3.arg()
-        );
+    let a33 = db.a_zero().expect("zero-frequency added mass")[(2, 2)];
+    assert!(
+        (t.omegas()[0] / 0.1 - 1.0).abs() < 1e-6,
+        "lowest frequency {}",
+        t.omegas()[0]
+    );
+    for iw in 0..2 {
+        let w = t.omegas()[iw];
+        let expansion = rga - w * w * (p.displacement_t + a33);
+        for ib in 0..t.headings().len() {
+            let x3 = t.value(iw, ib)[2];
+            within(x3.norm(), expansion, 0.005, "|X3| vs long-wave expansion");
+            if iw == 0 {
+                within(
+                    x3.norm(),
+                    rga,
+                    0.02,
+                    "|X3| at the lowest frequency vs ρ g A_wp",
+                );
+            }
+            assert!(
+                x3.arg().abs() < 0.01,
+                "heave force in phase with the crest: {}",
+                x3.arg()
+            );
+        }
     }
+    // The database's own ω → 0 limit is exactly C33 (from the hydrostatics).
+    let x0 = db.excitation(0.0, 1.0).unwrap();
+    within(x0[2].re, rga, 1e-6, "X3(0)");
 }
 
 /// Deep-water Haskind (energy) relation: B_jj(ω) = k / (8π ρ g c_g) ∫₀^{2π} |X_j(β)|² dβ with
-/// c_g = g / (2ω), i.e. B_jj = k ω / (4π ρ g²) ∫ |X_j|² dβ (Newman 1962; X per unit amplitude).
+/// c_g = g / (2ω), i.e. B_jj = k ω / (4π ρ g²) ∫ |X_j|² dβ (Newman 1962; X per unit amplitude),
+/// integrated with the periodic trapezoid rule over the tabulated headings.
 #[test]
-fn haskind_relation_holds_for_surge_sway_heave_roll_pitch() {
+fn haskind_relation_holds_for_all_modes() {
+    // Within 5 % up to 1.8 rad/s (T ≥ 3.5 s) and 1.5 % up to 1.5 rad/s (T ≥ 4.2 s), wherever
+    // B_jj exceeds 2 % of its peak. Above 1.9 rad/s (λ < 17 m) the BEM data drift (heave and
+    // roll up to 5–7 % at 2 rad/s, more near 3 rad/s; see the data README): not tested.
     let db = database();
     let p = props();
     let t = db.excitation_table();
@@ -224,10 +279,10 @@ fn haskind_relation_holds_for_surge_sway_heave_roll_pitch() {
     for (k, h) in t.headings().iter().enumerate() {
         assert!(
             (h - k as f64 * dbeta).abs() < 1e-6,
-            "uniform headings needed for the periodic trapezoid rule"
+            "uniform headings needed"
         );
     }
-    let peak: Vec<f64> = (0..5)
+    let peak: Vec<f64> = (0..6)
         .map(|j| {
             db.radiation_points()
                 .iter()
@@ -235,13 +290,17 @@ fn haskind_relation_holds_for_surge_sway_heave_roll_pitch() {
                 .fold(0.0, f64::max)
         })
         .collect();
-    let mut checked = [0usize; 5];
-    let mut worst = [0.0f64; 5];
-    for (iw, &w) in t.omegas().iter().enumerate() {
+    let mut checked = [0usize; 6];
+    let mut worst = [0.0f64; 6];
+    for (iw, &w) in t
+        .omegas()
+        .iter()
+        .enumerate()
+        .filter(|(_, w)| **w <= 1.8 + 1e-6)
+    {
         let k = wave_number(w, Depth::Deep, p.g).unwrap();
         let b = db.damping(w).unwrap();
-        for j in 0..5 {
-            // Skip where the damping is tiny (relative error meaningless).
+        for j in 0..6 {
             if b[(j, j)] < 0.02 * peak[j] {
                 continue;
             }
@@ -249,19 +308,22 @@ fn haskind_relation_holds_for_surge_sway_heave_roll_pitch() {
                 (0..nb).map(|ib| t.value(iw, ib)[j].norm_sqr()).sum::<f64>() * dbeta;
             let haskind = k * w / (4.0 * PI * p.rho * p.g * p.g) * integral;
             let d = (haskind / b[(j, j)] - 1.0).abs();
-            worst[j] = worst[j].max(d);
-            checked[j] += 1;
+            let tol = if w <= 1.5 + 1e-6 { 0.015 } else { 0.05 };
             assert!(
-                d <= 0.05,
+                d <= tol,
                 "mode {}: ω {w}: Haskind {haskind:.5e} vs B {:.5e}",
                 j + 1,
                 b[(j, j)]
             );
+            worst[j] = worst[j].max(d);
+            checked[j] += 1;
         }
     }
-    eprintln!("Haskind worst relative deviation per mode: {worst:?} over {checked:?} frequencies");
+    eprintln!(
+        "Haskind: worst relative deviation per mode {worst:.4?} over {checked:?} frequencies"
+    );
     assert!(
-        checked.iter().all(|&c| c >= 20),
+        checked.iter().all(|&c| c >= 40),
         "too few frequencies checked: {checked:?}"
     );
 }

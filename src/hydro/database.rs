@@ -47,7 +47,7 @@ pub struct ExcitationTable {
     omegas: Vec<f64>,
     headings: CircularAxis,
     n_modes: usize,
-    /// Row-major [iω][iβ][mode].
+    /// Row-major `[iω][iβ][mode]`.
     values: Vec<C64>,
 }
 
@@ -74,7 +74,7 @@ fn sorted_order(keys: &[f64], tol: f64, field: &str) -> Result<Vec<usize>> {
 
 impl ExcitationTable {
     /// Builds a table from frequencies ω > 0 [rad/s], headings [rad, any value, wrapped into
-    /// [0, 2π)] and values laid out [iω][iβ][mode] in the order given. Both axes are sorted.
+    /// [0, 2π)] and values laid out `[iω][iβ][mode]` in the order given. Both axes are sorted.
     pub fn new(
         omegas: Vec<f64>,
         headings: Vec<f64>,

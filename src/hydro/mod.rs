@@ -20,7 +20,7 @@
 //! - **Rotation** to global axes: v_global = T v_body with T = blockdiag(R(ψ), R(ψ)); matrices
 //!   M_global = T M_body Tᵀ.
 //! - **Shift** from P to a structural node N with the rigid offset r = P − N: x_P = T_r x_N,
-//!   T_r = [[I, −[r]×], [0, I]] (u_P = u_N + θ × r); matrices M_N = T_rᵀ M_P T_r, forces
+//!   `T_r = [[I, −[r]×], [0, I]]` (u_P = u_N + θ × r); matrices M_N = T_rᵀ M_P T_r, forces
 //!   F_N = T_rᵀ F_P (M_N = M_P + r × F).
 //! - **Units**: t, kN, m, s; A [t, t·m, t·m²], B [kN·s/m, kN·s, kN·m·s], C [kN/m, kN, kN·m/rad],
 //!   X [kN/m, kN·m/m]; angles in radians in the code, degrees in the files.

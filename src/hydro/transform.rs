@@ -28,7 +28,7 @@ pub fn body_rotation(psi: f64) -> Matrix6<f64> {
     t
 }
 
-/// T_r = [[I, −[r]×], [0, I]]: motion of a point P rigidly attached to node N, x_P = T_r x_N,
+/// `T_r = [[I, −[r]×], [0, I]]`: motion of a point P rigidly attached to node N, x_P = T_r x_N,
 /// with r = P − N (small rotations θ: u_P = u_N + θ × r).
 pub fn rigid_offset(r: &Vector3<f64>) -> Matrix6<f64> {
     let mut t = Matrix6::identity();
