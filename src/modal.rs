@@ -202,11 +202,21 @@ pub fn analyse(bridge: &Bridge, hydro: &HydroAttachment, opts: &ModalOptions) ->
         let omega0 = lam0[n].max(0.0).sqrt();
         let target = basis.transpose() * &m0 * phi0.column(n);
         let (omega, q, iterations) = if opts.frequency_dependent {
-            iterate_mode(omega0, &target, &k_r, &m_r, &project, hydro, opts)?
+            match iterate_mode(omega0, &target, &k_r, &m_r, &project, hydro, opts) {
+                Ok(r) => r,
+                // Modes above the hydrodynamic database are not reported (the list stops there).
+                Err(Error::OutOfRange { .. }) if !modes.is_empty() => break,
+                Err(e) => return Err(e),
+            }
         } else {
             (omega0, DVector::from_fn(nb, |i, _| if i == n { 1.0 } else { 0.0 }), 0)
         };
-        let (a_n, b_n) = if opts.frequency_dependent { (hydro.radiation)(omega)? } else { (start.clone(), (hydro.radiation)(omega0)?.1) };
+        let rad_n = if opts.frequency_dependent { (hydro.radiation)(omega) } else { (hydro.radiation)(omega0).map(|r| (start.clone(), r.1)) };
+        let (a_n, b_n) = match rad_n {
+            Ok(r) => r,
+            Err(Error::OutOfRange { .. }) if !modes.is_empty() => break,
+            Err(e) => return Err(e),
+        };
         let mut m_full = sys.m.clone();
         sys.add_pontoon(&mut m_full, &hydro.nodes, &a_n);
         let phi_free = refine_full(&sys, &m_full, &(&basis * &q), omega, opts.frequency_dependent)?;
@@ -247,8 +257,10 @@ fn shape_free(sys: &FreeSystem, shape: &DVector<f64>) -> DVector<f64> {
 
 type Projector<'a> = dyn Fn(&DMatrix<f64>) -> DMatrix<f64> + 'a;
 
-/// Per-mode fixed-point iteration ω ← eig(K, M + A(ω)) in the Ritz basis, following the mode
-/// whose M-weighted projection best matches `target`.
+/// Per-mode solution of ω = ω_n(A(ω)) in the Ritz basis, following the mode whose
+/// M-weighted projection best matches `target`: under-relaxed fixed-point iteration, and if that
+/// does not settle (strongly frequency-dependent coupled added mass), bisection of
+/// g(ω) = ω_n(A(ω)) − ω on a bracket found by stepping away from the start.
 fn iterate_mode(
     omega0: f64,
     target: &DVector<f64>,
@@ -258,24 +270,54 @@ fn iterate_mode(
     hydro: &HydroAttachment,
     opts: &ModalOptions,
 ) -> Result<(f64, DVector<f64>, usize)> {
-    let mut omega = omega0;
-    let mut q = DVector::zeros(k_r.nrows());
-    for it in 1..=100 {
-        let a = project(&(hydro.radiation)(omega)?.0);
-        let m = m_r + a;
+    let eval = |omega: f64| -> Result<(f64, DVector<f64>)> {
+        let m = m_r + project(&(hydro.radiation)(omega)?.0);
         let (lam, vecs) = generalized_symmetric(k_r, &m)?;
         let best = (0..lam.len())
             .max_by(|&i, &j| (target.dot(&vecs.column(i))).abs().total_cmp(&(target.dot(&vecs.column(j))).abs()))
             .unwrap_or(0);
-        let new = lam[best].max(0.0).sqrt();
-        q = vecs.column(best).into_owned();
+        Ok((lam[best].max(0.0).sqrt(), vecs.column(best).into_owned()))
+    };
+    let mut omega = omega0;
+    for it in 1..=60 {
+        let (new, q) = eval(omega)?;
         if (new - omega).abs() <= opts.tol * omega {
             return Ok((new, q, it));
         }
-        omega = new;
+        omega += if it <= 5 { new - omega } else { 0.5 * (new - omega) };
     }
-    let _ = q;
-    Err(Error::Numerical(format!("added-mass iteration did not converge for the mode starting at T = {:.3} s", 2.0 * PI / omega0)))
+    // Bracket a root of g(ω) = ω_n(ω) − ω and bisect.
+    let g = |w: f64| eval(w).map(|(n, _)| n - w);
+    let (mut lo, mut hi) = (omega0, omega0);
+    let mut g_lo = g(lo)?;
+    let mut g_hi = g_lo;
+    let mut steps = 0;
+    while g_lo * g_hi > 0.0 && steps < 60 {
+        lo /= 1.02;
+        hi *= 1.02;
+        g_lo = g(lo)?;
+        g_hi = g(hi)?;
+        steps += 1;
+    }
+    if g_lo * g_hi > 0.0 {
+        return Err(Error::Numerical(format!("added-mass iteration found no fixed point for the mode starting at T = {:.3} s", 2.0 * PI / omega0)));
+    }
+    for it in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        let gm = g(mid)?;
+        if gm == 0.0 || (hi - lo) <= opts.tol * mid {
+            let (w, q) = eval(mid)?;
+            return Ok((w, q, 60 + steps + it));
+        }
+        if gm * g_lo > 0.0 {
+            lo = mid;
+            g_lo = gm;
+        } else {
+            hi = mid;
+        }
+    }
+    let (w, q) = eval(0.5 * (lo + hi))?;
+    Ok((w, q, 260 + steps))
 }
 
 /// Confirms the Ritz result with one full-size eigen solve at the converged added mass and
