@@ -154,12 +154,12 @@ impl System<'_> {
         let lu = BlockLu::factor(&s)?;
         let u0 = lu.solve(&rhs);
         let Some(h) = off else { return Ok(u0) };
-        // Woodbury: u = u0 − G (I + G_p H)⁻¹ H u0_p.
+        // Woodbury: u = u0 − G y with (I + H G_p) y = H u0_p.
         let g = self.unit_load_solution(&s)?;
         let dofs = self.pontoon_dofs();
         let gp = DMatrix::from_fn(dofs.len(), dofs.len(), |r, c| g[(dofs[r], c)]);
         let u0p = DVector::from_iterator(dofs.len(), dofs.iter().map(|&d| u0[d]));
-        let lhs = DMatrix::<C64>::identity(dofs.len(), dofs.len()) + &gp * &h;
+        let lhs = DMatrix::<C64>::identity(dofs.len(), dofs.len()) + &h * &gp;
         let y = lhs.lu().solve(&(&h * u0p)).ok_or_else(|| Error::Numerical(format!("singular interaction system at ω = {omega}")))?;
         Ok(u0 - g * y)
     }

@@ -131,7 +131,7 @@ impl PontoonHydro {
         let mut b = DMatrix::zeros(n, n);
         match &self.coupled {
             Some(db) => {
-                let (ac, bc) = (db.added_mass(omega)?, db.damping(omega)?);
+                let (ac, bc) = (symmetric(db.added_mass(omega)?), symmetric(db.damping(omega)?));
                 for (i, pi) in self.pontoons.iter().enumerate() {
                     for (j, pj) in self.pontoons.iter().enumerate() {
                         let gi = pi.link_global.transpose();
@@ -143,7 +143,7 @@ impl PontoonHydro {
             }
             None => {
                 for (i, p) in self.pontoons.iter().enumerate() {
-                    let (al, bl) = (p.db.added_mass(omega)?, p.db.damping(omega)?);
+                    let (al, bl) = (symmetric(p.db.added_mass(omega)?), symmetric(p.db.damping(omega)?));
                     let bl = Matrix6::from_fn(|r, c| bl[(r, c)]);
                     a.view_mut((6 * i, 6 * i), (6, 6)).copy_from(&(p.link.transpose() * self.scaled(&al, 0, 0) * p.link));
                     b.view_mut((6 * i, 6 * i), (6, 6)).copy_from(&(p.link.transpose() * bl * p.link));
@@ -159,7 +159,7 @@ impl PontoonHydro {
         let mut a = DMatrix::zeros(n, n);
         match &self.coupled {
             Some(db) => {
-                let ac = db.a_inf()?;
+                let ac = &symmetric(db.a_inf()?.clone());
                 for (i, pi) in self.pontoons.iter().enumerate() {
                     for (j, pj) in self.pontoons.iter().enumerate() {
                         a.view_mut((6 * i, 6 * j), (6, 6)).copy_from(&(pi.link_global.transpose() * self.scaled(ac, i, j) * pj.link_global));
@@ -168,7 +168,7 @@ impl PontoonHydro {
             }
             None => {
                 for (i, p) in self.pontoons.iter().enumerate() {
-                    let al = p.db.a_inf()?;
+                    let al = &symmetric(p.db.a_inf()?.clone());
                     a.view_mut((6 * i, 6 * i), (6, 6)).copy_from(&(p.link.transpose() * self.scaled(al, 0, 0) * p.link));
                 }
             }
@@ -201,6 +201,13 @@ impl PontoonHydro {
         }
         Ok(f)
     }
+}
+
+/// (X + Xᵀ)/2: radiation coefficients are symmetric in exact theory (A_ij = A_ji, B_ij = B_ji);
+/// a BEM solution is so only to its discretisation error (≈ 0.5 % here), and the symmetric part
+/// keeps the system reciprocal and its power balance exact.
+fn symmetric(x: DMatrix<f64>) -> DMatrix<f64> {
+    (&x + x.transpose()) * 0.5
 }
 
 /// f[6i..6i+6] = Gᵀ x: a body force moved to the node DOFs.

@@ -126,7 +126,10 @@ def build_system(ds, lid_ds, pos, use_symmetry=True):
 def coupled_omegas():
     w = np.concatenate([np.arange(0.2, 0.6 - 1e-9, 0.1),
                         np.arange(0.6, 1.6 + 1e-9, 0.04),
-                        np.arange(1.7, 2.5 + 1e-9, 0.1)])
+                        np.arange(1.7, 2.0 + 1e-9, 0.1)])
+    # Upper limit 2.0 rad/s (T >= 3.14 s): with the coarse per-pontoon mesh
+    # (ds = 1.5 m) the single-body check against the fine mesh is within ~2 %
+    # up to 2.0 rad/s but breaks down at 2.2-2.5 rad/s (see README).
     return np.round(w, 6)
 
 
@@ -146,6 +149,38 @@ def main():
     body, order, minfo = build_system(ds, lid_ds, pos)
     print("mesh:", minfo)
     betas_deg = np.arange(0.0, 360.0 - 1e-9, 15.0)
+    if mode == "extra_headings":
+        # Second pass: diffraction only, at the 7.5-degree offsets (7.5, 22.5, ..., 352.5),
+        # so that the merged bridge8.3 has a 7.5-degree grid that contains the paper's
+        # theta = -67.5 deg (= 292.5 deg) and -90 deg (= 270 deg) exactly.
+        import capytaine as cpt
+        extra = np.arange(7.5, 360.0, 15.0)
+        raw = dict(np.load(os.path.join(HERE, "bridge8_raw.npz")))
+        omegas = raw["X_omega"]
+        res = []
+        t0 = time.time()
+        for n, w in enumerate(omegas):
+            solver = cpt.BEMSolver(engine=cpt.DefaultMatrixEngine(green_function=cpt.Delhommeau()),
+                                   method=mp.BEM_METHOD)
+            t1 = time.time()
+            pbs = [cpt.DiffractionProblem(body=body, wave_direction=b, omega=w, rho=RHO, g=G,
+                                          water_depth=np.inf) for b in np.radians(extra)]
+            res.extend(solver.solve_all(pbs, keep_details=False, progress_bar=False))
+            print("  omega = %8.4f rad/s  (%3d/%3d)  %6.2f s   [elapsed %7.1f s]"
+                  % (w, n + 1, len(omegas), time.time() - t1, time.time() - t0), flush=True)
+        dx = cpt.assemble_dataset(res, hydrostatics=False)
+        Xe = dx["excitation_force"].sel(influenced_dof=order).transpose(
+            "omega", "wave_direction", "influenced_dof")
+        assert np.allclose(Xe["omega"].values, omegas)
+        beta = np.concatenate([raw["beta"], Xe["wave_direction"].values])
+        X = np.concatenate([raw["X"], Xe.values], axis=1)
+        s = np.argsort(beta)
+        raw["beta"], raw["X"] = beta[s], X[:, s, :]
+        np.savez_compressed(os.path.join(HERE, "bridge8_raw.npz"), **raw)
+        mp.write_wamit_3(os.path.join(HERE, "bridge8.3"), omegas, np.degrees(raw["beta"]), raw["X"])
+        print("extra headings pass: %.1f s for %d frequencies; bridge8.3 now has %d headings"
+              % (time.time() - t0, len(omegas), len(beta)))
+        return
     if mode == "timing":
         mp.solve_frequencies(body, [1.0], np.radians(betas_deg[:2]), dof_order=order)
         return
