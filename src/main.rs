@@ -16,6 +16,8 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// The main job: every analysis of the paper on the model; writes outputs/ and validation/.
+    Reproduce(cli::reproduce::Args),
     /// Static point-load tests (the paper's static tests).
     Static(cli::statics::Args),
     /// Modal analysis with frequency-dependent added mass.
@@ -34,6 +36,7 @@ enum Command {
 
 fn run(cli: &Cli) -> floatbridge::Result<()> {
     match &cli.command {
+        Command::Reproduce(a) => cli::reproduce::run(a),
         Command::Static(a) => cli::statics::run(a),
         Command::Modes(a) => cli::modes::run(a),
         Command::Layout(a) => cli::layout::run(a),

@@ -5,6 +5,7 @@ pub mod bench;
 pub mod layout;
 pub mod modes;
 pub mod rao;
+pub mod reproduce;
 pub mod stats;
 pub mod statics;
 

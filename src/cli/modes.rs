@@ -49,6 +49,7 @@ pub fn run(args: &Args) -> Result<()> {
     }
     let path = args.out.join("modes.csv");
     write_csv(&modes, &path)?;
+    floatbridge::figures::mode_shapes_figure(&bridge, &modes[..modes.len().min(12)]).write_svg(&args.out.join("modes.svg"))?;
     println!("wrote {}", path.display());
     Ok(())
 }

@@ -2,7 +2,8 @@
 
 use super::ModelArgs;
 use floatbridge::output::{fmt_f64, CsvTable};
-use floatbridge::response::{self, Response};
+use floatbridge::figures::RaoPoint;
+use floatbridge::response::{self, Quantity, Response};
 use floatbridge::solve::{self, DirectionalTransfer};
 use floatbridge::{Error, Result};
 use std::path::PathBuf;
@@ -78,8 +79,34 @@ pub fn run(args: &Args) -> Result<()> {
         }
         Some(other) => return Err(Error::Usage(format!("--dofs `{other}`: only `all` is supported"))),
     }
-    if let Some(m) = &args.measured {
-        let _ = m;
-    }
+    let measured = match &args.measured {
+        Some(m) => read_measured(m)?,
+        None => Vec::new(),
+    };
+    let svg = args.out.join("rao.svg");
+    floatbridge::figures::rao_figure(&responses, &rao, &measured).write_svg(&svg)?;
+    println!("wrote {}", svg.display());
     Ok(())
+}
+
+/// Reads measured RAO points from a CSV with the columns of rao.csv (response, position,
+/// direction_deg, period_s, amplitude; other columns ignored).
+pub fn read_measured(path: &std::path::Path) -> Result<Vec<RaoPoint>> {
+    let file = path.display().to_string();
+    let mut rdr = csv::Reader::from_path(path).map_err(|e| Error::input(&file, "(file)", e.to_string()))?;
+    let headers = rdr.headers().map_err(|e| Error::input(&file, "(header)", e.to_string()))?.clone();
+    let col = |name: &str| headers.iter().position(|h| h == name).ok_or_else(|| Error::input(&file, name, "missing column"));
+    let (cq, cp, cd, ct, ca) = (col("response")?, col("position")?, col("direction_deg")?, col("period_s")?, col("amplitude")?);
+    let mut out = Vec::new();
+    for (i, rec) in rdr.records().enumerate() {
+        let line = i + 2;
+        let rec = rec.map_err(|e| Error::Parse { file: file.clone(), line, message: e.to_string() })?;
+        let num = |c: usize, what: &str| -> Result<f64> {
+            rec.get(c).and_then(|v| v.trim().parse::<f64>().ok()).filter(|v| v.is_finite()).ok_or_else(|| Error::Parse { file: file.clone(), line, message: format!("{what} is not a finite number") })
+        };
+        let q = rec.get(cq).unwrap_or("");
+        let quantity = Quantity::parse(q).ok_or_else(|| Error::Parse { file: file.clone(), line, message: format!("unknown response `{q}`") })?;
+        out.push(RaoPoint { quantity, position: rec.get(cp).unwrap_or("").to_string(), direction_deg: num(cd, "direction_deg")?, period_s: num(ct, "period_s")?, amplitude: num(ca, "amplitude")? });
+    }
+    Ok(out)
 }

@@ -4,7 +4,7 @@ use super::ModelArgs;
 use floatbridge::fem::Bridge;
 use floatbridge::irregular::{self, DragOptions, SeaResponse};
 use floatbridge::output::{fmt_f64, CsvTable};
-use floatbridge::response;
+use floatbridge::response::{self, Quantity};
 use floatbridge::solve::PontoonHydro;
 use floatbridge::waves::SeaStates;
 use floatbridge::Result;
@@ -66,6 +66,11 @@ pub fn analyse_case(bridge: &Bridge, hydro: &PontoonHydro, seas: &SeaStates, cas
     irregular::analyse(bridge, hydro, &responses, sea, &irregular::omega_grid(bridge), offset, drag)
 }
 
+/// The responses of the paper's Fig. 7 (horizontal response types and torsion where they are
+/// most influenced by the wave direction).
+pub const FIG7_RESPONSES: [(Quantity, &str); 6] =
+    [(Quantity::YG, "Pos1"), (Quantity::YG, "Pos3"), (Quantity::MZG, "Pos1"), (Quantity::QYG, "End1"), (Quantity::RXG, "Pos3"), (Quantity::ZG, "Pos3")];
+
 pub fn stats_rows(t: &mut CsvTable, r: &SeaResponse) {
     for ((resp, st), mean) in r.responses.iter().zip(&r.stats).zip(&r.mean) {
         t.push_row([
@@ -83,6 +88,7 @@ pub fn run(args: &Args) -> Result<()> {
     let (bridge, hydro, seas) = args.sea.load()?;
     let mut stats = stats_table();
     let mut spectra = CsvTable::new(["case", "response", "position", "omega_rad_s", "density"]);
+    let mut runs = Vec::new();
     for case in &args.cases {
         let t0 = Instant::now();
         let r = analyse_case(&bridge, &hydro, &seas, case, args.dir_offset, &args.sea.drag())?;
@@ -99,9 +105,12 @@ pub fn run(args: &Args) -> Result<()> {
         for (resp, st) in r.responses.iter().zip(&r.stats) {
             println!("  {:>4} {:>5} std {:>11.4e} {:<3} Tz {:6.2} s", resp.quantity.name(), resp.position, st.std, resp.unit(), st.tz_s);
         }
+        runs.push(r);
     }
     stats.write(&args.out.join("stats.csv"))?;
     spectra.write(&args.out.join("spectra.csv"))?;
+    let labelled: Vec<(String, &SeaResponse)> = runs.iter().map(|r| (format!("test {}", r.case), r)).collect();
+    floatbridge::figures::spectra_figure("Response spectra", &labelled, &FIG7_RESPONSES).write_svg(&args.out.join("spectra.svg"))?;
     println!("wrote {}/stats.csv and spectra.csv", args.out.display());
     Ok(())
 }
@@ -140,6 +149,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<()> {
         }
     }
     t.write(&args.out.join("sweep.csv"))?;
+    floatbridge::figures::sweep_figure(&format!("Test {}: std against wave direction", args.case), &base.responses, &dirs, &stds).write_svg(&args.out.join("sweep.svg"))?;
     println!(
         "case {}: base analysis {:.3} s, sweep of {} directions {:.3} s; wrote {}/sweep.csv",
         args.case, (t1 - t0).as_secs_f64(), dirs.len(), (t2 - t1).as_secs_f64(), args.out.display()
