@@ -143,20 +143,35 @@ struct Excitation<'a> {
     damping: Vec<[f64; 3]>,
 }
 
-impl Excitation<'_> {
-    /// Returns (force 6P, water velocity 3P in pontoon axes at the drag points).
-    fn at(&self, omega: f64, theta: f64) -> Result<(DVector<C64>, Vec<[C64; 3]>)> {
-        let (k, sigma) = wave_k(self.bridge, self.sea, omega, theta)?;
-        let mut f = self.hydro.excitation(omega, theta, k)?;
-        let depth = self.bridge.model().environment.depth;
-        let mut vel = Vec::with_capacity(self.drag.len());
-        for (i, d) in self.drag.iter().enumerate() {
+impl<'a> Excitation<'a> {
+    /// Prepares the excitation at one frequency.
+    fn at_omega(&'a self, omega: f64) -> Result<ExcitationAtOmega<'a>> {
+        Ok(ExcitationAtOmega { exc: self, omega, table: self.hydro.excitation_at(omega)? })
+    }
+}
+
+/// [`Excitation`] at one frequency.
+struct ExcitationAtOmega<'a> {
+    exc: &'a Excitation<'a>,
+    omega: f64,
+    table: crate::solve::PontoonExcitation<'a>,
+}
+
+impl ExcitationAtOmega<'_> {
+    /// Returns (force 6P, water velocity 3P in pontoon axes at the drag points) for direction θ.
+    fn at(&self, theta: f64) -> Result<(DVector<C64>, Vec<[C64; 3]>)> {
+        let e = self.exc;
+        let (k, sigma) = wave_k(e.bridge, e.sea, self.omega, theta)?;
+        let mut f = self.table.eval(theta, k)?;
+        let depth = e.bridge.model().environment.depth;
+        let mut vel = Vec::with_capacity(e.drag.len());
+        for (i, d) in e.drag.iter().enumerate() {
             let v = particle_velocity(sigma, k, theta, d.point.x, d.point.y, d.point.z, depth);
             let vg = nalgebra::Vector3::new(v[0], v[1], v[2]);
             let vl = d.frame.transpose().map(C64::from) * vg;
             let vl = [vl[0], vl[1], vl[2]];
             for r in 0..6 {
-                let add: C64 = (0..3).map(|j| d.link[(j, r)] * self.damping[i][j] * vl[j]).sum();
+                let add: C64 = (0..3).map(|j| d.link[(j, r)] * e.damping[i][j] * vl[j]).sum();
                 f[6 * i + r] += add;
             }
             vel.push(vl);
@@ -180,7 +195,7 @@ fn drag_matrix(drag: &[DragElement], damping: &[[f64; 3]]) -> DMatrix<f64> {
 /// S_r(ω) = Σ_θ w_θ |Z(ω) F(ω, θ)|² S_η(ω).
 fn response_spectra(tf: &TransferFunctions, dirs: &[DirectionWeight], wave: &[f64], exc: &Excitation) -> Result<Vec<Vec<f64>>> {
     let thetas: Vec<f64> = dirs.iter().map(|d| d.theta).collect();
-    let h = tf.for_directions(&thetas, |w, th| exc.at(w, th).map(|x| x.0))?;
+    let h = tf.for_directions(&thetas, |w| exc.at_omega(w).map(|a| move |th| a.at(th).map(|x| x.0)))?;
     let nr = tf.responses.len();
     let mut spectra = vec![vec![0.0; h.omegas.len()]; nr];
     for (i, vals) in h.values.iter().enumerate() {
@@ -197,8 +212,9 @@ fn relative_velocity_std(tf: &TransferFunctions, dirs: &[DirectionWeight], wave:
     let mut var = vec![[0.0f64; 3]; np];
     for (i, fs) in tf.frequencies.iter().enumerate() {
         let w = fs.omega;
+        let at = exc.at_omega(w)?;
         for d in dirs {
-            let (f, vw) = exc.at(w, d.theta)?;
+            let (f, vw) = at.at(d.theta)?;
             let up = &fs.pontoon * &f;
             for (p, el) in exc.drag.iter().enumerate() {
                 let u6 = nalgebra::Vector6::from_fn(|r, _| up[6 * p + r]);
@@ -321,7 +337,7 @@ pub fn sweep(bridge: &Bridge, hydro: &PontoonHydro, sea: &SeaState, base: &SeaRe
     let weights = quadrature_weights(&base.omegas)?;
     let sets: Vec<Vec<DirectionWeight>> = offsets_deg.iter().map(|&off| sea_directions(bridge, sea, off)).collect::<Result<_>>()?;
     let thetas: Vec<f64> = sets.iter().flatten().map(|d| d.theta).collect();
-    let h = base.transfer.for_directions(&thetas, |w, th| exc.at(w, th).map(|x| x.0))?;
+    let h = base.transfer.for_directions(&thetas, |w| exc.at_omega(w).map(|a| move |th| a.at(th).map(|x| x.0)))?;
     let nr = base.responses.len();
     let mut out = vec![vec![0.0; nr]; sets.len()];
     for (i, vals) in h.values.iter().enumerate() {

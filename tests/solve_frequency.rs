@@ -18,7 +18,7 @@ fn setup(overrides: &[&str]) -> (Bridge, PontoonHydro) {
 
 fn excitation(b: &Bridge, h: &PontoonHydro, omega: f64, theta_deg: f64) -> DVector<C64> {
     let env = &b.model().environment;
-    solve::incident_excitation(h, env.depth, env.g)(omega, theta_deg.to_radians()).unwrap()
+    solve::incident_excitation(h, env.depth, env.g)(omega).unwrap()(theta_deg.to_radians()).unwrap()
 }
 
 /// Full-DOF force vector from a pontoon force vector.
@@ -143,7 +143,7 @@ fn fast_path_matches_dense_sequential_and_single_direction() {
         let j = 45; // −90°
         let one = sys.solve(&omegas, true).unwrap().for_directions(&dirs[j..j + 1], &exc).unwrap();
         for (k, &w) in omegas.iter().enumerate() {
-            let fp = exc(w, dirs[j]).unwrap();
+            let fp = exc(w).unwrap()(dirs[j]).unwrap();
             let u = sys.solve_dense(w, &fp).unwrap();
             for (r, rs) in resp.iter().enumerate() {
                 let dense = rs.evaluate(u.as_slice(), w);

@@ -53,7 +53,7 @@ pub fn run(args: &Args) -> Result<()> {
     let seq = best(1, || sys.solve(&omegas, false)?.for_directions(&dirs, &exc).map(|_| ()))?;
     let dense = best(1, || {
         for &w in &omegas {
-            let f: DVector<C64> = exc(w, dirs[0])?;
+            let f: DVector<C64> = exc(w)?(dirs[0])?;
             sys.solve_dense(w, &f)?;
         }
         Ok(())

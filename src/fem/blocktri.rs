@@ -164,25 +164,23 @@ impl<T: ComplexField + Copy> BlockLu<T> {
         Ok(BlockLu { dinv, lfac, upper: a.upper.clone() })
     }
 
-    /// Solves A X = B in place for a block of right-hand sides (n_dof × k).
+    /// Solves A X = B in place for a block of right-hand sides (n_dof × k), without allocating
+    /// per block row.
     pub fn solve_in_place(&self, b: &mut DMatrix<T>) {
         let n = self.dinv.len();
         let k = b.ncols();
         let mut tmp = DMatrix::<T>::zeros(6, k);
+        let (one, zero) = (T::one(), T::zero());
         for i in 0..n.saturating_sub(1) {
             tmp.copy_from(&b.fixed_rows::<6>(6 * i));
-            let upd = self.lfac[i] * &tmp;
-            let mut next = b.fixed_rows_mut::<6>(6 * i + 6);
-            next -= upd;
+            b.fixed_rows_mut::<6>(6 * i + 6).gemm(-one, &self.lfac[i], &tmp, one);
         }
         for i in (0..n).rev() {
             tmp.copy_from(&b.fixed_rows::<6>(6 * i));
             if i + 1 < n {
-                let prod = self.upper[i] * b.fixed_rows::<6>(6 * i + 6);
-                tmp -= prod;
+                tmp.gemm(-one, &self.upper[i], &b.fixed_rows::<6>(6 * i + 6), one);
             }
-            let x = self.dinv[i] * &tmp;
-            b.fixed_rows_mut::<6>(6 * i).copy_from(&x);
+            b.fixed_rows_mut::<6>(6 * i).gemm(one, &self.dinv[i], &tmp, zero);
         }
     }
 

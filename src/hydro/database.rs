@@ -399,35 +399,31 @@ impl HydroDatabase {
     /// [rad] relative to the body x axis ("towards", counter-clockwise), in body axes, phase
     /// relative to the wave crest at the body-axes origin.
     pub fn excitation(&self, omega: f64, beta: f64) -> Result<DVector<C64>> {
+        self.excitation_at(omega)?.heading(beta)
+    }
+
+    /// The excitation at ω on every heading knot of the table (PCHIP in ω, as [`Self::excitation`]),
+    /// for fast evaluation at many headings: `excitation_at(ω)?.heading(β)` equals
+    /// `excitation(ω, β)`.
+    pub fn excitation_at(&self, omega: f64) -> Result<ExcitationAtOmega<'_>> {
         let table = &self.data.excitation;
         let file = self.excitation_file();
         let hint = "; the zero-frequency limit needs the hydrostatics (.hst)";
         let sw = stencil(&self.excitation_knots, omega, &file, "excitation", hint)?;
-        let sb = table.headings.locate(beta).ok_or_else(|| {
-            let (from, to) = table.heading_arc();
-            Error::OutOfRange {
-                file: file.clone(),
-                message: format!(
-                    "excitation: heading {:.4}° is outside the headings of the data ({:.4}° to {:.4}° counter-clockwise)",
-                    beta.to_degrees(),
-                    from.to_degrees(),
-                    to.to_degrees()
-                ),
-            }
-        })?;
         let off = usize::from(self.excitation_zero.is_some());
         let value = |kw: usize, ib: usize, m: usize| match &self.excitation_zero {
             Some(x0) if kw == 0 => x0[m],
             _ => table.value(kw - off, ib)[m],
         };
-        let at_heading = |ib: usize, m: usize| {
-            let v = sw.idx.map(|kw| value(kw, ib, m));
-            C64::new(sw.eval(v.map(|z| z.re)), sw.eval(v.map(|z| z.im)))
-        };
-        Ok(DVector::from_fn(self.n_modes, |m, _| {
-            let v = sb.idx.map(|ib| at_heading(ib, m));
-            C64::new(sb.eval(v.map(|z| z.re)), sb.eval(v.map(|z| z.im)))
-        }))
+        let nb = table.headings.knots().len();
+        let mut knots = Vec::with_capacity(nb * self.n_modes);
+        for ib in 0..nb {
+            for m in 0..self.n_modes {
+                let v = sw.idx.map(|kw| value(kw, ib, m));
+                knots.push(C64::new(sw.eval(v.map(|z| z.re)), sw.eval(v.map(|z| z.im))));
+            }
+        }
+        Ok(ExcitationAtOmega { db: self, file, knots })
     }
 }
 
@@ -459,5 +455,38 @@ fn stencil(knots: &[f64], omega: f64, file: &str, what: &str, below_hint: &str) 
         Locate::Inside(s) => Ok(s),
         Locate::Below => Err(out("below")),
         Locate::Above => Err(out("above")),
+    }
+}
+
+/// Excitation of a database at one frequency on its heading knots ([`HydroDatabase::excitation_at`]).
+#[derive(Debug, Clone)]
+pub struct ExcitationAtOmega<'a> {
+    db: &'a HydroDatabase,
+    file: String,
+    /// `[iβ][mode]`.
+    knots: Vec<C64>,
+}
+
+impl ExcitationAtOmega<'_> {
+    /// Periodic cubic interpolation in heading β [rad] (body axes).
+    pub fn heading(&self, beta: f64) -> Result<DVector<C64>> {
+        let table = &self.db.data.excitation;
+        let sb = table.headings.locate(beta).ok_or_else(|| {
+            let (from, to) = table.heading_arc();
+            Error::OutOfRange {
+                file: self.file.clone(),
+                message: format!(
+                    "excitation: heading {:.4}° is outside the headings of the data ({:.4}° to {:.4}° counter-clockwise)",
+                    beta.to_degrees(),
+                    from.to_degrees(),
+                    to.to_degrees()
+                ),
+            }
+        })?;
+        let n = self.db.n_modes;
+        Ok(DVector::from_fn(n, |m, _| {
+            let v = sb.idx.map(|ib| self.knots[ib * n + m]);
+            C64::new(sb.eval(v.map(|z| z.re)), sb.eval(v.map(|z| z.im)))
+        }))
     }
 }

@@ -17,7 +17,7 @@ use crate::fem::Bridge;
 use crate::response::Response;
 use crate::C64;
 use nalgebra::{DMatrix, DVector, Matrix6};
-pub use pontoons::{PontoonHydro, Radiation};
+pub use pontoons::{PontoonExcitation, PontoonHydro, Radiation};
 use rayon::prelude::*;
 
 /// Everything a frequency-domain solve needs.
@@ -196,27 +196,32 @@ impl TransferFunctions {
     }
 
     /// Combines the unit-force solutions with the excitation of each wave direction.
-    /// `excitation(ω, θ)` returns the 6P pontoon force vector per metre of wave amplitude.
-    pub fn for_directions<F>(&self, directions: &[f64], excitation: F) -> Result<DirectionalTransfer>
+    /// `excitation(ω)` prepares the excitation at one frequency and returns a function of the
+    /// direction θ [rad] giving the 6P pontoon force vector per metre of wave amplitude.
+    pub fn for_directions<F, G>(&self, directions: &[f64], excitation: F) -> Result<DirectionalTransfer>
     where
-        F: Fn(f64, f64) -> Result<DVector<C64>> + Sync,
+        F: Fn(f64) -> Result<G> + Sync,
+        G: Fn(f64) -> Result<DVector<C64>>,
     {
         let values: Result<Vec<DMatrix<C64>>> = self
             .frequencies
             .par_iter()
             .map(|fs| {
                 let np6 = fs.z.ncols();
+                let at = excitation(fs.omega)?;
                 let mut f = faer::Mat::<C64>::zeros(np6, directions.len());
                 for (j, &th) in directions.iter().enumerate() {
-                    let x = excitation(fs.omega, th)?;
+                    let x = at(th)?;
                     for r in 0..np6 {
                         f[(r, j)] = x[r];
                     }
                 }
-                let z = faer::Mat::<C64>::from_fn(fs.z.nrows(), np6, |i, j| fs.z[(i, j)]);
-                let mut h = faer::Mat::<C64>::zeros(fs.z.nrows(), directions.len());
-                faer::linalg::matmul::matmul(h.as_mut(), faer::Accum::Replace, z.as_ref(), f.as_ref(), C64::new(1.0, 0.0), faer::Par::Seq);
-                Ok(DMatrix::from_fn(h.nrows(), h.ncols(), |i, j| h[(i, j)]))
+                let z = faer::MatRef::from_column_major_slice(fs.z.as_slice(), fs.z.nrows(), np6);
+                let mut h = DMatrix::<C64>::zeros(fs.z.nrows(), directions.len());
+                let (nr, nd) = (h.nrows(), h.ncols());
+                let hm = faer::MatMut::from_column_major_slice_mut(h.as_mut_slice(), nr, nd);
+                faer::linalg::matmul::matmul(hm, faer::Accum::Replace, z, f.as_ref(), C64::new(1.0, 0.0), faer::Par::Seq);
+                Ok(h)
             })
             .collect();
         Ok(DirectionalTransfer { omegas: self.omegas(), directions: directions.to_vec(), values: values? })
@@ -224,9 +229,14 @@ impl TransferFunctions {
 }
 
 /// Excitation of the incident waves without current: the wave number from the linear
-/// dispersion relation at the model's depth.
-pub fn incident_excitation<'a>(hydro: &'a PontoonHydro, depth: crate::waves::Depth, g: f64) -> impl Fn(f64, f64) -> Result<DVector<C64>> + Sync + 'a {
-    move |omega, theta| hydro.excitation(omega, theta, crate::waves::wave_number(omega, depth, g)?)
+/// dispersion relation at the model's depth. Returns the per-frequency factory that
+/// [`TransferFunctions::for_directions`] takes.
+pub fn incident_excitation<'a>(hydro: &'a PontoonHydro, depth: crate::waves::Depth, g: f64) -> impl Fn(f64) -> Result<Box<dyn Fn(f64) -> Result<DVector<C64>> + 'a>> + Sync + 'a {
+    move |omega| {
+        let k = crate::waves::wave_number(omega, depth, g)?;
+        let table = hydro.excitation_at(omega)?;
+        Ok(Box::new(move |theta| table.eval(theta, k)) as Box<dyn Fn(f64) -> Result<DVector<C64>> + 'a>)
+    }
 }
 
 /// Checks that every frequency lies inside the hydrodynamic database.

@@ -179,27 +179,16 @@ impl PontoonHydro {
     /// Wave excitation (6P node DOFs) per metre of wave amplitude for wave direction θ [rad]
     /// with wave number k [rad/m], phase relative to the incident crest at the global origin.
     pub fn excitation(&self, omega: f64, theta: f64, k: f64) -> Result<DVector<C64>> {
-        let n = 6 * self.pontoons.len();
-        let mut f = DVector::zeros(n);
-        match &self.coupled {
-            Some(db) => {
-                let x = db.excitation(omega, theta.rem_euclid(std::f64::consts::TAU))?;
-                for (i, p) in self.pontoons.iter().enumerate() {
-                    let xi: Vector6<C64> = Vector6::from_fn(|r, _| x[6 * i + r]);
-                    put(&mut f, i, &p.link_global, &xi);
-                }
-            }
-            None => {
-                for (i, p) in self.pontoons.iter().enumerate() {
-                    let beta = (theta - p.heading).rem_euclid(std::f64::consts::TAU);
-                    let phase = C64::from_polar(1.0, -k * (p.x * theta.cos() + p.y * theta.sin()));
-                    let x = p.db.excitation(omega, beta)?;
-                    let xi: Vector6<C64> = Vector6::from_fn(|r, _| x[r] * phase);
-                    put(&mut f, i, &p.link, &xi);
-                }
-            }
-        }
-        Ok(f)
+        self.excitation_at(omega)?.eval(theta, k)
+    }
+
+    /// The excitation tables of every database at ω, for evaluation at many directions.
+    pub fn excitation_at(&self, omega: f64) -> Result<PontoonExcitation<'_>> {
+        let tables = match &self.coupled {
+            Some(db) => vec![db.excitation_at(omega)?],
+            None => self.pontoons.iter().map(|p| p.db.excitation_at(omega)).collect::<Result<_>>()?,
+        };
+        Ok(PontoonExcitation { hydro: self, tables })
     }
 }
 
@@ -214,5 +203,37 @@ fn symmetric(x: DMatrix<f64>) -> DMatrix<f64> {
 fn put(f: &mut DVector<C64>, i: usize, g: &Matrix6<f64>, x: &Vector6<C64>) {
     for r in 0..6 {
         f[6 * i + r] = (0..6).map(|c| x[c] * g[(c, r)]).sum();
+    }
+}
+
+/// All pontoons' excitation at one frequency ([`PontoonHydro::excitation_at`]).
+pub struct PontoonExcitation<'a> {
+    hydro: &'a PontoonHydro,
+    tables: Vec<crate::hydro::ExcitationAtOmega<'a>>,
+}
+
+impl PontoonExcitation<'_> {
+    /// Pontoon forces (6P node DOFs) per metre of wave amplitude for direction θ [rad] and wave
+    /// number k [rad/m].
+    pub fn eval(&self, theta: f64, k: f64) -> Result<DVector<C64>> {
+        let h = self.hydro;
+        let mut f = DVector::zeros(6 * h.pontoons.len());
+        if h.coupled.is_some() {
+            // Coupled database: global axes, phase already relative to the global origin.
+            let x = self.tables[0].heading(theta.rem_euclid(std::f64::consts::TAU))?;
+            for (i, p) in h.pontoons.iter().enumerate() {
+                let xi: Vector6<C64> = Vector6::from_fn(|r, _| x[6 * i + r]);
+                put(&mut f, i, &p.link_global, &xi);
+            }
+        } else {
+            for (i, (p, t)) in h.pontoons.iter().zip(&self.tables).enumerate() {
+                let beta = (theta - p.heading).rem_euclid(std::f64::consts::TAU);
+                let phase = C64::from_polar(1.0, -k * (p.x * theta.cos() + p.y * theta.sin()));
+                let x = t.heading(beta)?;
+                let xi: Vector6<C64> = Vector6::from_fn(|r, _| x[r] * phase);
+                put(&mut f, i, &p.link, &xi);
+            }
+        }
+        Ok(f)
     }
 }
