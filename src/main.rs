@@ -30,6 +30,8 @@ enum Command {
     Stats(cli::stats::Args),
     /// Response standard deviations against the main wave direction.
     Sweep(cli::stats::SweepArgs),
+    /// Export M, C, K and A(ω), B(ω), F(ω, θ) as Matrix Market files.
+    Matrices(cli::matrices::Args),
     /// Benchmark of the frequency-domain solver (prints timings and ratios).
     Bench(cli::bench::Args),
 }
@@ -44,6 +46,7 @@ fn run(cli: &Cli) -> floatbridge::Result<()> {
         Command::Stats(a) => cli::stats::run(a),
         Command::Sweep(a) => cli::stats::run_sweep(a),
         Command::Bench(a) => cli::bench::run(a),
+        Command::Matrices(a) => cli::matrices::run(a),
     }
 }
 

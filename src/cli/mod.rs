@@ -3,6 +3,7 @@
 
 pub mod bench;
 pub mod layout;
+pub mod matrices;
 pub mod modes;
 pub mod rao;
 pub mod reproduce;
