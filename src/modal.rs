@@ -107,6 +107,9 @@ pub struct Mode {
     pub damping_ratio: f64,
     /// Added-mass iterations used.
     pub iterations: usize,
+    /// Period of the peak of the mode's forced response [s] (filled by
+    /// [`analyse_bridge`] through the frequency-domain solver), if a peak exists.
+    pub forced_peak_period: Option<f64>,
 }
 
 /// Dense matrices restricted to the free DOFs.
@@ -245,6 +248,7 @@ pub fn analyse(bridge: &Bridge, hydro: &HydroAttachment, opts: &ModalOptions) ->
             damped_period,
             damping_ratio,
             iterations,
+            forced_peak_period: None,
         });
     }
     modes.sort_by(|a, b| b.period.total_cmp(&a.period));
@@ -441,5 +445,10 @@ pub fn analyse_bridge(bridge: &Bridge, n_modes: usize, frequency_dependent: bool
     let hydro = crate::solve::PontoonHydro::load(bridge)?;
     let rad = |w: f64| hydro.radiation(w).map(|r| (r.added_mass, r.damping));
     let att = HydroAttachment { nodes: hydro.nodes.clone(), radiation: &rad, a_inf: hydro.added_mass_inf() };
-    analyse(bridge, &att, &ModalOptions { n_modes, frequency_dependent, ..Default::default() })
+    let mut modes = analyse(bridge, &att, &ModalOptions { n_modes, frequency_dependent, ..Default::default() })?;
+    let sys = crate::solve::System { bridge, hydro: &hydro, responses: &[], extra_damping: None };
+    for m in &mut modes {
+        m.forced_peak_period = sys.forced_peak_period(&m.shape, m.omega)?;
+    }
+    Ok(modes)
 }

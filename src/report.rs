@@ -84,8 +84,8 @@ fn fmt_opt(v: Option<f64>, prec: usize) -> String {
 pub fn modes_markdown(table: &[Table5Row], fei100: &[Mode], fei116: &[Mode], coupled: &[Mode], header: &str) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "{header}");
-    let _ = writeln!(s, "| n | label | SIMO f_EI=1.00 [s] | ours f_EI=1.00: T [s] | T_d [s] | T(A∞) [s] | ζ_pole | ours coupled DB: T_d [s] | SIMO f_EI=1.16 [s] | ours f_EI=1.16: T [s] | T_d [s] | measured [s] | ours T_d(1.16)/measured − 1 |");
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "| n | label | SIMO f_EI=1.00 [s] | ours f_EI=1.00: T [s] | T_d [s] | T(A∞) [s] | ζ_pole | ours coupled DB: T_d [s] | SIMO f_EI=1.16 [s] | ours f_EI=1.16: T [s] | T_d [s] | T_peak [s] | measured [s] | ours T_d(1.16)/measured − 1 |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for row in table {
         let a = mode_by_label(fei100, &row.shape_fei100);
         let b = mode_by_label(fei116, &row.shape_fei116);
@@ -96,11 +96,11 @@ pub fn modes_markdown(table: &[Table5Row], fei100: &[Mode], fei116: &[Mode], cou
         };
         let _ = writeln!(
             s,
-            "| {} | {} / {} | {:.2} | {} | {} | {} | {} | {} | {:.2} | {} | {} | {} | {} |",
+            "| {} | {} / {} | {:.2} | {} | {} | {} | {} | {} | {:.2} | {} | {} | {} | {} | {} |",
             row.n, row.shape_fei100, row.shape_fei116, row.period_fei100_s,
             fmt_opt(a.map(|m| m.period), 2), fmt_opt(a.map(|m| m.damped_period), 2), fmt_opt(a.map(|m| m.period_start), 2),
             fmt_opt(a.map(|m| m.damping_ratio), 3), fmt_opt(c.map(|m| m.damped_period), 2),
-            row.period_fei116_s, fmt_opt(b.map(|m| m.period), 2), fmt_opt(b.map(|m| m.damped_period), 2),
+            row.period_fei116_s, fmt_opt(b.map(|m| m.period), 2), fmt_opt(b.map(|m| m.damped_period), 2), fmt_opt(b.and_then(|m| m.forced_peak_period), 2),
             fmt_opt(row.measured_s, 2), diff
         );
     }

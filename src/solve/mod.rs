@@ -268,3 +268,34 @@ pub fn raos(bridge: &Bridge, responses: &[Response], periods: &[f64], dirs_deg: 
     let env = &bridge.model().environment;
     tf.for_directions(&dirs, incident_excitation(&hydro, env.depth, env.g))
 }
+
+impl System<'_> {
+    /// Period [s] of the peak of a mode's forced response: the modal coordinate φᵀM u under a
+    /// harmonic force distributed like the mode's inertia, f = M φ, scanned over 0.75–1.3 ω_n and
+    /// refined by a parabola through the highest three points. This is the model counterpart of
+    /// a period read from a resonance peak (RAO or spectrum), damping and frequency-dependent
+    /// added mass included. None if no interior peak is found.
+    pub fn forced_peak_period(&self, shape: &DVector<f64>, omega_n: f64) -> Result<Option<f64>> {
+        let (lo, hi) = self.hydro.omega_range();
+        let (a, b) = ((0.75 * omega_n).max(lo), (1.3 * omega_n).min(hi));
+        if b <= a {
+            return Ok(None);
+        }
+        let mphi = self.bridge.matrices.mass.mul_vec(shape);
+        let f = mphi.map(|v| C64::new(v, 0.0));
+        let n = 81;
+        let grid: Vec<f64> = (0..n).map(|i| a + (b - a) * i as f64 / (n - 1) as f64).collect();
+        let amp: Vec<f64> = grid
+            .par_iter()
+            .map(|&w| self.solve_vector(w, &f).map(|u| u.iter().zip(mphi.iter()).map(|(x, m)| x * *m).sum::<C64>().norm()))
+            .collect::<Result<_>>()?;
+        let k = (1..n - 1).filter(|&i| amp[i] >= amp[i - 1] && amp[i] >= amp[i + 1]).max_by(|&i, &j| amp[i].total_cmp(&amp[j]));
+        Ok(k.map(|k| {
+            let (y0, y1, y2) = (amp[k - 1], amp[k], amp[k + 1]);
+            let h = grid[1] - grid[0];
+            let d = y0 - 2.0 * y1 + y2;
+            let w = if d < 0.0 { grid[k] + 0.5 * h * (y0 - y2) / d } else { grid[k] };
+            2.0 * std::f64::consts::PI / w
+        }))
+    }
+}
