@@ -37,8 +37,10 @@ fn shipped_file_reproduces_table4() {
         match f.get(6).map(|s| s.trim()).filter(|s| !s.is_empty()) {
             Some(s) => {
                 let spec = case.spreading.unwrap();
-                assert_eq!((spec.s, spec.n_directions), (s.parse().unwrap(), 101));
-                assert_eq!(case.directions(0.0).len(), 101);
+                // s from Table 4; the number of directions is our convergence choice (≥ the paper's 101).
+                assert_eq!(spec.s, s.parse::<f64>().unwrap());
+                assert!(spec.n_directions >= 101 && spec.n_directions % 2 == 1, "{}", spec.n_directions);
+                assert_eq!(case.directions(0.0).len(), spec.n_directions);
             }
             None => {
                 assert!(case.spreading.is_none());
