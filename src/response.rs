@@ -196,3 +196,13 @@ pub fn all_dofs(bridge: &Bridge) -> Vec<Response> {
 pub fn find<'a>(set: &'a [Response], q: Quantity, position: &str) -> Option<(usize, &'a Response)> {
     set.iter().enumerate().find(|(_, r)| r.quantity == q && r.position == position)
 }
+
+/// All twelve quantities (displacements, rotations, section forces) at an arbitrary node,
+/// named `N<node>`.
+pub fn at_node(bridge: &Bridge, node: usize) -> Vec<Response> {
+    let name = format!("N{node}");
+    Quantity::ALL
+        .iter()
+        .map(|&q| if q.is_force() { section_force(bridge, q, &name, node) } else { displacement(q, &name, node) })
+        .collect()
+}

@@ -26,6 +26,9 @@ pub struct Args {
     /// `all`: also write every DOF's transfer function (dofs.csv).
     #[arg(long)]
     pub dofs: Option<String>,
+    /// Also every quantity (displacements and section forces) at this node index (repeatable).
+    #[arg(long = "node")]
+    pub nodes: Vec<usize>,
     /// Output directory.
     #[arg(long, default_value = "outputs/rao")]
     pub out: PathBuf,
@@ -63,7 +66,13 @@ pub fn table(responses: &[Response], rao: &DirectionalTransfer) -> CsvTable {
 pub fn run(args: &Args) -> Result<()> {
     let bridge = args.model.bridge()?;
     let periods = parse_range(&args.periods, "--periods")?;
-    let responses = response::standard_set(&bridge);
+    let mut responses = response::standard_set(&bridge);
+    for &n in &args.nodes {
+        if n >= bridge.nodes.len() {
+            return Err(Error::Usage(format!("--node {n}: the model has nodes 0..{}", bridge.nodes.len() - 1)));
+        }
+        responses.extend(response::at_node(&bridge, n));
+    }
     let rao = solve::raos(&bridge, &responses, &periods, &args.dirs)?;
     let path = args.out.join("rao.csv");
     table(&responses, &rao).write(&path)?;
