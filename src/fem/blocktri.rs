@@ -244,3 +244,113 @@ mod tests {
         assert!((a.mul_vec(&x) - b).norm() < 1e-10);
     }
 }
+
+/// Right-hand sides for [`BlockLu::<C64>::solve_planar`]: real and imaginary parts in separate
+/// planes, each node's 6 × k block row-major, so that every block product runs over k contiguous
+/// values (vectorised).
+#[derive(Debug, Clone)]
+pub struct PlanarRhs {
+    pub k: usize,
+    pub re: Vec<f64>,
+    pub im: Vec<f64>,
+}
+
+impl PlanarRhs {
+    pub fn zeros(n_dof: usize, k: usize) -> Self {
+        PlanarRhs { k, re: vec![0.0; n_dof * k], im: vec![0.0; n_dof * k] }
+    }
+
+    /// Entry (DOF d, column j).
+    #[inline]
+    pub fn get(&self, d: usize, j: usize) -> C64 {
+        C64::new(self.re[d * self.k + j], self.im[d * self.k + j])
+    }
+
+    pub fn set(&mut self, d: usize, j: usize, v: C64) {
+        self.re[d * self.k + j] = v.re;
+        self.im[d * self.k + j] = v.im;
+    }
+}
+
+/// y(6×k rows at `yo`) += α·A x(6×k rows at `xo`) on planar storage; `tmp` holds a copy of x
+/// when x and y overlap.
+#[inline]
+fn planar_gemm(a: &Matrix6<C64>, alpha: f64, xr: &[f64], xi: &[f64], yr: &mut [f64], yi: &mut [f64], k: usize) {
+    for r in 0..6 {
+        let (yr_row, yi_row) = (&mut yr[r * k..(r + 1) * k], &mut yi[r * k..(r + 1) * k]);
+        for c in 0..6 {
+            let l = a[(r, c)] * alpha;
+            if l.re == 0.0 && l.im == 0.0 {
+                continue;
+            }
+            let (xr_row, xi_row) = (&xr[c * k..(c + 1) * k], &xi[c * k..(c + 1) * k]);
+            for j in 0..k {
+                yr_row[j] += l.re * xr_row[j] - l.im * xi_row[j];
+                yi_row[j] += l.re * xi_row[j] + l.im * xr_row[j];
+            }
+        }
+    }
+}
+
+impl BlockLu<C64> {
+    /// Solves A X = B in place for planar right-hand sides (see [`PlanarRhs`]).
+    pub fn solve_planar(&self, b: &mut PlanarRhs) {
+        let n = self.dinv.len();
+        let k = b.k;
+        let blk = 6 * k;
+        let mut tr = vec![0.0; blk];
+        let mut ti = vec![0.0; blk];
+        for i in 0..n.saturating_sub(1) {
+            let (lo_r, hi_r) = b.re.split_at_mut((i + 1) * blk);
+            let (lo_i, hi_i) = b.im.split_at_mut((i + 1) * blk);
+            planar_gemm(&self.lfac[i], -1.0, &lo_r[i * blk..], &lo_i[i * blk..], &mut hi_r[..blk], &mut hi_i[..blk], k);
+        }
+        for i in (0..n).rev() {
+            tr.copy_from_slice(&b.re[i * blk..(i + 1) * blk]);
+            ti.copy_from_slice(&b.im[i * blk..(i + 1) * blk]);
+            if i + 1 < n {
+                let (xr, xi) = (&b.re[(i + 1) * blk..(i + 2) * blk], &b.im[(i + 1) * blk..(i + 2) * blk]);
+                planar_gemm(&self.upper[i], -1.0, xr, xi, &mut tr, &mut ti, k);
+            }
+            let (yr, yi) = (&mut b.re[i * blk..(i + 1) * blk], &mut b.im[i * blk..(i + 1) * blk]);
+            yr.fill(0.0);
+            yi.fill(0.0);
+            planar_gemm(&self.dinv[i], 1.0, &tr, &ti, yr, yi, k);
+        }
+    }
+}
+
+#[cfg(test)]
+mod planar_tests {
+    use super::*;
+
+    #[test]
+    fn planar_solve_matches_column_major() {
+        let n = 5;
+        let mut a = BlockTridiag::<C64>::zeros(n);
+        for i in 0..n {
+            a.diag[i] = Matrix6::from_fn(|r, c| C64::new(if r == c { 9.0 } else { ((r * 6 + c + i) as f64).sin() }, 0.2));
+            if i + 1 < n {
+                a.upper[i] = Matrix6::from_fn(|r, c| C64::new(0.3 * ((r + c) as f64).cos(), 0.1));
+                a.lower[i] = Matrix6::from_fn(|r, c| C64::new(-0.2 * ((r * c) as f64).sin(), 0.05));
+            }
+        }
+        let lu = BlockLu::factor(&a).unwrap();
+        let k = 3;
+        let b = DMatrix::<C64>::from_fn(6 * n, k, |r, c| C64::new((r * 7 + c) as f64 % 5.0, (r + 2 * c) as f64 * 0.1));
+        let mut x = b.clone();
+        lu.solve_in_place(&mut x);
+        let mut p = PlanarRhs::zeros(6 * n, k);
+        for d in 0..6 * n {
+            for j in 0..k {
+                p.set(d, j, b[(d, j)]);
+            }
+        }
+        lu.solve_planar(&mut p);
+        for d in 0..6 * n {
+            for j in 0..k {
+                assert!((p.get(d, j) - x[(d, j)]).norm() < 1e-12 * x.norm());
+            }
+        }
+    }
+}

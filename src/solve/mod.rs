@@ -12,7 +12,7 @@
 pub mod pontoons;
 
 use crate::error::{Error, Result};
-use crate::fem::blocktri::{BlockLu, BlockTridiag};
+use crate::fem::blocktri::{BlockLu, BlockTridiag, PlanarRhs};
 use crate::fem::Bridge;
 use crate::response::Response;
 use crate::C64;
@@ -91,15 +91,21 @@ impl System<'_> {
 
     /// G = S⁻¹P (n × 6P), zero at constrained DOFs.
     fn unit_load_solution(&self, s: &BlockTridiag<C64>) -> Result<DMatrix<C64>> {
+        let g = self.unit_load_planar(s)?;
+        Ok(DMatrix::from_fn(s.n_dof(), g.k, |d, j| g.get(d, j)))
+    }
+
+    /// G = S⁻¹P in planar storage (see [`PlanarRhs`]).
+    fn unit_load_planar(&self, s: &BlockTridiag<C64>) -> Result<PlanarRhs> {
         let lu = BlockLu::factor(s)?;
         let dofs = self.pontoon_dofs();
-        let mut g = DMatrix::<C64>::zeros(s.n_dof(), dofs.len());
+        let mut g = PlanarRhs::zeros(s.n_dof(), dofs.len());
         for (j, &d) in dofs.iter().enumerate() {
             if !self.bridge.fixed.contains(&d) {
-                g[(d, j)] = C64::new(1.0, 0.0);
+                g.set(d, j, C64::new(1.0, 0.0));
             }
         }
-        lu.solve_in_place(&mut g);
+        lu.solve_planar(&mut g);
         Ok(g)
     }
 
@@ -107,10 +113,11 @@ impl System<'_> {
     pub fn solve_frequency(&self, omega: f64) -> Result<FrequencySolution> {
         let rad = self.hydro.radiation(omega)?;
         let (s, off) = self.assemble(omega, &rad);
-        let g = self.unit_load_solution(&s)?;
+        let g = self.unit_load_planar(&s)?;
         let dofs = self.pontoon_dofs();
-        let gp = DMatrix::from_fn(dofs.len(), dofs.len(), |r, c| g[(dofs[r], c)]);
         let np6 = dofs.len();
+        let at = |d: usize, j: usize| g.get(d, j);
+        let gp = DMatrix::from_fn(np6, np6, |r, c| at(dofs[r], c));
         // Woodbury: u_p = W f with W = (I + G_p H_off)⁻¹ G_p; u = G (I − H_off W) f.
         let (e, w) = match off {
             Some(h) => {
@@ -121,7 +128,7 @@ impl System<'_> {
             None => (None, gp),
         };
         let rg = DMatrix::from_fn(self.responses.len(), np6, |i, j| {
-            self.responses[i].terms.iter().map(|t| C64::new(t.k - omega * omega * t.m, omega * t.c) * g[(t.dof, j)]).sum::<C64>()
+            self.responses[i].terms.iter().map(|t| C64::new(t.k - omega * omega * t.m, omega * t.c) * at(t.dof, j)).sum::<C64>()
         });
         let z = match e {
             Some(e) => rg * e,
