@@ -46,11 +46,9 @@ impl Arc {
     }
 }
 
-/// A right-handed frame with X at `angle` (counter-clockwise from global X) and Z up.
-pub fn frame_from_angle(angle: f64) -> Matrix3<f64> {
-    let (sn, c) = angle.sin_cos();
-    Matrix3::new(c, -sn, 0.0, sn, c, 0.0, 0.0, 0.0, 1.0)
-}
+/// A right-handed frame with X at `angle` (counter-clockwise from global X) and Z up: the
+/// rotation about +z of the hydrodynamic transformations.
+pub use crate::hydro::transform::rotation_z as frame_from_angle;
 
 /// Arc positions of the nodes: every forced position (merged when closer than `merge_tol`) plus
 /// enough evenly spaced nodes between them that no element exceeds `target` [m].

@@ -7,11 +7,6 @@
 
 use nalgebra::{Matrix3, Matrix6, Vector3};
 
-/// Skew matrix [r]× with [r]× v = r × v.
-pub fn skew(r: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -r.z, r.y, r.z, 0.0, -r.x, -r.y, r.x, 0.0)
-}
-
 /// Block-diagonal 6×6 rotation diag(R, R).
 pub fn block_rotation(r: &Matrix3<f64>) -> Matrix6<f64> {
     let mut t = Matrix6::zeros();
@@ -21,11 +16,7 @@ pub fn block_rotation(r: &Matrix3<f64>) -> Matrix6<f64> {
 }
 
 /// Rigid-offset kinematics in one set of axes: x_P = T x_N, T = [[I, −[r]×], [0, I]].
-pub fn offset(r: &Vector3<f64>) -> Matrix6<f64> {
-    let mut t = Matrix6::identity();
-    t.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-skew(r)));
-    t
-}
+pub use crate::hydro::transform::rigid_offset as offset;
 
 /// G mapping node DOFs (node frame `node_frame`, columns = axes in global) to body DOFs at the
 /// point `r_global` = P − N (global axes) in body axes `body_frame`.

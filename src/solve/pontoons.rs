@@ -4,8 +4,7 @@
 //! DOFs through each pontoon's rigid link.
 
 use crate::error::{Error, Result};
-use crate::fem::rigid::block_rotation;
-use crate::fem::geometry::frame_from_angle;
+use crate::hydro::transform::body_rotation;
 use crate::fem::Bridge;
 use crate::hydro::{HydroDatabase, WamitConvention};
 use crate::C64;
@@ -77,7 +76,7 @@ impl PontoonHydro {
                     db
                 }
             };
-            let link_global = block_rotation(&frame_from_angle(p.heading)) * p.link;
+            let link_global = body_rotation(p.heading) * p.link;
             pontoons.push(Attached { db, link: p.link, link_global, heading: p.heading, x: p.reference.x, y: p.reference.y });
         }
         let h = &bridge.model().hydrodynamics;
