@@ -274,17 +274,18 @@ impl PlanarRhs {
 
 /// y(6×k rows at `yo`) += α·A x(6×k rows at `xo`) on planar storage; `tmp` holds a copy of x
 /// when x and y overlap.
+/// Only the first `active` of the k columns are processed (the others are known to be zero).
 #[inline]
-fn planar_gemm(a: &Matrix6<C64>, alpha: f64, xr: &[f64], xi: &[f64], yr: &mut [f64], yi: &mut [f64], k: usize) {
+fn planar_gemm(a: &Matrix6<C64>, alpha: f64, xr: &[f64], xi: &[f64], yr: &mut [f64], yi: &mut [f64], k: usize, active: usize) {
     for r in 0..6 {
-        let (yr_row, yi_row) = (&mut yr[r * k..(r + 1) * k], &mut yi[r * k..(r + 1) * k]);
+        let (yr_row, yi_row) = (&mut yr[r * k..r * k + active], &mut yi[r * k..r * k + active]);
         for c in 0..6 {
             let l = a[(r, c)] * alpha;
             if l.re == 0.0 && l.im == 0.0 {
                 continue;
             }
-            let (xr_row, xi_row) = (&xr[c * k..(c + 1) * k], &xi[c * k..(c + 1) * k]);
-            for j in 0..k {
+            let (xr_row, xi_row) = (&xr[c * k..c * k + active], &xi[c * k..c * k + active]);
+            for j in 0..active {
                 yr_row[j] += l.re * xr_row[j] - l.im * xi_row[j];
                 yi_row[j] += l.re * xi_row[j] + l.im * xr_row[j];
             }
@@ -293,29 +294,37 @@ fn planar_gemm(a: &Matrix6<C64>, alpha: f64, xr: &[f64], xi: &[f64], yr: &mut [f
 }
 
 impl BlockLu<C64> {
-    /// Solves A X = B in place for planar right-hand sides (see [`PlanarRhs`]).
-    pub fn solve_planar(&self, b: &mut PlanarRhs) {
+    /// Solves A X = B in place for planar right-hand sides (see [`PlanarRhs`]). If
+    /// `leading_zero` is given, column j of B is known to vanish on the nodes before
+    /// `leading_zero[j]` and the columns are ordered by it; the forward sweep then skips the
+    /// columns that are still zero.
+    pub fn solve_planar(&self, b: &mut PlanarRhs, leading_zero: Option<&[usize]>) {
         let n = self.dinv.len();
         let k = b.k;
         let blk = 6 * k;
         let mut tr = vec![0.0; blk];
         let mut ti = vec![0.0; blk];
+        let active = |i: usize| leading_zero.map_or(k, |z| z.partition_point(|&first| first <= i));
         for i in 0..n.saturating_sub(1) {
+            let act = active(i);
+            if act == 0 {
+                continue;
+            }
             let (lo_r, hi_r) = b.re.split_at_mut((i + 1) * blk);
             let (lo_i, hi_i) = b.im.split_at_mut((i + 1) * blk);
-            planar_gemm(&self.lfac[i], -1.0, &lo_r[i * blk..], &lo_i[i * blk..], &mut hi_r[..blk], &mut hi_i[..blk], k);
+            planar_gemm(&self.lfac[i], -1.0, &lo_r[i * blk..], &lo_i[i * blk..], &mut hi_r[..blk], &mut hi_i[..blk], k, act);
         }
         for i in (0..n).rev() {
             tr.copy_from_slice(&b.re[i * blk..(i + 1) * blk]);
             ti.copy_from_slice(&b.im[i * blk..(i + 1) * blk]);
             if i + 1 < n {
                 let (xr, xi) = (&b.re[(i + 1) * blk..(i + 2) * blk], &b.im[(i + 1) * blk..(i + 2) * blk]);
-                planar_gemm(&self.upper[i], -1.0, xr, xi, &mut tr, &mut ti, k);
+                planar_gemm(&self.upper[i], -1.0, xr, xi, &mut tr, &mut ti, k, k);
             }
             let (yr, yi) = (&mut b.re[i * blk..(i + 1) * blk], &mut b.im[i * blk..(i + 1) * blk]);
             yr.fill(0.0);
             yi.fill(0.0);
-            planar_gemm(&self.dinv[i], 1.0, &tr, &ti, yr, yi, k);
+            planar_gemm(&self.dinv[i], 1.0, &tr, &ti, yr, yi, k, k);
         }
     }
 }
@@ -346,7 +355,7 @@ mod planar_tests {
                 p.set(d, j, b[(d, j)]);
             }
         }
-        lu.solve_planar(&mut p);
+        lu.solve_planar(&mut p, None);
         for d in 0..6 * n {
             for j in 0..k {
                 assert!((p.get(d, j) - x[(d, j)]).norm() < 1e-12 * x.norm());

@@ -105,7 +105,11 @@ impl System<'_> {
                 g.set(d, j, C64::new(1.0, 0.0));
             }
         }
-        lu.solve_planar(&mut g);
+        // Unit loads are zero before their node: the forward sweep skips them (columns in
+        // pontoon order, so sorted by node when the pontoons are listed along the arc).
+        let first: Vec<usize> = dofs.iter().map(|d| d / 6).collect();
+        let sorted = first.windows(2).all(|w| w[0] <= w[1]);
+        lu.solve_planar(&mut g, sorted.then_some(&first[..]));
         Ok(g)
     }
 
