@@ -30,6 +30,8 @@ enum Command {
     Sweep(cli::stats::SweepArgs),
     /// Benchmark of the frequency-domain solver (prints timings and ratios).
     Bench(cli::bench::Args),
+    /// Time-domain verification: a sea state, a regular wave or a decay test (Cummins, Newmark).
+    Time(cli::time::Args),
 }
 
 fn run(cli: &Cli) -> floatbridge::Result<()> {
@@ -41,6 +43,7 @@ fn run(cli: &Cli) -> floatbridge::Result<()> {
         Command::Stats(a) => cli::stats::run(a),
         Command::Sweep(a) => cli::stats::run_sweep(a),
         Command::Bench(a) => cli::bench::run(a),
+        Command::Time(a) => cli::time::run(a),
     }
 }
 

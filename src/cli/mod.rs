@@ -7,6 +7,7 @@ pub mod modes;
 pub mod rao;
 pub mod stats;
 pub mod statics;
+pub mod time;
 
 use floatbridge::fem::Bridge;
 use floatbridge::model::ModelFile;

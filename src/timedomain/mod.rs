@@ -12,12 +12,16 @@
 //!
 //! Units: kN, t, m, s, rad inside. Complex amplitudes multiply e^{+iωt}.
 
+pub mod bridge;
 pub mod data;
 pub mod decay;
 mod filon;
+pub mod fitdata;
 pub mod newmark;
 pub mod retardation;
+pub mod signal;
 pub mod statespace;
+pub mod synthesis;
 mod vecfit;
 
 pub use data::RadiationData;
