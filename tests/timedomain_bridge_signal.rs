@@ -27,7 +27,7 @@ fn fft_equals_direct_dft_both_signs() {
             assert!((yk - direct).norm() < 1e-11 * n as f64, "k = {k}: {yk} vs {direct}");
         }
     }
-    assert!(fft_in_place(&mut vec![C64::new(0.0, 0.0); 12], false).is_err());
+    assert!(fft_in_place(&mut [C64::new(0.0, 0.0); 12], false).is_err());
 }
 
 #[test]
