@@ -34,6 +34,8 @@ enum Command {
     Matrices(cli::matrices::Args),
     /// Benchmark of the frequency-domain solver (prints timings and ratios).
     Bench(cli::bench::Args),
+    /// Time-domain verification: a sea state, a regular wave or a decay test (Cummins, Newmark).
+    Time(cli::time::Args),
 }
 
 fn run(cli: &Cli) -> floatbridge::Result<()> {
@@ -47,6 +49,7 @@ fn run(cli: &Cli) -> floatbridge::Result<()> {
         Command::Sweep(a) => cli::stats::run_sweep(a),
         Command::Bench(a) => cli::bench::run(a),
         Command::Matrices(a) => cli::matrices::run(a),
+        Command::Time(a) => cli::time::run(a),
     }
 }
 

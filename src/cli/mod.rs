@@ -9,6 +9,7 @@ pub mod rao;
 pub mod reproduce;
 pub mod stats;
 pub mod statics;
+pub mod time;
 
 use floatbridge::fem::Bridge;
 use floatbridge::model::ModelFile;
