@@ -253,7 +253,9 @@ pub fn incident_excitation<'a>(hydro: &'a PontoonHydro, depth: crate::waves::Dep
 /// Checks that every frequency lies inside the hydrodynamic database.
 pub fn check_frequencies(hydro: &PontoonHydro, omegas: &[f64]) -> Result<()> {
     let (lo, hi) = hydro.omega_range();
-    match omegas.iter().find(|&&w| w < lo - 1e-12 || w > hi + 1e-12) {
+    // The same relative slack as the database lookups (the files print frequencies as periods).
+    let tol = 1e-6 * hi;
+    match omegas.iter().find(|&&w| w < lo - tol || w > hi + tol) {
         Some(w) => Err(Error::OutOfRange {
             file: "hydrodynamic database".into(),
             message: format!("frequency {w:.4} rad/s (period {:.3} s) lies outside the database range {lo:.4}..{hi:.4} rad/s", 2.0 * std::f64::consts::PI / w),
