@@ -31,3 +31,4 @@ pub mod response;
 pub mod solve;
 pub mod irregular;
 pub mod figures;
+pub mod calibrate;

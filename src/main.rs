@@ -30,6 +30,8 @@ enum Command {
     Sweep(cli::stats::SweepArgs),
     /// Benchmark of the frequency-domain solver (prints timings and ratios).
     Bench(cli::bench::Args),
+    /// Calibrate against measured data: residuals, missing effects, refit, before/after report.
+    Calibrate(cli::calibrate::Args),
 }
 
 fn run(cli: &Cli) -> floatbridge::Result<()> {
@@ -41,6 +43,7 @@ fn run(cli: &Cli) -> floatbridge::Result<()> {
         Command::Stats(a) => cli::stats::run(a),
         Command::Sweep(a) => cli::stats::run_sweep(a),
         Command::Bench(a) => cli::bench::run(a),
+        Command::Calibrate(a) => cli::calibrate::run(a),
     }
 }
 

@@ -2,6 +2,7 @@
 //! calls the library and writes its outputs.
 
 pub mod bench;
+pub mod calibrate;
 pub mod layout;
 pub mod modes;
 pub mod rao;

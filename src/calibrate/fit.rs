@@ -1,0 +1,292 @@
+//! Bounded least squares: Levenberg–Marquardt on the weighted residuals plus the Gaussian prior
+//! pseudo-residuals (x − x₀)/σ_prior, in the effects' internal variables, with one-sided finite
+//! differences (stepping away from a bound) and an active set for parameters held at a bound.
+
+use super::effects::Effect;
+use super::evaluate::{Evaluator, State};
+use super::measured::Observation;
+use super::residual;
+use crate::error::{Error, Result};
+use nalgebra::{DMatrix, DVector};
+use rayon::prelude::*;
+
+/// A fitted parameter: parameter `param` of effect `effect`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Free {
+    pub effect: usize,
+    pub param: usize,
+}
+
+/// The calibration problem: observations, which of them calibrate, and the evaluator.
+pub struct Problem<'a> {
+    pub eval: &'a Evaluator<'a>,
+    pub effects: &'a [Effect],
+    pub obs: &'a [Observation],
+    /// True for calibration observations (false: held out).
+    pub mask: &'a [bool],
+    /// Groups to evaluate while fitting (those with calibration observations).
+    pub needed: Vec<bool>,
+}
+
+/// Model values (all observations; NaN where not evaluated) and weighted residuals of the
+/// calibration observations.
+#[derive(Debug, Clone)]
+pub struct Evaluation {
+    pub model: Vec<f64>,
+    pub r: Vec<f64>,
+}
+
+impl Evaluation {
+    pub fn chi2(&self) -> f64 {
+        self.r.iter().map(|x| x * x).sum()
+    }
+}
+
+/// Result of a fit.
+#[derive(Debug, Clone)]
+pub struct FitResult {
+    /// Internal values of the free parameters.
+    pub x: Vec<f64>,
+    pub state: State,
+    pub eval: Evaluation,
+    /// Σ prior pseudo-residual².
+    pub prior: f64,
+    /// Jacobian of the calibration residuals w.r.t. x at the optimum (n × k).
+    pub jacobian: DMatrix<f64>,
+    pub iterations: usize,
+}
+
+impl<'a> Problem<'a> {
+    pub fn new(eval: &'a Evaluator<'a>, effects: &'a [Effect], obs: &'a [Observation], mask: &'a [bool]) -> Problem<'a> {
+        let needed = eval.needed(mask);
+        Problem { eval, effects, obs, mask, needed }
+    }
+
+    pub fn n_cal(&self) -> usize {
+        self.mask.iter().filter(|m| **m).count()
+    }
+
+    /// Evaluates a state.
+    pub fn evaluate(&self, state: &State) -> Result<Evaluation> {
+        let model = self.eval.evaluate(state, &self.needed)?;
+        let r: Vec<f64> = self.obs.iter().zip(&model).zip(self.mask).filter(|(_, m)| **m).map(|((o, v), _)| residual::weighted(o, *v)).collect();
+        if r.iter().any(|x| !x.is_finite()) {
+            return Err(Error::Numerical("non-finite residual".into()));
+        }
+        Ok(Evaluation { model, r })
+    }
+
+    /// `base` with the free parameters set from internal values `x`.
+    pub fn state_with(&self, base: &State, free: &[Free], x: &[f64]) -> State {
+        let mut s = base.clone();
+        for (f, &xi) in free.iter().zip(x) {
+            let e = &self.effects[f.effect];
+            let p = s[f.effect].get_or_insert_with(|| e.params.iter().map(|p| p.nominal).collect());
+            p[f.param] = e.params[f.param].transform.to_physical(xi);
+        }
+        s
+    }
+
+    /// Current internal values of the free parameters in `state` (nominal where off).
+    pub fn internal(&self, state: &State, free: &[Free]) -> Vec<f64> {
+        free.iter()
+            .map(|f| {
+                let par = &self.effects[f.effect].params[f.param];
+                let p = state[f.effect].as_ref().map_or(par.nominal, |v| v[f.param]);
+                par.transform.to_internal(p)
+            })
+            .collect()
+    }
+
+    fn prior(&self, free: &[Free], x: &[f64]) -> Vec<f64> {
+        free.iter().zip(x).map(|(f, xi)| {
+            let p = &self.effects[f.effect].params[f.param];
+            (xi - p.internal_nominal()) / p.prior_sigma
+        }).collect()
+    }
+
+    /// One-sided finite-difference Jacobian of the calibration residuals at `x` (columns in
+    /// parallel). The step goes away from the nearer bound.
+    pub fn jacobian(&self, base: &State, free: &[Free], x: &[f64], at: &Evaluation) -> Result<DMatrix<f64>> {
+        Ok(self.jacobian_points(base, free, x, at)?.0)
+    }
+
+    /// [`Problem::jacobian`] and the evaluated points (x + h e_j, evaluation).
+    fn jacobian_points(&self, base: &State, free: &[Free], x: &[f64], at: &Evaluation) -> Result<(DMatrix<f64>, Vec<(Vec<f64>, Evaluation)>)> {
+        let cols: Vec<Result<(Vec<f64>, Vec<f64>, Evaluation)>> = (0..free.len())
+            .into_par_iter()
+            .map(|j| {
+                let par = &self.effects[free[j].effect].params[free[j].param];
+                let (lo, hi) = par.internal_bounds();
+                let mut h = par.step;
+                if x[j] + h > hi || x[j] + h < lo {
+                    h = -h;
+                }
+                if x[j] + h > hi || x[j] + h < lo {
+                    h = 0.5 * (hi - lo) * h.signum();
+                }
+                let mut xp = x.to_vec();
+                xp[j] += h;
+                let e = self.evaluate(&self.state_with(base, free, &xp))?;
+                let col = e.r.iter().zip(&at.r).map(|(a, b)| (a - b) / h).collect();
+                Ok((col, xp, e))
+            })
+            .collect();
+        let n = at.r.len();
+        let mut jac = DMatrix::zeros(n, free.len());
+        let mut points = Vec::with_capacity(free.len());
+        for (j, c) in cols.into_iter().enumerate() {
+            let (c, xp, e) = c?;
+            for i in 0..n {
+                jac[(i, j)] = c[i];
+            }
+            points.push((xp, e));
+        }
+        Ok((jac, points))
+    }
+
+    fn cost(&self, free: &[Free], e: &Evaluation, x: &[f64]) -> f64 {
+        e.chi2() + self.prior(free, x).iter().map(|p| p * p).sum::<f64>()
+    }
+
+    /// Bounded Levenberg–Marquardt from internal start `x0` with `free` parameters on top of
+    /// `base` (other effects fixed). The Jacobian is refreshed by finite differences at the start,
+    /// after a failed step following Broyden rank-one updates, and at the optimum (for the
+    /// covariance, if `final_jacobian`; otherwise the last, possibly Broyden-updated, one is
+    /// returned); a finite-difference point better than the current one is taken as a step.
+    pub fn fit(&self, base: &State, free: &[Free], x0: &[f64], max_iterations: usize, final_jacobian: bool) -> Result<FitResult> {
+        let bounds: Vec<(f64, f64)> = free.iter().map(|f| self.effects[f.effect].params[f.param].internal_bounds()).collect();
+        let sig: Vec<f64> = free.iter().map(|f| self.effects[f.effect].params[f.param].prior_sigma).collect();
+        let steps: Vec<f64> = free.iter().map(|f| self.effects[f.effect].params[f.param].step.abs()).collect();
+        let k = free.len();
+        let mut x: Vec<f64> = x0.iter().zip(&bounds).map(|(v, b)| v.clamp(b.0, b.1)).collect();
+        let mut ev = self.evaluate(&self.state_with(base, free, &x))?;
+        let mut c = self.cost(free, &ev, &x);
+        let (mut jac, pts) = self.jacobian_points(base, free, &x, &ev)?;
+        let mut fresh = true;
+        let mut jac_at = x.clone();
+        if let Some((xp, ep)) = pts.into_iter().min_by(|a, b| self.cost(free, &a.1, &a.0).total_cmp(&self.cost(free, &b.1, &b.0))) {
+            if self.cost(free, &ep, &xp) < c {
+                c = self.cost(free, &ep, &xp);
+                x = xp;
+                ev = ep;
+                fresh = false;
+            }
+        }
+        let mut lambda = 1e-3;
+        let mut iterations = 0;
+        while iterations < max_iterations {
+            iterations += 1;
+            let pr = self.prior(free, &x);
+            let r = DVector::from_column_slice(&ev.r);
+            let mut a = jac.transpose() * &jac;
+            let mut g = jac.transpose() * &r;
+            for i in 0..k {
+                a[(i, i)] += 1.0 / (sig[i] * sig[i]);
+                g[i] += pr[i] / sig[i];
+            }
+            // Active set: a parameter at a bound whose descent direction points outside is held.
+            let active: Vec<bool> = (0..k).map(|i| !((x[i] <= bounds[i].0 && g[i] > 0.0) || (x[i] >= bounds[i].1 && g[i] < 0.0))).collect();
+            let mut step: Option<(Vec<f64>, Evaluation, f64)> = None;
+            let mut tiny = false;
+            while lambda < 1e8 {
+                let Some(delta) = damped_step(&a, &g, &active, lambda) else { lambda *= 10.0; continue };
+                let xn: Vec<f64> = (0..k).map(|i| (x[i] + delta[i]).clamp(bounds[i].0, bounds[i].1)).collect();
+                if (0..k).all(|i| (xn[i] - x[i]).abs() < 0.02 * steps[i]) {
+                    tiny = true;
+                    break;
+                }
+                match self.evaluate(&self.state_with(base, free, &xn)) {
+                    Ok(en) if self.cost(free, &en, &xn) < c => {
+                        let cn = self.cost(free, &en, &xn);
+                        step = Some((xn, en, cn));
+                        lambda = (lambda / 4.0).max(1e-9);
+                        break;
+                    }
+                    _ if !fresh => break,
+                    _ => lambda *= 4.0,
+                }
+            }
+            let Some((xn, en, cn)) = step else {
+                if fresh || tiny {
+                    break;
+                }
+                // The Broyden-updated Jacobian failed: refresh it and try again.
+                jac = self.jacobian(base, free, &x, &ev)?;
+                jac_at = x.clone();
+                fresh = true;
+                continue;
+            };
+            let rel = (c - cn) / c.max(1e-300);
+            let small = (0..k).all(|i| (xn[i] - x[i]).abs() < 0.2 * steps[i]);
+            broyden(&mut jac, &x, &xn, &ev.r, &en.r);
+            fresh = false;
+            x = xn;
+            ev = en;
+            c = cn;
+            if rel < 1e-5 || (small && rel < 1e-3) {
+                break;
+            }
+        }
+        if final_jacobian && (!fresh || jac_at != x) {
+            jac = self.jacobian(base, free, &x, &ev)?;
+        }
+        let state = self.state_with(base, free, &x);
+        let prior = self.prior(free, &x).iter().map(|p| p * p).sum();
+        Ok(FitResult { x, state, eval: ev, prior, jacobian: jac, iterations })
+    }
+}
+
+/// Broyden rank-one update J ← J + (Δr − J Δx) Δxᵀ / (Δxᵀ Δx).
+fn broyden(jac: &mut DMatrix<f64>, x: &[f64], xn: &[f64], r: &[f64], rn: &[f64]) {
+    let dx = DVector::from_iterator(x.len(), x.iter().zip(xn).map(|(a, b)| b - a));
+    let nn = dx.norm_squared();
+    if nn <= 0.0 {
+        return;
+    }
+    let dr = DVector::from_iterator(r.len(), r.iter().zip(rn).map(|(a, b)| b - a));
+    let u = (dr - &*jac * &dx) / nn;
+    *jac += u * dx.transpose();
+}
+
+/// Solves (A + λ diag A) δ = −g over the active parameters (δ = 0 for held ones).
+fn damped_step(a: &DMatrix<f64>, g: &DVector<f64>, active: &[bool], lambda: f64) -> Option<Vec<f64>> {
+    let idx: Vec<usize> = (0..active.len()).filter(|&i| active[i]).collect();
+    let mut out = vec![0.0; active.len()];
+    if idx.is_empty() {
+        return Some(out);
+    }
+    let m = DMatrix::from_fn(idx.len(), idx.len(), |i, j| a[(idx[i], idx[j])] + if i == j { lambda * a[(idx[i], idx[i])].max(1e-12) } else { 0.0 });
+    let rhs = DVector::from_iterator(idx.len(), idx.iter().map(|&i| -g[i]));
+    let d = m.cholesky()?.solve(&rhs);
+    for (k, &i) in idx.iter().enumerate() {
+        out[i] = d[k];
+    }
+    Some(out)
+}
+
+/// Posterior covariance (JᵀJ + diag σ_prior⁻²)⁻¹ of the internal parameters.
+pub fn covariance(jac: &DMatrix<f64>, effects: &[Effect], free: &[Free]) -> Option<DMatrix<f64>> {
+    let mut a = jac.transpose() * jac;
+    for (i, f) in free.iter().enumerate() {
+        let s = effects[f.effect].params[f.param].prior_sigma;
+        a[(i, i)] += 1.0 / (s * s);
+    }
+    a.try_inverse()
+}
+
+/// Linearised best reduction of Σr² from columns `j` (n × k) with the prior σ, bounded: the
+/// predicted Δχ² and step δ (internal units) from x at `x0`.
+pub fn linear_prediction(r: &[f64], j: &DMatrix<f64>, sigma: &[f64], x: &[f64], bounds: &[(f64, f64)]) -> (f64, Vec<f64>) {
+    let k = j.ncols();
+    let rv = DVector::from_column_slice(r);
+    let mut a = j.transpose() * j;
+    for i in 0..k {
+        a[(i, i)] += 1.0 / (sigma[i] * sigma[i]);
+    }
+    let g = j.transpose() * &rv;
+    let Some(d) = a.cholesky().map(|c| c.solve(&(-&g))) else { return (0.0, vec![0.0; k]) };
+    let d: Vec<f64> = (0..k).map(|i| (x[i] + d[i]).clamp(bounds[i].0, bounds[i].1) - x[i]).collect();
+    let after = &rv + j * DVector::from_column_slice(&d);
+    (rv.norm_squared() - after.norm_squared(), d)
+}

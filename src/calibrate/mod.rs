@@ -1,0 +1,154 @@
+//! Calibration against measured data: residual → missing effect → refit → before/after report.
+//!
+//! Pipeline: measured observations ([`measured`], one flat CSV format) are reproduced by the
+//! model the way they were measured ([`evaluate`]); weighted residuals ([`residual`]) are traced
+//! to the effects of a library of model extensions ([`effects`], each a real change of the
+//! physics written as model-file overrides, off in the nominal model) by finite-difference
+//! sensitivities; effects are added greedily by bounded least squares and an information
+//! criterion ([`select`], [`fit`]); the result is reported on the calibration observations and
+//! on held-out ones, and the calibrated model is written as a model file ([`report`]).
+
+pub mod convert;
+pub mod effects;
+pub mod evaluate;
+pub mod fit;
+pub mod measured;
+pub mod report;
+pub mod residual;
+pub mod select;
+
+pub use evaluate::{Grid, Setup, State};
+pub use measured::{Filter, Kind, Observation};
+pub use report::Report;
+pub use select::SelectOptions;
+
+use crate::error::{Error, Result};
+use crate::fem::Bridge;
+use crate::irregular::DragOptions;
+use crate::solve::PontoonHydro;
+use effects::Effect;
+use evaluate::Evaluator;
+use fit::Problem;
+
+/// Everything a calibration run needs.
+#[derive(Debug, Clone)]
+pub struct Input {
+    pub setup: Setup,
+    pub observations: Vec<Observation>,
+    /// Measured files read (for the report).
+    pub sources: Vec<String>,
+    /// Effect names (groups allowed); empty: [`effects::DEFAULT_EFFECTS`].
+    pub effects: Vec<String>,
+    /// Holdout filters; empty: [`measured::default_holdout`].
+    pub holdout: Vec<Filter>,
+    /// Analysis settings while fitting (e.g. `analysis.n_omega=120`, drag tolerance 2e-2).
+    pub fit_grid: Grid,
+    /// Settings of the reported before/after values (the model's own grid); `None`: as fitted.
+    pub report_grid: Option<Grid>,
+    pub select: SelectOptions,
+    /// Named extra models to report on all observations: (name, overrides).
+    pub comparisons: Vec<(String, Vec<String>)>,
+    /// Named reference model values (same format as the measured data), e.g. the paper's own.
+    pub references: Vec<(String, Vec<Observation>)>,
+}
+
+impl Input {
+    /// Default settings for `setup` and `observations`: all default effects, default holdout,
+    /// fit on `n_omega` frequencies with drag tolerance 2e-2 (stds within 1e-4 of the converged ones), report on the model's own grid.
+    pub fn new(setup: Setup, observations: Vec<Observation>, fit_n_omega: Option<usize>) -> Input {
+        let fit_drag = DragOptions { tol: 2e-2, ..Default::default() };
+        let fit_grid = Grid { overrides: fit_n_omega.map(|n| vec![format!("analysis.n_omega={n}")]).unwrap_or_default(), drag: fit_drag };
+        Input {
+            setup,
+            observations,
+            sources: Vec::new(),
+            effects: Vec::new(),
+            holdout: Vec::new(),
+            fit_grid,
+            report_grid: Some(Grid { overrides: Vec::new(), drag: DragOptions::default() }),
+            select: SelectOptions::default(),
+            comparisons: Vec::new(),
+            references: Vec::new(),
+        }
+    }
+}
+
+/// Frequency range of the coupled database if the model names one.
+fn coupled_range(setup: &Setup) -> Option<(f64, f64)> {
+    let file = setup.load(&["hydrodynamics.interaction=true".into()]).ok()?;
+    let bridge = Bridge::build(&file).ok()?;
+    PontoonHydro::load(&bridge).ok().map(|h| h.omega_range())
+}
+
+/// The candidate effects of a run.
+pub fn candidates(input: &Input) -> Result<Vec<Effect>> {
+    let file = input.setup.load(&[])?;
+    let lib = effects::library(&file, file.model.hydrodynamics.coupled.as_ref().and_then(|_| coupled_range(&input.setup)));
+    let names: Vec<String> = if input.effects.is_empty() { effects::DEFAULT_EFFECTS.iter().map(|s| s.to_string()).collect() } else { input.effects.clone() };
+    effects::choose(&lib, &names)
+}
+
+/// Holdout mask (true = held out) and its description.
+pub fn holdout_mask(input: &Input) -> (Vec<bool>, String) {
+    if input.holdout.is_empty() {
+        return measured::default_holdout(&input.observations);
+    }
+    let mask = input.observations.iter().map(|o| input.holdout.iter().any(|f| f.matches(o))).collect();
+    (mask, input.holdout.iter().map(Filter::spec).collect::<Vec<_>>().join(" or "))
+}
+
+/// Runs the calibration and assembles the report (nothing is written).
+pub fn calibrate(input: &Input) -> Result<Report> {
+    let t0 = std::time::Instant::now();
+    let effects = candidates(input)?;
+    let (held, holdout_text) = holdout_mask(input);
+    let cal: Vec<bool> = held.iter().map(|h| !h).collect();
+    if !cal.iter().any(|c| *c) {
+        return Err(Error::Usage(format!("--holdout {holdout_text}: no calibration observations left")));
+    }
+    let obs = &input.observations;
+    let fit_eval = Evaluator::new(&input.setup, &effects, obs, input.fit_grid.clone())?;
+    let prob = Problem::new(&fit_eval, &effects, obs, &cal);
+    let sel = select::select(&prob, &effects, &input.select)?;
+    let mut sel_notes = sel.notes.clone();
+    let fit_runs = fit_eval.runs();
+    let all = vec![true; fit_eval.groups.len()];
+    let off: State = vec![None; effects.len()];
+    let (before, after, notes) = match &input.report_grid {
+        Some(g) => {
+            let ev = Evaluator::new(&input.setup, &effects, obs, g.clone())?;
+            let b = ev.evaluate(&off, &all)?;
+            let a = ev.evaluate(&sel.state, &all)?;
+            let mut n = fit_eval.notes();
+            n.append(&mut sel_notes.clone());
+            n.extend(ev.notes());
+            (b, a, n)
+        }
+        None => {
+            let mut n = fit_eval.notes();
+            n.append(&mut sel_notes);
+            (fit_eval.evaluate(&off, &all)?, fit_eval.evaluate(&sel.state, &all)?, n)
+        }
+    };
+    let mut comparisons = Vec::new();
+    for (name, ov) in &input.comparisons {
+        let mut g = input.report_grid.clone().unwrap_or_else(|| input.fit_grid.clone());
+        g.overrides.extend(ov.iter().cloned());
+        let ev = Evaluator::new(&input.setup, &effects, obs, g)?;
+        comparisons.push((name.clone(), ov.clone(), ev.evaluate(&off, &all)?));
+    }
+    let ctx = report::Context {
+        input,
+        effects: &effects,
+        selection: &sel,
+        holdout: &held,
+        holdout_text,
+        before: &before,
+        after: &after,
+        comparisons: &comparisons,
+        notes,
+        fit_runs,
+        seconds: t0.elapsed().as_secs_f64(),
+    };
+    report::build(&ctx)
+}
