@@ -32,3 +32,4 @@ pub mod solve;
 pub mod irregular;
 pub mod figures;
 pub mod report;
+pub mod calibrate;

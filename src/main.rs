@@ -36,6 +36,8 @@ enum Command {
     Bench(cli::bench::Args),
     /// Time-domain verification: a sea state, a regular wave or a decay test (Cummins, Newmark).
     Time(cli::time::Args),
+    /// Calibrate against measured data: residuals, missing effects, refit, before/after report.
+    Calibrate(cli::calibrate::Args),
 }
 
 fn run(cli: &Cli) -> floatbridge::Result<()> {
@@ -50,6 +52,7 @@ fn run(cli: &Cli) -> floatbridge::Result<()> {
         Command::Bench(a) => cli::bench::run(a),
         Command::Matrices(a) => cli::matrices::run(a),
         Command::Time(a) => cli::time::run(a),
+        Command::Calibrate(a) => cli::calibrate::run(a),
     }
 }
 
