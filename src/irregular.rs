@@ -229,18 +229,22 @@ fn relative_velocity_std(tf: &TransferFunctions, dirs: &[DirectionWeight], wave:
     Ok(var.into_iter().map(|v| v.map(f64::sqrt)).collect())
 }
 
+/// The sea state's current in the axes `frame` (columns = axes in global) [m/s]; zero without
+/// current. This is the mean relative velocity of the water at a fixed drag element.
+pub fn current_in_axes(sea: Option<&SeaState>, frame: &nalgebra::Matrix3<f64>) -> [f64; 3] {
+    match sea.and_then(|s| s.current.as_ref()) {
+        Some(c) => {
+            let v = c.velocity();
+            let l = frame.transpose() * Vector3::new(v[0], v[1], 0.0);
+            [l[0], l[1], 0.0]
+        }
+        None => [0.0; 3],
+    }
+}
+
 /// Mean relative velocity (current) at each drag element, pontoon axes.
 fn mean_velocity(sea: &SeaState, drag: &[DragElement]) -> Vec<[f64; 3]> {
-    drag.iter()
-        .map(|d| match &sea.current {
-            Some(c) => {
-                let v = c.velocity();
-                let l = d.frame.transpose() * Vector3::new(v[0], v[1], 0.0);
-                [l[0], l[1], 0.0]
-            }
-            None => [0.0; 3],
-        })
-        .collect()
+    drag.iter().map(|d| current_in_axes(Some(sea), &d.frame)).collect()
 }
 
 /// The frequency grid of the model's analysis settings [rad/s].

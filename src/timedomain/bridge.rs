@@ -251,17 +251,7 @@ impl ReducedBridge {
 
     /// Mean current along the pontoon axes at every drag point [m/s] (zero without current).
     pub fn mean_current(&self, sea: Option<&SeaState>) -> Vec<[f64; 3]> {
-        self.drag
-            .iter()
-            .map(|d| match sea.and_then(|s| s.current.as_ref()) {
-                Some(c) => {
-                    let v = c.velocity();
-                    let l = d.frame.transpose() * Vector3::new(v[0], v[1], 0.0);
-                    [l[0], l[1], 0.0]
-                }
-                None => [0.0; 3],
-            })
-            .collect()
+        self.drag.iter().map(|d| crate::irregular::current_in_axes(sea, &d.frame)).collect()
     }
 }
 
