@@ -85,3 +85,9 @@ pub fn found(report: &Report, effect: &str, param: &str) -> (f64, f64) {
 pub fn names(report: &Report) -> Vec<String> {
     report.effects.iter().map(|e| e.name.clone()).collect()
 }
+
+/// As [`measured`] with the default uncertainties multiplied by `scale`.
+pub fn measured_scaled(setup: &Setup, template: &[Observation], variant: &[&str], seed: u64, scale: f64) -> Vec<Observation> {
+    let v: Vec<String> = variant.iter().map(|s| s.to_string()).collect();
+    synthesize(setup, template, &v, seed, &|o: &Observation, x: f64| scale * default_uncertainty(o, x)).expect("synthetic data")
+}

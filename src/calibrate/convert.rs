@@ -111,20 +111,14 @@ impl Table {
     }
 }
 
-fn obs(kind: Kind, case: &str, q: Option<Quantity>, position: &str, label: &str, direction: Option<f64>, value: f64, uncertainty: f64, source: String) -> Observation {
-    Observation {
-        kind,
-        case: case.into(),
-        response: q,
-        position: position.into(),
-        label: label.into(),
-        direction_deg: direction,
-        period_s: None,
-        value,
-        uncertainty,
-        unit: expected_unit(kind, q),
-        source,
-    }
+/// A measured natural period with relative uncertainty `rel`.
+fn period(case: &str, label: &str, value: f64, rel: f64, source: String) -> Observation {
+    Observation { kind: Kind::Period, case: case.into(), response: None, position: String::new(), label: label.into(), direction_deg: None, period_s: None, value, uncertainty: rel * value, unit: expected_unit(Kind::Period, None), source }
+}
+
+/// A measured std of test `case` at the paper's declared direction −90°.
+fn std_obs(case: &str, q: Quantity, position: &str, value: f64, uncertainty: f64, source: String) -> Observation {
+    Observation { kind: Kind::Std, case: case.into(), response: Some(q), position: position.into(), label: String::new(), direction_deg: Some(-90.0), period_s: None, value, uncertainty, unit: expected_unit(Kind::Std, Some(q)), source }
 }
 
 /// Table 5: measured natural periods (labels of the f_EI = 1.16 column, whose row order follows
@@ -140,9 +134,9 @@ fn table5(dir: &Path) -> Result<(Vec<Observation>, Vec<Observation>)> {
         let decay = label == "Y2";
         let (case, rel) = if decay { ("", DECAY_PERIOD) } else { ("532", PEAK_PERIOD) };
         let src = format!("{}:{}", t.file, row.0);
-        meas.push(obs(Kind::Period, case, None, "", label, None, v, rel * v, src.clone()));
+        meas.push(period(case, label, v, rel, src.clone()));
         if let Some(m) = t.number(row, "period_fei116_s")? {
-            refs.push(obs(Kind::Period, case, None, "", label, None, m, rel * m, src));
+            refs.push(period(case, label, m, rel, src));
         }
     }
     Ok((meas, refs))
@@ -158,10 +152,10 @@ fn table6(dir: &Path) -> Result<(Vec<Observation>, Vec<Observation>)> {
         let case = t.cell(row, "test")?;
         let src = format!("{}:{}", t.file, row.0);
         if let Some(v) = t.number(row, "measured")? {
-            meas.push(obs(Kind::Std, case, Some(q), pos, "", Some(-90.0), v, 0.0, src.clone()));
+            meas.push(std_obs(case, q, pos, v, 0.0, src.clone()));
         }
         if let Some(m) = t.number(row, "simo_riflex_m89p5")? {
-            refs.push(obs(Kind::Std, case, Some(q), pos, "", Some(-90.0), m, 1.0, src));
+            refs.push(std_obs(case, q, pos, m, 1.0, src));
         }
     }
     Ok((meas, refs))
@@ -186,10 +180,10 @@ fn table8(dir: &Path) -> Result<(Vec<Observation>, Vec<Observation>)> {
             let pos = t.cell(row, "position")?;
             let src = format!("{}:{}", t.file, row.0);
             if let Some(v) = t.number(row, &format!("measured_{case}"))? {
-                meas.push(obs(Kind::Std, case, Some(q), pos, "", Some(-90.0), v * h, 0.0, src.clone()));
+                meas.push(std_obs(case, q, pos, v * h, 0.0, src.clone()));
             }
             if let Some(m) = t.number(row, &format!("simo_riflex_{case}"))? {
-                refs.push(obs(Kind::Std, case, Some(q), pos, "", Some(-90.0), m * h, 1.0, src));
+                refs.push(std_obs(case, q, pos, m * h, 1.0, src));
             }
         }
     }

@@ -357,7 +357,7 @@ pub fn library(file: &ModelFile, coupled_range: Option<(f64, f64)>) -> Vec<Effec
         lib.push(Effect::new(
             "hydrodynamic_interaction",
             "switch between the single-pontoon databases and the coupled multi-body database (hydrodynamics.interaction); with it on, the analysis grid is restricted to the coupled database's frequency range",
-            EffectKind::Interaction { on, omega_range: [a[0].max(lo), a[1].min(hi)] },
+            EffectKind::Interaction { on, omega_range: [a[0].max(lo * (1.0 + 1e-9)), a[1].min(hi * (1.0 - 1e-9))] },
             Vec::new(),
             Influence::DYNAMIC,
         ));

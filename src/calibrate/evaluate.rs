@@ -217,10 +217,8 @@ impl<'a> Evaluator<'a> {
             .iter()
             .map(|o| {
                 let (m, exact) = find_mode(&modes, &o.label, o.value).ok_or_else(|| Error::input(&o.source, "label", format!("no mode of type {} among the first {} modes", o.label, modes.len())))?;
-                if !exact {
-                    if let Ok(mut n) = self.notes.lock() {
-                        n.insert(format!("mode {} not found by label in some evaluations; matched the {} mode nearest to the measured period", o.label, m.label));
-                    }
+                if let (false, Ok(mut n)) = (exact, self.notes.lock()) {
+                    n.insert(format!("mode {} not found by label in some evaluations; matched the {} mode nearest to the measured period", o.label, m.label));
                 }
                 Ok(m.damped_period)
             })
@@ -236,10 +234,7 @@ pub fn modes_for_labels(bridge: &Bridge, n: usize, frequency_dependent: bool, la
     let mut got = loop {
         match modes(bridge, n, frequency_dependent) {
             Ok(m) => break m,
-            Err(e) if n > 4 => {
-                let _ = e;
-                n -= 2;
-            }
+            Err(_) if n > 4 => n -= 2,
             Err(e) => return Err(e),
         }
     };

@@ -10,6 +10,9 @@ use crate::error::{Error, Result};
 use nalgebra::{DMatrix, DVector};
 use rayon::prelude::*;
 
+/// An evaluated point: internal parameters and their evaluation.
+type Point = (Vec<f64>, Evaluation);
+
 /// A fitted parameter: parameter `param` of effect `effect`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Free {
@@ -112,8 +115,8 @@ impl<'a> Problem<'a> {
     }
 
     /// [`Problem::jacobian`] and the evaluated points (x + h e_j, evaluation).
-    fn jacobian_points(&self, base: &State, free: &[Free], x: &[f64], at: &Evaluation) -> Result<(DMatrix<f64>, Vec<(Vec<f64>, Evaluation)>)> {
-        let cols: Vec<Result<(Vec<f64>, Vec<f64>, Evaluation)>> = (0..free.len())
+    fn jacobian_points(&self, base: &State, free: &[Free], x: &[f64], at: &Evaluation) -> Result<(DMatrix<f64>, Vec<Point>)> {
+        let cols: Vec<Result<(Vec<f64>, Point)>> = (0..free.len())
             .into_par_iter()
             .map(|j| {
                 let par = &self.effects[free[j].effect].params[free[j].param];
@@ -129,18 +132,18 @@ impl<'a> Problem<'a> {
                 xp[j] += h;
                 let e = self.evaluate(&self.state_with(base, free, &xp))?;
                 let col = e.r.iter().zip(&at.r).map(|(a, b)| (a - b) / h).collect();
-                Ok((col, xp, e))
+                Ok((col, (xp, e)))
             })
             .collect();
         let n = at.r.len();
         let mut jac = DMatrix::zeros(n, free.len());
         let mut points = Vec::with_capacity(free.len());
         for (j, c) in cols.into_iter().enumerate() {
-            let (c, xp, e) = c?;
+            let (c, point) = c?;
             for i in 0..n {
                 jac[(i, j)] = c[i];
             }
-            points.push((xp, e));
+            points.push(point);
         }
         Ok((jac, points))
     }
@@ -165,13 +168,12 @@ impl<'a> Problem<'a> {
         let (mut jac, pts) = self.jacobian_points(base, free, &x, &ev)?;
         let mut fresh = true;
         let mut jac_at = x.clone();
-        if let Some((xp, ep)) = pts.into_iter().min_by(|a, b| self.cost(free, &a.1, &a.0).total_cmp(&self.cost(free, &b.1, &b.0))) {
-            if self.cost(free, &ep, &xp) < c {
-                c = self.cost(free, &ep, &xp);
-                x = xp;
-                ev = ep;
-                fresh = false;
-            }
+        let best = pts.into_iter().map(|(xp, ep)| (self.cost(free, &ep, &xp), xp, ep)).min_by(|a, b| a.0.total_cmp(&b.0));
+        if let Some((cp, xp, ep)) = best.filter(|b| b.0 < c) {
+            c = cp;
+            x = xp;
+            ev = ep;
+            fresh = false;
         }
         let mut lambda = 1e-3;
         let mut iterations = 0;

@@ -343,7 +343,7 @@ pub fn build(c: &Context) -> Result<Report> {
         .collect();
     let calibrated_overrides = effects.iter().flat_map(|e| e.overrides.clone()).collect();
     let run = RunInfo {
-        model: c.input.setup.model_path.display().to_string(),
+        model: display_path(&c.input.setup.model_path),
         model_overrides: c.input.setup.overrides.clone(),
         measured: c.input.sources.clone(),
         fit_grid: c.input.fit_grid.overrides.clone(),
@@ -359,7 +359,11 @@ pub fn build(c: &Context) -> Result<Report> {
         holdout_before: ErrorSummary::of(obs, c.before, c.holdout),
         holdout_after: ErrorSummary::of(obs, c.after, c.holdout),
         observations,
-        criterion: "extended BIC (Chen & Chen 2008, gamma = 1): chi2 + K ln n + 2 ln C(p, m); an effect is added only if it lowers it".into(),
+        criterion: if c.input.select.overdispersion {
+            "extended BIC (Chen & Chen 2008, gamma = 1), EBIC = chi2 + K ln n + 2 ln C(p, m), with chi2 changes divided by the overdispersion c = max(1, chi2/(n - K)) of the larger model; an effect is added only if it lowers it".into()
+        } else {
+            "extended BIC (Chen & Chen 2008, gamma = 1), EBIC = chi2 + K ln n + 2 ln C(p, m); an effect is added only if it lowers it".into()
+        },
         holdout: c.holdout_text.clone(),
         residual_remains,
         chi2_p_value: p_value,
@@ -448,6 +452,7 @@ impl Report {
         self.md_effects(&mut s);
         self.md_rejected(&mut s);
         self.md_tables(&mut s);
+        self.md_trace(&mut s);
         self.md_rounds(&mut s);
         self.md_sensitivity(&mut s);
         if !self.notes.is_empty() {
@@ -516,7 +521,8 @@ impl Report {
             let _ = writeln!(s, "| {} | {:.2} | {:.1} % | {} | {} | {} |", r.name, r.best_fit_improvement, 100.0 * r.weighted_error_reduction, p.join(", "), r.method, r.reason);
         }
         if !self.aliases.is_empty() {
-            let _ = writeln!(s, "\nEffects the data cannot tell apart at the nominal model (|cos| of their residual patterns ≥ 0.9): {}.", self.aliases.iter().map(|a| format!("{} ~ {} ({:+.3})", a.a, a.b, a.rho)).collect::<Vec<_>>().join(", "));
+            let more = if self.aliases.len() > 8 { format!(" and {} more pairs (report.json)", self.aliases.len() - 8) } else { String::new() };
+            let _ = writeln!(s, "\nEffects the data cannot tell apart at the nominal model (|cos| of their residual patterns ≥ 0.9): {}{more}.", self.aliases.iter().take(8).map(|a| format!("{} ~ {} ({:+.3})", a.a, a.b, a.rho)).collect::<Vec<_>>().join(", "));
         }
         s.push('\n');
     }
@@ -593,6 +599,26 @@ impl Report {
             let n = v.len() as f64;
             let mean = |f: &dyn Fn(&ObservationReport) -> f64| v.iter().map(|o| f(o)).sum::<f64>() / n;
             let _ = writeln!(s, "| {t} | {} | {:.2} | {:.2} | {:.1} | {:.1} |", v.len(), mean(&|o| o.before / o.measured), mean(&|o| o.after / o.measured), mean(&|o| o.r_before.abs()), mean(&|o| o.r_after.abs()));
+        }
+        s.push('\n');
+    }
+
+    /// The largest residuals of the nominal model and what each candidate does to them.
+    fn md_trace(&self, s: &mut String) {
+        let cal: Vec<(usize, &ObservationReport)> = self.observations.iter().filter(|o| !o.holdout).enumerate().collect();
+        let mut worst: Vec<(usize, &ObservationReport)> = cal.clone();
+        worst.sort_by(|a, b| b.1.r_before.abs().total_cmp(&a.1.r_before.abs()));
+        worst.truncate(6);
+        if worst.is_empty() || self.sensitivity.is_empty() {
+            return;
+        }
+        let _ = writeln!(s, "## Trace of the largest residuals\n");
+        let _ = writeln!(s, "Weighted residual r of the nominal model, and its change for one prior σ of each candidate (switch: toggled), from the finite-difference sensitivities; a candidate explains a residual when its change has the opposite sign and a comparable size.\n");
+        let _ = writeln!(s, "| candidate | {} |", worst.iter().map(|(_, o)| format!("{} (r = {:+.1})", short_id(o), o.r_before)).collect::<Vec<_>>().join(" | "));
+        let _ = writeln!(s, "|---|{}", "---|".repeat(worst.len()));
+        for v in &self.sensitivity {
+            let cells: Vec<String> = worst.iter().map(|(k, _)| format!("{:+.2}", v.per_prior_sigma[*k])).collect();
+            let _ = writeln!(s, "| {}.{} | {} |", v.effect, v.parameter, cells.join(" | "));
         }
         s.push('\n');
     }
@@ -690,13 +716,8 @@ pub fn calibrated_model(input: &Input, overrides: &[String], out_dir: &Path, hea
         }
         Ok(())
     };
-    if let Some(toml::Value::Table(t)) = table.get_mut("pontoon_type") {
-        if let Some(v) = t.get_mut("hydro") {
-            rebase(v)?;
-        }
-    }
-    if let Some(toml::Value::Table(t)) = table.get_mut("hydrodynamics") {
-        if let Some(v) = t.get_mut("coupled") {
+    for (section, key) in [("pontoon_type", "hydro"), ("hydrodynamics", "coupled")] {
+        if let Some(v) = table.get_mut(section).and_then(|t| t.as_table_mut()).and_then(|t| t.get_mut(key)) {
             rebase(v)?;
         }
     }
@@ -734,4 +755,10 @@ fn rebased(from_dir: &Path, rel: &str, to_dir: &Path) -> Result<String> {
     }
     out.push(name);
     Ok(out.display().to_string())
+}
+
+/// A path relative to the current directory when it lies below it.
+fn display_path(p: &Path) -> String {
+    let cwd = std::env::current_dir().unwrap_or_default();
+    p.strip_prefix(&cwd).unwrap_or(p).display().to_string()
 }

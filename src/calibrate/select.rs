@@ -7,9 +7,8 @@
 //!    model: linearised from the nominal sensitivities, then checked by one real evaluation each
 //!    (at the linearised optimum; at the scan values of effects whose first derivative vanishes at
 //!    the nominal value by symmetry, such as a direction offset from beam sea; a switch toggled).
-//!    The best candidate is fitted jointly with the effects already chosen (bounded
-//!    Levenberg–Marquardt, [`super::fit`]) and accepted if the criterion improves; if not, the next
-//!    one or two are tried before the search stops. Rejected candidates keep the improvement they
+//!    The best two are fitted jointly with the effects already chosen (bounded Levenberg–Marquardt,
+//!    [`super::fit`]); the better fit is accepted if the criterion improves, else the search stops. Rejected candidates keep the improvement they
 //!    offered on top of the final model.
 //! 3. Criterion: the extended BIC (Chen & Chen 2008, γ = 1),
 //!    EBIC = χ² + K ln n + 2 ln C(p, m), with χ² the weighted residual sum of squares of the n
@@ -30,7 +29,7 @@ use rayon::prelude::*;
 /// Selection settings.
 #[derive(Debug, Clone)]
 pub struct SelectOptions {
-    /// Candidates tried per round, best first, until one is accepted.
+    /// Candidates fitted per round (the best by their evaluated Δχ²); the best fit is tested.
     pub fits_per_round: usize,
     /// Most effects added.
     pub max_effects: usize,
@@ -145,12 +144,13 @@ pub fn ebic(chi2: f64, k: usize, n: usize, m: usize, p: usize) -> f64 {
     chi2 + k as f64 * (n.max(1) as f64).ln() + 2.0 * ln_choose(p, m.min(p))
 }
 
-/// Change of the criterion when a model with χ² `chi2_cur`, `k_cur` parameters and `m_cur` effects
-/// grows by one effect to `chi2_new`, `k_new`. With `overdispersion` the χ² difference is divided
+/// Change of the criterion when a model with (χ², K) = `cur` and `m_cur` effects grows by one
+/// effect to `new`. With `overdispersion` the χ² difference is divided
 /// by ĉ = max(1, χ²_new/(n − k_new)), the residual scatter of the larger model in units of the
 /// stated uncertainties (the quasi-likelihood correction of Burnham & Anderson): when the data
 /// scatter more than their uncertainties say, an effect must explain more than that scatter.
-pub fn criterion_change(chi2_cur: f64, chi2_new: f64, k_cur: usize, k_new: usize, m_cur: usize, n: usize, p: usize, overdispersion: bool) -> f64 {
+pub fn criterion_change(cur: (f64, usize), new: (f64, usize), m_cur: usize, n: usize, p: usize, overdispersion: bool) -> f64 {
+    let ((chi2_cur, k_cur), (chi2_new, k_new)) = (cur, new);
     let c_hat = if overdispersion && n > k_new { (chi2_new / (n - k_new) as f64).max(1.0) } else { 1.0 };
     let penalty = ebic(0.0, k_new, n, m_cur + 1, p) - ebic(0.0, k_cur, n, m_cur, p);
     (chi2_new - chi2_cur) / c_hat + penalty
@@ -315,6 +315,9 @@ impl Ctx<'_, '_> {
     }
 }
 
+/// A fitted trial model: its free parameters, state and evaluation.
+type Trial = (Vec<Free>, State, Evaluation);
+
 fn k_of(effects: &[Effect], chosen: &[usize]) -> usize {
     chosen.iter().map(|&e| effects[e].dof()).sum()
 }
@@ -340,32 +343,45 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
         let mut round = Round { chi2_before: eval.chi2(), entries: Vec::new(), winner: None };
         let mut accepted = false;
         let order: Vec<usize> = (0..entries.len()).filter(|&i| effects[entries[i].effect].writable && entries[i].best() > 1e-9).take(ctx.opts.fits_per_round).collect();
-        for i in order {
+        // Fit the best few jointly with the effects already chosen (in parallel), keep the best.
+        let fits: Vec<(usize, Result<Trial>)> = order
+            .par_iter()
+            .map(|&i| {
+                let b = entries[i].effect;
+                let mut trial = state.clone();
+                trial[b] = Some(entries[i].params.clone());
+                let mut tids = ids.clone();
+                tids.push(b);
+                let r = if tids.iter().any(|&e| !effects[e].is_switch()) {
+                    ctx.joint(&trial, &tids).map(|(f, r)| (f, r.state, r.eval))
+                } else {
+                    prob.evaluate(&trial).map(|ev| (Vec::new(), trial.clone(), ev))
+                };
+                (i, r)
+            })
+            .collect();
+        let mut best: Option<(usize, Vec<Free>, State, Evaluation)> = None;
+        for (i, r) in fits {
             let b = entries[i].effect;
-            let mut trial = state.clone();
-            trial[b] = Some(entries[i].params.clone());
+            match r {
+                Ok((f, s, ev)) => {
+                    entries[i].fitted = Some(eval.chi2() - ev.chi2());
+                    entries[i].params = s[b].clone().unwrap_or_default();
+                    ctx.say(&format!("round {}: {} fitted: χ² {:.1} → {:.1}", rounds.len() + 1, effects[b].name, eval.chi2(), ev.chi2()));
+                    if best.as_ref().is_none_or(|x| ev.chi2() < x.3.chi2()) {
+                        best = Some((i, f, s, ev));
+                    }
+                }
+                Err(e) => notes.push(format!("fit with {} failed: {e}", effects[b].name)),
+            }
+        }
+        if let Some((i, tfree, tstate, teval)) = best {
+            let b = entries[i].effect;
             let mut tids = ids.clone();
             tids.push(b);
-            let fitted = if tids.iter().any(|&e| !effects[e].is_switch()) {
-                ctx.joint(&trial, &tids).map(|(f, r)| (f, r.state, r.eval))
-            } else {
-                prob.evaluate(&trial).map(|ev| (Vec::new(), trial.clone(), ev))
-            };
-            let (tfree, tstate, teval) = match fitted {
-                Ok(x) => x,
-                Err(e) => {
-                    notes.push(format!("fit with {} failed: {e}", effects[b].name));
-                    continue;
-                }
-            };
-            entries[i].fitted = Some(eval.chi2() - teval.chi2());
-            entries[i].params = tstate[b].clone().unwrap_or_default();
-            let d_ebic = criterion_change(eval.chi2(), teval.chi2(), k_of(effects, &ids), k_of(effects, &tids), ids.len(), n, p, ctx.opts.overdispersion);
+            let d_ebic = criterion_change((eval.chi2(), k_of(effects, &ids)), (teval.chi2(), k_of(effects, &tids)), ids.len(), n, p, ctx.opts.overdispersion);
             let accept = d_ebic < 0.0;
-            ctx.say(&format!(
-                "round {}: {} → χ² {:.1} → {:.1}, ΔEBIC {:+.1}: {} ({} analyses so far)",
-                rounds.len() + 1, effects[b].name, eval.chi2(), teval.chi2(), d_ebic, if accept { "accepted" } else { "rejected" }, prob.eval.runs()
-            ));
+            ctx.say(&format!("round {}: best {}, ΔEBIC {:+.1}: {} ({} analyses so far)", rounds.len() + 1, effects[b].name, d_ebic, if accept { "accepted" } else { "rejected" }, prob.eval.runs()));
             round.winner = Some((b, d_ebic, accept));
             if accept {
                 chosen.push(Chosen { effect: b, delta_chi2: eval.chi2() - teval.chi2(), delta_ebic: d_ebic });
@@ -373,7 +389,6 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
                 eval = teval;
                 free = tfree;
                 accepted = true;
-                break;
             }
         }
         round.entries = entries;
@@ -389,7 +404,7 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
         _ => ctx.rank(&state, &eval, &sensitivity, &chosen_ids),
     };
     let k = k_of(effects, &chosen_ids);
-    let crit = |delta: f64, dof: usize| criterion_change(eval.chi2(), eval.chi2() - delta, k, k + dof, chosen_ids.len(), n, p, opts.overdispersion);
+    let crit = |delta: f64, dof: usize| criterion_change((eval.chi2(), k), (eval.chi2() - delta, k + dof), chosen_ids.len(), n, p, opts.overdispersion);
     let rejected = rejections(effects, &last, &sensitivity, &crit);
     let birge = if n > k { (eval.chi2() / (n - k) as f64).sqrt().max(1.0) } else { 1.0 };
     let covariance = if free.is_empty() {
@@ -415,7 +430,7 @@ fn rejections(effects: &[Effect], last: &[RoundEntry], sens: &[Sensitivity], cri
             (None, None) => (x.predicted, "linearised"),
         };
         let mut params = x.params.clone();
-        if delta < 0.0 && !eff.is_switch() {
+        if delta <= 0.0 && !eff.is_switch() {
             // Its best fit is the model without it.
             delta = 0.0;
             params = eff.params.iter().map(|p| p.nominal).collect();

@@ -16,7 +16,7 @@ pub struct Args {
     #[command(flatten)]
     pub model: ModelArgs,
     /// Measured-data CSV (repeatable).
-    #[arg(long, value_name = "FILE.csv", required_unless_present = "convert_paper_data")]
+    #[arg(long, value_name = "FILE.csv", required_unless_present_any = ["convert_paper_data", "summarize"])]
     pub measured: Vec<PathBuf>,
     /// Candidate effects, comma separated (default: the whole library except pontoon_mass).
     #[arg(long, value_name = "LIST")]
@@ -32,6 +32,9 @@ pub struct Args {
     /// before/after values always use the model's own grid.
     #[arg(long, default_value_t = 120)]
     pub fit_n_omega: usize,
+    /// Plain EBIC: do not divide χ² changes by the overdispersion of the larger model.
+    #[arg(long)]
+    pub plain_ebic: bool,
     /// Most effects to add.
     #[arg(long, default_value_t = 6)]
     pub max_effects: usize,
@@ -50,6 +53,12 @@ pub struct Args {
     /// Also write report.md (with the title) to this file.
     #[arg(long, value_name = "FILE")]
     pub markdown: Option<PathBuf>,
+    /// Append to the --markdown file instead of replacing it.
+    #[arg(long)]
+    pub append: bool,
+    /// Summarise finished runs NAME=DIR/report.json (repeatable) into --markdown and exit.
+    #[arg(long, value_name = "NAME=FILE")]
+    pub summarize: Vec<String>,
     /// Convert the paper's tables in DIR (../shared/data) into the measured-data format in --out
     /// and exit.
     #[arg(long, value_name = "DIR")]
@@ -85,6 +94,9 @@ fn run_convert(args: &Args, dir: &std::path::Path) -> Result<()> {
 }
 
 pub fn run(args: &Args) -> Result<()> {
+    if !args.summarize.is_empty() {
+        return run_summary(args);
+    }
     if let Some(dir) = &args.convert_paper_data {
         return run_convert(args, dir);
     }
@@ -98,6 +110,7 @@ pub fn run(args: &Args) -> Result<()> {
     input.effects = args.effects.clone();
     input.holdout = args.holdout.iter().map(|h| Filter::parse(h)).collect::<Result<_>>()?;
     input.select.max_effects = args.max_effects;
+    input.select.overdispersion = !args.plain_ebic;
     input.comparisons = args.compare.iter().map(|c| parse_compare(c)).collect::<Result<_>>()?;
     for r in &args.reference {
         let (name, file) = r.split_once('=').ok_or_else(|| Error::Usage(format!("--reference `{r}`: expected NAME=FILE.csv")))?;
@@ -107,7 +120,9 @@ pub fn run(args: &Args) -> Result<()> {
     let report = calibrate::calibrate(&input)?;
     report.write(&args.out, &input)?;
     if let Some(md) = &args.markdown {
-        write_text_atomic(md, &report.markdown(&args.title))?;
+        let mut text = if args.append { std::fs::read_to_string(md).unwrap_or_default() } else { String::new() };
+        text.push_str(&report.markdown(&args.title));
+        write_text_atomic(md, &text)?;
     }
     if args.title != "Calibration report" {
         write_text_atomic(&args.out.join("report.md"), &report.markdown(&args.title))?;
@@ -123,5 +138,91 @@ pub fn run(args: &Args) -> Result<()> {
     }
     println!("{}", report.verdict);
     println!("wrote {}/report.json, report.md, errors.svg, calibrated.toml ({:.0} s)", args.out.display(), report.run.seconds);
+    Ok(())
+}
+
+/// Markdown summary of several calibration runs (`NAME=DIR/report.json` each): effects found,
+/// errors before/after, and the natural periods under every run and comparison model.
+pub fn summary(runs: &[(String, serde_json::Value)]) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::from("## Summary of the runs\n\n");
+    s.push_str("| run | held out | effects found (± 1σ) | calibration rms log error | calibration χ²/n | held-out rms log error | held-out χ²/n | residual remains |\n|---|---|---|---|---|---|---|---|\n");
+    let f = |v: &serde_json::Value| v.as_f64().unwrap_or(f64::NAN);
+    let ratio = |e: &serde_json::Value| f(&e["chi2"]) / f(&e["n"]).max(1.0);
+    for (name, j) in runs {
+        let effects: Vec<String> = j["effects"]
+            .as_array()
+            .map(|a| {
+                a.iter()
+                    .map(|e| {
+                        let p: Vec<String> = e["parameters"].as_object().map(|m| m.iter().map(|(k, v)| match (v.as_f64(), e["uncertainty"][k].as_f64()) {
+                            (Some(x), Some(u)) => format!("{k} = {x:.3} ± {u:.3}"),
+                            (Some(x), None) => format!("{k} = {x:.3}"),
+                            _ => format!("{k} = {v}"),
+                        }).collect()).unwrap_or_default();
+                        format!("{} ({})", e["name"].as_str().unwrap_or(""), p.join(", "))
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
+        let _ = writeln!(
+            s,
+            "| {name} | {} | {} | {:.3} → {:.3} | {:.1} → {:.1} | {:.3} → {:.3} | {:.1} → {:.1} | {} |",
+            j["holdout"].as_str().unwrap_or(""),
+            if effects.is_empty() { "none".into() } else { effects.join("; ") },
+            f(&j["error_before"]["rms_log"]), f(&j["error_after"]["rms_log"]), ratio(&j["error_before"]), ratio(&j["error_after"]),
+            f(&j["holdout_before"]["rms_log"]), f(&j["holdout_after"]["rms_log"]), ratio(&j["holdout_before"]), ratio(&j["holdout_after"]),
+            j["residual_remains"].as_bool().map_or("?", |b| if b { "yes" } else { "no" }),
+        );
+    }
+    let Some((_, first)) = runs.first() else { return s };
+    let obs = first["observations"].as_array().cloned().unwrap_or_default();
+    let extra: Vec<(String, Vec<serde_json::Value>)> = ["comparisons", "references"]
+        .iter()
+        .flat_map(|k| first[*k].as_array().cloned().unwrap_or_default())
+        .map(|c| (c["name"].as_str().unwrap_or("").to_string(), c["values"].as_array().cloned().unwrap_or_default()))
+        .collect();
+    s.push_str("\n### Natural periods [s]: measured, nominal, after each run, comparison models\n\n| mode | measured | nominal |");
+    for (name, _) in runs {
+        let _ = write!(s, " {name} |");
+    }
+    for (name, _) in &extra {
+        let _ = write!(s, " {name} |");
+    }
+    let _ = writeln!(s, "\n|---|---|---|{}", "---|".repeat(runs.len() + extra.len()));
+    for (i, o) in obs.iter().enumerate().filter(|(_, o)| o["kind"] == "period") {
+        let _ = write!(s, "| {} | {:.2} | {:.2} |", o["label"].as_str().unwrap_or(""), f(&o["measured"]), f(&o["before"]));
+        for (_, j) in runs {
+            let a = j["observations"].as_array().and_then(|v| v.iter().find(|x| x["kind"] == "period" && x["label"] == o["label"]).map(|x| f(&x["after"])));
+            let _ = write!(s, " {} |", a.map_or("–".into(), |v| format!("{v:.2}")));
+        }
+        for (_, vals) in &extra {
+            let v = vals.get(i).map_or(f64::NAN, f);
+            let _ = write!(s, " {} |", if v.is_finite() { format!("{v:.2}") } else { "–".into() });
+        }
+        s.push('\n');
+    }
+    s.push('\n');
+    s
+}
+
+fn run_summary(args: &Args) -> Result<()> {
+    let mut runs = Vec::new();
+    for spec in &args.summarize {
+        let (name, file) = spec.split_once('=').ok_or_else(|| Error::Usage(format!("--summarize `{spec}`: expected NAME=DIR/report.json")))?;
+        let text = std::fs::read_to_string(file.trim()).map_err(|e| Error::io(file.trim(), e))?;
+        let j: serde_json::Value = serde_json::from_str(&text).map_err(|e| Error::Parse { file: file.trim().into(), line: e.line(), message: e.to_string() })?;
+        runs.push((name.trim().to_string(), j));
+    }
+    let md = summary(&runs);
+    match &args.markdown {
+        Some(path) => {
+            let mut text = if args.append { std::fs::read_to_string(path).unwrap_or_default() } else { String::new() };
+            text.push_str(&md);
+            write_text_atomic(path, &text)?;
+            println!("wrote {}", path.display());
+        }
+        None => print!("{md}"),
+    }
     Ok(())
 }
