@@ -20,7 +20,7 @@ use crate::error::{Error, Result};
 use crate::fem::geometry::frame_from_angle;
 use crate::fem::{rigid, Bridge};
 use crate::response::Response;
-use crate::solve::{PontoonHydro, System, TransferFunctions};
+use crate::solve::{DirectionPlan, DirectionalExcitation, PontoonHydro, System, TransferFunctions};
 use crate::stochastic::{linearise_drag, quadrature_weights, ResponseStats};
 use crate::waves::{intrinsic_frequency, particle_velocity, wave_number, wave_number_in_current, DirectionWeight, SeaState, Spreading};
 use crate::C64;
@@ -160,9 +160,17 @@ struct ExcitationAtOmega<'a> {
 impl ExcitationAtOmega<'_> {
     /// Returns (force 6P, water velocity 3P in pontoon axes at the drag points) for direction θ.
     fn at(&self, theta: f64) -> Result<(DVector<C64>, Vec<[C64; 3]>)> {
-        let e = self.exc;
-        let (k, sigma) = wave_k(e.bridge, e.sea, self.omega, theta)?;
+        let (k, sigma) = wave_k(self.exc.bridge, self.exc.sea, self.omega, theta)?;
         let mut f = self.table.eval(theta, k)?;
+        let vel = self.add_drag(theta, k, sigma, f.as_mut_slice());
+        Ok((f, vel))
+    }
+
+    /// Adds the linearised drag's share of the water particle velocity (direction θ, wave number
+    /// k, intrinsic frequency σ) to the pontoon forces `f` (6P); returns the velocities (pontoon
+    /// axes at the drag points).
+    fn add_drag(&self, theta: f64, k: f64, sigma: f64, f: &mut [C64]) -> Vec<[C64; 3]> {
+        let e = self.exc;
         let depth = e.bridge.model().environment.depth;
         let mut vel = Vec::with_capacity(e.drag.len());
         for (i, d) in e.drag.iter().enumerate() {
@@ -176,7 +184,42 @@ impl ExcitationAtOmega<'_> {
             }
             vel.push(vl);
         }
-        Ok((f, vel))
+        vel
+    }
+}
+
+/// [`Excitation`] for a fixed set of wave directions, the heading interpolation planned once.
+struct SeaExcitation<'a> {
+    exc: &'a Excitation<'a>,
+    plan: DirectionPlan,
+}
+
+impl<'a> SeaExcitation<'a> {
+    fn new(exc: &'a Excitation<'a>, thetas: &[f64]) -> Result<Self> {
+        Ok(SeaExcitation { exc, plan: exc.hydro.direction_plan(thetas)? })
+    }
+}
+
+impl DirectionalExcitation for SeaExcitation<'_> {
+    fn directions(&self) -> &[f64] {
+        self.plan.directions()
+    }
+
+    fn fill(&self, omega: f64, out: &mut DMatrix<C64>) -> Result<()> {
+        let e = self.exc;
+        let at = e.at_omega(omega)?;
+        let dirs = self.plan.directions();
+        let waves: Vec<(f64, f64)> = dirs.iter().map(|&th| wave_k(e.bridge, e.sea, omega, th)).collect::<Result<_>>()?;
+        let ks: Vec<f64> = waves.iter().map(|w| w.0).collect();
+        at.table.fill(&self.plan, &ks, out);
+        let rows = out.nrows();
+        let has_drag = e.damping.iter().any(|c| c.iter().any(|&v| v != 0.0));
+        if has_drag {
+            for ((col, &th), &(k, sigma)) in out.as_mut_slice().chunks_exact_mut(rows).zip(dirs).zip(&waves) {
+                at.add_drag(th, k, sigma, col);
+            }
+        }
+        Ok(())
     }
 }
 
@@ -195,7 +238,7 @@ fn drag_matrix(drag: &[DragElement], damping: &[[f64; 3]]) -> DMatrix<f64> {
 /// S_r(ω) = Σ_θ w_θ |Z(ω) F(ω, θ)|² S_η(ω).
 fn response_spectra(tf: &TransferFunctions, dirs: &[DirectionWeight], wave: &[f64], exc: &Excitation) -> Result<Vec<Vec<f64>>> {
     let thetas: Vec<f64> = dirs.iter().map(|d| d.theta).collect();
-    let h = tf.for_directions(&thetas, |w| exc.at_omega(w).map(|a| move |th| a.at(th).map(|x| x.0)))?;
+    let h = tf.for_directions(&SeaExcitation::new(exc, &thetas)?)?;
     let nr = tf.responses.len();
     let mut spectra = vec![vec![0.0; h.omegas.len()]; nr];
     for (i, vals) in h.values.iter().enumerate() {
@@ -341,7 +384,7 @@ pub fn sweep(bridge: &Bridge, hydro: &PontoonHydro, sea: &SeaState, base: &SeaRe
     let weights = quadrature_weights(&base.omegas)?;
     let sets: Vec<Vec<DirectionWeight>> = offsets_deg.iter().map(|&off| sea_directions(bridge, sea, off)).collect::<Result<_>>()?;
     let thetas: Vec<f64> = sets.iter().flatten().map(|d| d.theta).collect();
-    let h = base.transfer.for_directions(&thetas, |w| exc.at_omega(w).map(|a| move |th| a.at(th).map(|x| x.0)))?;
+    let h = base.transfer.for_directions(&SeaExcitation::new(&exc, &thetas)?)?;
     let nr = base.responses.len();
     let mut out = vec![vec![0.0; nr]; sets.len()];
     for (i, vals) in h.values.iter().enumerate() {

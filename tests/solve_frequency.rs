@@ -5,7 +5,7 @@ mod common;
 
 use floatbridge::fem::Bridge;
 use floatbridge::response::{self, Quantity};
-use floatbridge::solve::{self, PontoonHydro, System};
+use floatbridge::solve::{self, IncidentExcitation, PontoonHydro, System};
 use floatbridge::statics;
 use floatbridge::C64;
 use nalgebra::DVector;
@@ -18,7 +18,8 @@ fn setup(overrides: &[&str]) -> (Bridge, PontoonHydro) {
 
 fn excitation(b: &Bridge, h: &PontoonHydro, omega: f64, theta_deg: f64) -> DVector<C64> {
     let env = &b.model().environment;
-    solve::incident_excitation(h, env.depth, env.g)(omega).unwrap()(theta_deg.to_radians()).unwrap()
+    let k = floatbridge::waves::wave_number(omega, env.depth, env.g).unwrap();
+    h.excitation(omega, theta_deg.to_radians(), k).unwrap()
 }
 
 /// Full-DOF force vector from a pontoon force vector.
@@ -137,13 +138,13 @@ fn fast_path_matches_dense_sequential_and_single_direction() {
         let omegas = [0.45, 0.8, 1.2, 1.6];
         let dirs: Vec<f64> = (0..181).map(|i| (-180.0 + 2.0 * i as f64).to_radians()).collect();
         let env = &b.model().environment;
-        let exc = solve::incident_excitation(&h, env.depth, env.g);
-        let par = sys.solve(&omegas, true).unwrap().for_directions(&dirs, &exc).unwrap();
-        let seq = sys.solve(&omegas, false).unwrap().for_directions(&dirs, &exc).unwrap();
+        let exc = IncidentExcitation::new(&h, &dirs, env.depth, env.g).unwrap();
+        let par = sys.solve(&omegas, true).unwrap().for_directions(&exc).unwrap();
+        let seq = sys.solve(&omegas, false).unwrap().for_directions(&exc).unwrap();
         let j = 45; // −90°
-        let one = sys.solve(&omegas, true).unwrap().for_directions(&dirs[j..j + 1], &exc).unwrap();
+        let one = sys.solve(&omegas, true).unwrap().for_directions(&IncidentExcitation::new(&h, &dirs[j..j + 1], env.depth, env.g).unwrap()).unwrap();
         for (k, &w) in omegas.iter().enumerate() {
-            let fp = exc(w).unwrap()(dirs[j]).unwrap();
+            let fp = excitation(&b, &h, w, dirs[j].to_degrees());
             let u = sys.solve_dense(w, &fp).unwrap();
             for (r, rs) in resp.iter().enumerate() {
                 let dense = rs.evaluate(u.as_slice(), w);

@@ -2,9 +2,9 @@
 
 use super::ModelArgs;
 use floatbridge::response;
-use floatbridge::solve::{self, PontoonHydro, System};
+use floatbridge::solve::{DirectionalExcitation, IncidentExcitation, PontoonHydro, System};
 use floatbridge::{Result, C64};
-use nalgebra::DVector;
+use nalgebra::{DMatrix, DVector};
 use std::time::Instant;
 
 /// Times the solver: (a) 300 frequencies × 181 directions × all response quantities with the
@@ -45,15 +45,18 @@ pub fn run(args: &Args) -> Result<()> {
     let responses = response::standard_set(&bridge);
     let sys = System { bridge: &bridge, hydro: &hydro, responses: &responses, extra_damping: None };
     let env = &bridge.model().environment;
-    let exc = solve::incident_excitation(&hydro, env.depth, env.g);
+    let incident = |d: &[f64]| IncidentExcitation::new(&hydro, d, env.depth, env.g);
     let threads = rayon::current_num_threads();
     println!("model: {} nodes, {} DOFs, {} pontoons, {} responses; {} threads", bridge.nodes.len(), bridge.n_dof(), hydro.n_pontoons(), responses.len(), threads);
-    let full = best(args.repeat, || sys.solve(&omegas, true)?.for_directions(&dirs, &exc).map(|_| ()))?;
-    let one = best(args.repeat, || sys.solve(&omegas, true)?.for_directions(&dirs[..1], &exc).map(|_| ()))?;
-    let seq = best(1, || sys.solve(&omegas, false)?.for_directions(&dirs, &exc).map(|_| ()))?;
+    let full = best(args.repeat, || sys.solve(&omegas, true)?.for_directions(&incident(&dirs)?).map(|_| ()))?;
+    let one = best(args.repeat, || sys.solve(&omegas, true)?.for_directions(&incident(&dirs[..1])?).map(|_| ()))?;
+    let seq = best(1, || sys.solve(&omegas, false)?.for_directions(&incident(&dirs)?).map(|_| ()))?;
+    let first = incident(&dirs[..1])?;
     let dense = best(1, || {
+        let mut f = DMatrix::<C64>::zeros(6 * hydro.n_pontoons(), 1);
         for &w in &omegas {
-            let f: DVector<C64> = exc(w)?(dirs[0])?;
+            first.fill(w, &mut f)?;
+            let f = DVector::from_column_slice(f.as_slice());
             sys.solve_dense(w, &f)?;
         }
         Ok(())

@@ -4,7 +4,7 @@
 use super::ModelArgs;
 use floatbridge::fem::blocktri::BlockTridiag;
 use floatbridge::output::{fmt_f64, write_text_atomic, CsvTable};
-use floatbridge::solve::{self, PontoonHydro};
+use floatbridge::solve::{self, DirectionalExcitation, IncidentExcitation, PontoonHydro};
 use floatbridge::{Result, C64};
 use nalgebra::DMatrix;
 use std::fmt::Write;
@@ -72,7 +72,8 @@ pub fn run(args: &Args) -> Result<()> {
     solve::check_frequencies(&hydro, &args.omegas)?;
     let dirs = if args.dirs.is_empty() { vec![-90.0] } else { args.dirs.clone() };
     let env = &bridge.model().environment;
-    let exc = solve::incident_excitation(&hydro, env.depth, env.g);
+    let rad: Vec<f64> = dirs.iter().map(|d| d.to_radians()).collect();
+    let exc = IncidentExcitation::new(&hydro, &rad, env.depth, env.g)?;
     let pdofs: Vec<String> = hydro.nodes.iter().flat_map(|&n| (0..6).map(move |r| (6 * n + r).to_string())).collect();
     for &w in &args.omegas {
         let r = hydro.radiation(w)?;
@@ -80,9 +81,8 @@ pub fn run(args: &Args) -> Result<()> {
         let note = format!("at ω = {w} rad/s over pontoon node DOFs {}", pdofs.join(" "));
         write_text_atomic(&out.join(format!("A_{tag}.mtx")), &mm_real(&r.added_mass, &format!("added mass {note}")))?;
         write_text_atomic(&out.join(format!("B_{tag}.mtx")), &mm_real(&r.damping, &format!("radiation damping {note}")))?;
-        let at = exc(w)?;
-        let cols: Vec<_> = dirs.iter().map(|d| at(d.to_radians())).collect::<Result<_>>()?;
-        let f = DMatrix::from_fn(pdofs.len(), dirs.len(), |i, j| cols[j][i]);
+        let mut f = DMatrix::zeros(pdofs.len(), dirs.len());
+        exc.fill(w, &mut f)?;
         write_text_atomic(&out.join(format!("F_{tag}.mtx")), &mm_complex(&f, &format!("excitation per m wave amplitude, e^(+iωt), {note}, directions {dirs:?} deg")))?;
     }
     println!("wrote {} (n_dof = {}, {} frequencies)", out.display(), bridge.n_dof(), args.omegas.len());

@@ -115,53 +115,101 @@ impl<T: ComplexField + Copy> BlockTridiag<T> {
     where
         T: Into<C64>,
     {
-        let n = terms[0].0.n_nodes();
-        let mut out = BlockTridiag::<C64>::zeros(n);
-        for (a, c) in terms {
-            let add = |dst: &mut Matrix6<C64>, src: &Matrix6<f64>| {
-                for (d, s) in dst.iter_mut().zip(src.iter()) {
-                    *d += *c * *s;
-                }
-            };
-            for i in 0..n {
-                add(&mut out.diag[i], &a.diag[i]);
-            }
-            for i in 0..n.saturating_sub(1) {
-                add(&mut out.lower[i], &a.lower[i]);
-                add(&mut out.upper[i], &a.upper[i]);
-            }
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU supports the features the function is compiled for (checked above).
+            return unsafe { combine_avx2(terms) };
         }
-        out
+        combine_kernel(terms)
     }
 }
 
-/// Block LU factors: D'_0 = D_0, L'_i = A_{i+1,i} D'_i⁻¹, D'_{i+1} = D_{i+1} − L'_i A_{i,i+1}.
+/// [`BlockTridiag::combine`] compiled for AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn combine_avx2(terms: &[(&BlockTridiag<f64>, C64)]) -> BlockTridiag<C64> {
+    combine_kernel(terms)
+}
+
+#[inline(always)]
+fn combine_kernel(terms: &[(&BlockTridiag<f64>, C64)]) -> BlockTridiag<C64> {
+    /// dst += Σ c b over the (block, coefficient) pairs.
+    #[inline(always)]
+    fn mix<'a>(dst: &mut Matrix6<C64>, blocks: impl Iterator<Item = (&'a Matrix6<f64>, C64)>) {
+        let d = dst.as_mut_slice();
+        for (b, c) in blocks {
+            for (de, s) in d.iter_mut().zip(b.as_slice()) {
+                de.re += c.re * s;
+                de.im += c.im * s;
+            }
+        }
+    }
+    let n = terms[0].0.n_nodes();
+    let mut out = BlockTridiag::<C64>::zeros(n);
+    for i in 0..n {
+        mix(&mut out.diag[i], terms.iter().map(|(a, c)| (&a.diag[i], *c)));
+    }
+    for i in 0..n.saturating_sub(1) {
+        mix(&mut out.lower[i], terms.iter().map(|(a, c)| (&a.lower[i], *c)));
+        mix(&mut out.upper[i], terms.iter().map(|(a, c)| (&a.upper[i], *c)));
+    }
+    out
+}
+
+/// Block LU factors, D'_0 = D_0, Φ_i = D'_i⁻¹ A_{i,i+1}, D'_{i+1} = D_{i+1} − A_{i+1,i} Φ_i.
+/// A solve is a forward sweep z_i = D'_i⁻¹ (b_i − A_{i,i−1} z_{i−1}) and a backward sweep
+/// x_i = z_i − Φ_i x_{i+1}.
 #[derive(Debug, Clone)]
 pub struct BlockLu<T: ComplexField + Copy> {
+    /// D'_i⁻¹.
     dinv: Vec<Matrix6<T>>,
-    lfac: Vec<Matrix6<T>>,
-    upper: Vec<Matrix6<T>>,
+    /// A_{i+1,i}.
+    lower: Vec<Matrix6<T>>,
+    /// Φ_i.
+    phi: Vec<Matrix6<T>>,
 }
 
 impl<T: ComplexField + Copy> BlockLu<T> {
     /// Factorises `a`; fails with a numerical error if a pivot block is singular.
     pub fn factor(a: &BlockTridiag<T>) -> Result<Self> {
-        let n = a.n_nodes();
-        let mut dinv = Vec::with_capacity(n);
-        let mut lfac = Vec::with_capacity(n.saturating_sub(1));
-        let mut d = a.diag[0];
+        Self::factor_owned(a.clone())
+    }
+
+    /// Factorises `a` in its own storage (no allocation).
+    pub fn factor_owned(a: BlockTridiag<T>) -> Result<Self> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU supports the features the function is compiled for (checked above).
+            return unsafe { Self::factor_avx2(a) };
+        }
+        Self::factor_kernel(a)
+    }
+
+    /// [`Self::factor_owned`] compiled for AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn factor_avx2(a: BlockTridiag<T>) -> Result<Self> {
+        Self::factor_kernel(a)
+    }
+
+    #[inline(always)]
+    fn factor_kernel(a: BlockTridiag<T>) -> Result<Self> {
+        let BlockTridiag { diag: mut dinv, lower, upper: mut phi } = a;
+        let n = dinv.len();
         for i in 0..n {
-            let inv = d
-                .try_inverse()
+            let inv = inverse6(&dinv[i])
                 .ok_or_else(|| Error::Numerical(format!("singular pivot block at node {i}: the system matrix is singular (mechanism or missing support?)")))?;
-            dinv.push(inv);
+            dinv[i] = inv;
             if i + 1 < n {
-                let l = a.lower[i] * inv;
-                d = a.diag[i + 1] - l * a.upper[i];
-                lfac.push(l);
+                phi[i] = mul6(&inv, &phi[i]);
+                dinv[i + 1] -= mul6(&lower[i], &phi[i]);
             }
         }
-        Ok(BlockLu { dinv, lfac, upper: a.upper.clone() })
+        Ok(BlockLu { dinv, lower, phi })
+    }
+
+    pub fn n_dof(&self) -> usize {
+        6 * self.dinv.len()
     }
 
     /// Solves A X = B in place for a block of right-hand sides (n_dof × k), without allocating
@@ -171,16 +219,17 @@ impl<T: ComplexField + Copy> BlockLu<T> {
         let k = b.ncols();
         let mut tmp = DMatrix::<T>::zeros(6, k);
         let (one, zero) = (T::one(), T::zero());
-        for i in 0..n.saturating_sub(1) {
+        for i in 0..n {
             tmp.copy_from(&b.fixed_rows::<6>(6 * i));
-            b.fixed_rows_mut::<6>(6 * i + 6).gemm(-one, &self.lfac[i], &tmp, one);
-        }
-        for i in (0..n).rev() {
-            tmp.copy_from(&b.fixed_rows::<6>(6 * i));
-            if i + 1 < n {
-                tmp.gemm(-one, &self.upper[i], &b.fixed_rows::<6>(6 * i + 6), one);
-            }
             b.fixed_rows_mut::<6>(6 * i).gemm(one, &self.dinv[i], &tmp, zero);
+            if i + 1 < n {
+                tmp.copy_from(&b.fixed_rows::<6>(6 * i));
+                b.fixed_rows_mut::<6>(6 * i + 6).gemm(-one, &self.lower[i], &tmp, one);
+            }
+        }
+        for i in (0..n.saturating_sub(1)).rev() {
+            tmp.copy_from(&b.fixed_rows::<6>(6 * i + 6));
+            b.fixed_rows_mut::<6>(6 * i).gemm(-one, &self.phi[i], &tmp, one);
         }
     }
 
@@ -190,6 +239,59 @@ impl<T: ComplexField + Copy> BlockLu<T> {
         self.solve_in_place(&mut m);
         DVector::from_column_slice(m.as_slice())
     }
+}
+
+/// a·b for 6×6 blocks, as plain loops over the column-major storage (vectorised when inlined
+/// into the AVX2 build of the factorisation).
+#[inline(always)]
+fn mul6<T: ComplexField + Copy>(a: &Matrix6<T>, b: &Matrix6<T>) -> Matrix6<T> {
+    let (a, bs) = (a.as_slice(), b.as_slice());
+    let mut c = Matrix6::<T>::zeros();
+    let cs = c.as_mut_slice();
+    for j in 0..6 {
+        for k in 0..6 {
+            let s = bs[6 * j + k];
+            for i in 0..6 {
+                cs[6 * j + i] += a[6 * k + i] * s;
+            }
+        }
+    }
+    c
+}
+
+/// Inverse of a 6×6 block by Gauss–Jordan elimination with partial pivoting (pivot chosen by
+/// the 1-norm |re| + |im|); None if a pivot vanishes.
+#[inline(always)]
+fn inverse6<T: ComplexField + Copy>(m: &Matrix6<T>) -> Option<Matrix6<T>> {
+    // Row-major augmented rows [A | I].
+    let mut w = [[T::zero(); 12]; 6];
+    for (r, row) in w.iter_mut().enumerate() {
+        for c in 0..6 {
+            row[c] = m[(r, c)];
+        }
+        row[6 + r] = T::one();
+    }
+    for col in 0..6 {
+        let p = (col..6).max_by(|&x, &y| w[x][col].norm1().partial_cmp(&w[y][col].norm1()).unwrap_or(std::cmp::Ordering::Equal))?;
+        if w[p][col] == T::zero() || !w[p][col].is_finite() {
+            return None;
+        }
+        w.swap(col, p);
+        let inv = T::one() / w[col][col];
+        for v in w[col].iter_mut() {
+            *v *= inv;
+        }
+        let pivot_row = w[col];
+        for (r, row) in w.iter_mut().enumerate() {
+            if r != col {
+                let f = row[col];
+                for (v, pv) in row.iter_mut().zip(pivot_row.iter()) {
+                    *v -= f * *pv;
+                }
+            }
+        }
+    }
+    Some(Matrix6::from_fn(|r, c| w[r][6 + c]))
 }
 
 #[cfg(test)]
@@ -260,6 +362,15 @@ impl PlanarRhs {
         PlanarRhs { k, re: vec![0.0; n_dof * k], im: vec![0.0; n_dof * k] }
     }
 
+    /// Resizes to n_dof × k and sets every entry to zero, keeping the allocation.
+    pub fn reset(&mut self, n_dof: usize, k: usize) {
+        self.k = k;
+        for v in [&mut self.re, &mut self.im] {
+            v.clear();
+            v.resize(n_dof * k, 0.0);
+        }
+    }
+
     /// Entry (DOF d, column j).
     #[inline]
     pub fn get(&self, d: usize, j: usize) -> C64 {
@@ -272,23 +383,51 @@ impl PlanarRhs {
     }
 }
 
-/// y(6×k rows at `yo`) += α·A x(6×k rows at `xo`) on planar storage; `tmp` holds a copy of x
-/// when x and y overlap.
-/// Only the first `active` of the k columns are processed (the others are known to be zero).
-#[inline]
-fn planar_gemm(a: &Matrix6<C64>, alpha: f64, xr: &[f64], xi: &[f64], yr: &mut [f64], yi: &mut [f64], k: usize, active: usize) {
-    for r in 0..6 {
-        let (yr_row, yi_row) = (&mut yr[r * k..r * k + active], &mut yi[r * k..r * k + active]);
+/// y(6×k rows) += α·A x(6×k rows) on planar storage. Only the first `active` of the k columns
+/// are processed (the others are known to be zero). Register-blocked: per block of [`LANES`]
+/// columns the six rows of x are loaded once and each row of y is accumulated over all six
+/// columns of A before it is stored.
+#[inline(always)]
+fn planar_gemm<const LANES: usize>(a: &Matrix6<C64>, alpha: f64, xr: &[f64], xi: &[f64], yr: &mut [f64], yi: &mut [f64], k: usize, active: usize) {
+    let lr: [[f64; 6]; 6] = std::array::from_fn(|r| std::array::from_fn(|c| alpha * a[(r, c)].re));
+    let li: [[f64; 6]; 6] = std::array::from_fn(|r| std::array::from_fn(|c| alpha * a[(r, c)].im));
+    let (xr, xi) = (&xr[..6 * k], &xi[..6 * k]);
+    let (yr, yi) = (&mut yr[..6 * k], &mut yi[..6 * k]);
+    let mut j = 0;
+    while j + LANES <= active {
+        let mut x_r = [[0.0; LANES]; 6];
+        let mut x_i = [[0.0; LANES]; 6];
         for c in 0..6 {
-            let l = a[(r, c)] * alpha;
-            if l.re == 0.0 && l.im == 0.0 {
-                continue;
+            x_r[c].copy_from_slice(&xr[c * k + j..c * k + j + LANES]);
+            x_i[c].copy_from_slice(&xi[c * k + j..c * k + j + LANES]);
+        }
+        for r in 0..6 {
+            let (yr_r, yi_r) = (&mut yr[r * k + j..r * k + j + LANES], &mut yi[r * k + j..r * k + j + LANES]);
+            let mut ar = [0.0; LANES];
+            let mut ai = [0.0; LANES];
+            ar.copy_from_slice(yr_r);
+            ai.copy_from_slice(yi_r);
+            for c in 0..6 {
+                let (p, q) = (lr[r][c], li[r][c]);
+                for l in 0..LANES {
+                    ar[l] = p.mul_add(x_r[c][l], ar[l]) - q * x_i[c][l];
+                    ai[l] = p.mul_add(x_i[c][l], ai[l]) + q * x_r[c][l];
+                }
             }
-            let (xr_row, xi_row) = (&xr[c * k..c * k + active], &xi[c * k..c * k + active]);
-            for j in 0..active {
-                yr_row[j] += l.re * xr_row[j] - l.im * xi_row[j];
-                yi_row[j] += l.re * xi_row[j] + l.im * xr_row[j];
+            yr_r.copy_from_slice(&ar);
+            yi_r.copy_from_slice(&ai);
+        }
+        j += LANES;
+    }
+    for jj in j..active {
+        for r in 0..6 {
+            let (mut ar, mut ai) = (yr[r * k + jj], yi[r * k + jj]);
+            for c in 0..6 {
+                ar += lr[r][c] * xr[c * k + jj] - li[r][c] * xi[c * k + jj];
+                ai += lr[r][c] * xi[c * k + jj] + li[r][c] * xr[c * k + jj];
             }
+            yr[r * k + jj] = ar;
+            yi[r * k + jj] = ai;
         }
     }
 }
@@ -299,32 +438,69 @@ impl BlockLu<C64> {
     /// `leading_zero[j]` and the columns are ordered by it; the forward sweep then skips the
     /// columns that are still zero.
     pub fn solve_planar(&self, b: &mut PlanarRhs, leading_zero: Option<&[usize]>) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU supports the features the function is compiled for (checked above).
+            unsafe { self.solve_planar_avx512(b, leading_zero) };
+            return;
+        }
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU supports the features the function is compiled for (checked above).
+            unsafe { self.solve_planar_avx2(b, leading_zero) };
+            return;
+        }
+        self.solve_planar_kernel::<4>(b, leading_zero);
+    }
+
+    /// [`Self::solve_planar`] compiled for AVX-512 (eight-wide fused multiply-adds).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,avx2,fma")]
+    fn solve_planar_avx512(&self, b: &mut PlanarRhs, leading_zero: Option<&[usize]>) {
+        self.solve_planar_kernel::<8>(b, leading_zero);
+    }
+
+    /// [`Self::solve_planar`] compiled for AVX2 and FMA (four-wide fused multiply-adds).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn solve_planar_avx2(&self, b: &mut PlanarRhs, leading_zero: Option<&[usize]>) {
+        self.solve_planar_kernel::<4>(b, leading_zero);
+    }
+
+    #[inline(always)]
+    fn solve_planar_kernel<const LANES: usize>(&self, b: &mut PlanarRhs, leading_zero: Option<&[usize]>) {
         let n = self.dinv.len();
         let k = b.k;
         let blk = 6 * k;
         let mut tr = vec![0.0; blk];
         let mut ti = vec![0.0; blk];
         let active = |i: usize| leading_zero.map_or(k, |z| z.partition_point(|&first| first <= i));
-        for i in 0..n.saturating_sub(1) {
+        // Forward: z_i = D'_i⁻¹ y_i, y_{i+1} −= A_{i+1,i} z_i, on the columns not yet zero.
+        for i in 0..n {
             let act = active(i);
             if act == 0 {
                 continue;
             }
+            let (yr, yi) = (&mut b.re[i * blk..(i + 1) * blk], &mut b.im[i * blk..(i + 1) * blk]);
+            for r in 0..6 {
+                let row = r * k..r * k + act;
+                tr[row.clone()].copy_from_slice(&yr[row.clone()]);
+                ti[row.clone()].copy_from_slice(&yi[row.clone()]);
+                yr[row.clone()].fill(0.0);
+                yi[row].fill(0.0);
+            }
+            planar_gemm::<LANES>(&self.dinv[i], 1.0, &tr, &ti, yr, yi, k, act);
+            if i + 1 < n {
+                let (lo_r, hi_r) = b.re.split_at_mut((i + 1) * blk);
+                let (lo_i, hi_i) = b.im.split_at_mut((i + 1) * blk);
+                planar_gemm::<LANES>(&self.lower[i], -1.0, &lo_r[i * blk..], &lo_i[i * blk..], &mut hi_r[..blk], &mut hi_i[..blk], k, act);
+            }
+        }
+        // Backward: x_i = z_i − Φ_i x_{i+1}, in place.
+        for i in (0..n.saturating_sub(1)).rev() {
             let (lo_r, hi_r) = b.re.split_at_mut((i + 1) * blk);
             let (lo_i, hi_i) = b.im.split_at_mut((i + 1) * blk);
-            planar_gemm(&self.lfac[i], -1.0, &lo_r[i * blk..], &lo_i[i * blk..], &mut hi_r[..blk], &mut hi_i[..blk], k, act);
-        }
-        for i in (0..n).rev() {
-            tr.copy_from_slice(&b.re[i * blk..(i + 1) * blk]);
-            ti.copy_from_slice(&b.im[i * blk..(i + 1) * blk]);
-            if i + 1 < n {
-                let (xr, xi) = (&b.re[(i + 1) * blk..(i + 2) * blk], &b.im[(i + 1) * blk..(i + 2) * blk]);
-                planar_gemm(&self.upper[i], -1.0, xr, xi, &mut tr, &mut ti, k, k);
-            }
-            let (yr, yi) = (&mut b.re[i * blk..(i + 1) * blk], &mut b.im[i * blk..(i + 1) * blk]);
-            yr.fill(0.0);
-            yi.fill(0.0);
-            planar_gemm(&self.dinv[i], 1.0, &tr, &ti, yr, yi, k, k);
+            planar_gemm::<LANES>(&self.phi[i], -1.0, &hi_r[..blk], &hi_i[..blk], &mut lo_r[i * blk..], &mut lo_i[i * blk..], k, k);
         }
     }
 }
@@ -345,20 +521,30 @@ mod planar_tests {
             }
         }
         let lu = BlockLu::factor(&a).unwrap();
-        let k = 3;
-        let b = DMatrix::<C64>::from_fn(6 * n, k, |r, c| C64::new((r * 7 + c) as f64 % 5.0, (r + 2 * c) as f64 * 0.1));
-        let mut x = b.clone();
-        lu.solve_in_place(&mut x);
-        let mut p = PlanarRhs::zeros(6 * n, k);
-        for d in 0..6 * n {
-            for j in 0..k {
-                p.set(d, j, b[(d, j)]);
-            }
-        }
-        lu.solve_planar(&mut p, None);
-        for d in 0..6 * n {
-            for j in 0..k {
-                assert!((p.get(d, j) - x[(d, j)]).norm() < 1e-12 * x.norm());
+        // k = 3 runs the remainder loop only, k = 21 the register blocks of 4 and 8 as well;
+        // the leading-zero variant skips each column until its first non-zero node.
+        for k in [3, 21] {
+            let first: Vec<usize> = (0..k).map(|j| j * n / k).collect();
+            for skip in [false, true] {
+                let b = DMatrix::<C64>::from_fn(6 * n, k, |r, c| {
+                    if skip && r / 6 < first[c] { C64::new(0.0, 0.0) } else { C64::new((r * 7 + c) as f64 % 5.0, (r + 2 * c) as f64 * 0.1) }
+                });
+                let x = a.to_dense().lu().solve(&b).unwrap();
+                let mut p = PlanarRhs::zeros(6 * n, k);
+                for d in 0..6 * n {
+                    for j in 0..k {
+                        p.set(d, j, b[(d, j)]);
+                    }
+                }
+                lu.solve_planar(&mut p, skip.then_some(&first[..]));
+                let mut y = b.clone();
+                lu.solve_in_place(&mut y);
+                for d in 0..6 * n {
+                    for j in 0..k {
+                        assert!((p.get(d, j) - x[(d, j)]).norm() < 1e-12 * x.norm(), "k {k} skip {skip} ({d}, {j})");
+                        assert!((y[(d, j)] - x[(d, j)]).norm() < 1e-12 * x.norm());
+                    }
+                }
             }
         }
     }

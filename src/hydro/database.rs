@@ -423,7 +423,7 @@ impl HydroDatabase {
                 knots.push(C64::new(sw.eval(v.map(|z| z.re)), sw.eval(v.map(|z| z.im))));
             }
         }
-        Ok(ExcitationAtOmega { db: self, file, knots })
+        Ok(ExcitationAtOmega { db: self, knots })
     }
 }
 
@@ -462,19 +462,27 @@ fn stencil(knots: &[f64], omega: f64, file: &str, what: &str, below_hint: &str) 
 #[derive(Debug, Clone)]
 pub struct ExcitationAtOmega<'a> {
     db: &'a HydroDatabase,
-    file: String,
     /// `[iβ][mode]`.
     knots: Vec<C64>,
 }
 
-impl ExcitationAtOmega<'_> {
-    /// Periodic cubic interpolation in heading β [rad] (body axes).
-    pub fn heading(&self, beta: f64) -> Result<DVector<C64>> {
-        let table = &self.db.data.excitation;
-        let sb = table.headings.locate(beta).ok_or_else(|| {
+/// The heading interpolation as weights on four heading knots: X(β) = Σ_k w_k X(β_{idx_k}).
+/// Independent of the frequency, so it is computed once per heading and reused at every ω.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HeadingWeights {
+    pub idx: [usize; 4],
+    pub w: [f64; 4],
+}
+
+impl HydroDatabase {
+    /// Interpolation weights (periodic cubic with parabolic slopes) for heading β [rad, body
+    /// axes]; an out-of-range error when β lies outside the headings of the data.
+    pub fn heading_weights(&self, beta: f64) -> Result<HeadingWeights> {
+        let table = &self.data.excitation;
+        let outside = || {
             let (from, to) = table.heading_arc();
             Error::OutOfRange {
-                file: self.file.clone(),
+                file: self.excitation_file(),
                 message: format!(
                     "excitation: heading {:.4}° is outside the headings of the data ({:.4}° to {:.4}° counter-clockwise)",
                     beta.to_degrees(),
@@ -482,11 +490,43 @@ impl ExcitationAtOmega<'_> {
                     to.to_degrees()
                 ),
             }
-        })?;
+        };
+        let sb = table.headings.locate(beta).ok_or_else(outside)?;
+        let w = sb.weights().ok_or_else(|| Error::Numerical("heading interpolation is not linear in the data".into()))?;
+        Ok(HeadingWeights { idx: sb.idx, w })
+    }
+}
+
+impl ExcitationAtOmega<'_> {
+    /// Periodic cubic interpolation in heading β [rad] (body axes).
+    pub fn heading(&self, beta: f64) -> Result<DVector<C64>> {
+        let hw = self.db.heading_weights(beta)?;
+        let mut x = DVector::zeros(self.db.n_modes);
+        self.weighted(&hw, 0, x.as_mut_slice());
+        Ok(x)
+    }
+
+    /// Number of heading knots.
+    pub fn n_knots(&self) -> usize {
+        self.knots.len() / self.db.n_modes
+    }
+
+    /// All modes at heading knot `ib` (the order of [`HydroDatabase::headings`]).
+    pub fn knot(&self, ib: usize) -> &[C64] {
         let n = self.db.n_modes;
-        Ok(DVector::from_fn(n, |m, _| {
-            let v = sb.idx.map(|ib| self.knots[ib * n + m]);
-            C64::new(sb.eval(v.map(|z| z.re)), sb.eval(v.map(|z| z.im)))
-        }))
+        &self.knots[ib * n..(ib + 1) * n]
+    }
+
+    /// Modes `first..first + out.len()` at the heading described by `hw`, written to `out`.
+    #[inline]
+    pub fn weighted(&self, hw: &HeadingWeights, first: usize, out: &mut [C64]) {
+        let n = self.db.n_modes;
+        out.fill(C64::new(0.0, 0.0));
+        for (&ib, &w) in hw.idx.iter().zip(&hw.w) {
+            let row = &self.knots[ib * n + first..ib * n + first + out.len()];
+            for (o, v) in out.iter_mut().zip(row) {
+                *o += v * w;
+            }
+        }
     }
 }

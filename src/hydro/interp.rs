@@ -69,6 +69,20 @@ impl Stencil {
         h00 * y[1] + h10 * h * m1 + h01 * y[2] + h11 * h * m2
     }
 
+    /// The interpolant as weights on the four knot values, Σ w_k y_k, for a rule that is linear
+    /// in the data ([`Slopes::Parabolic`], or a single knot); None for the monotone rule, whose
+    /// slopes depend nonlinearly on the data.
+    pub fn weights(&self) -> Option<[f64; 4]> {
+        if self.slopes == Slopes::Monotone && !self.single {
+            return None;
+        }
+        Some(std::array::from_fn(|k| {
+            let mut y = [0.0; 4];
+            y[k] = 1.0;
+            self.eval(y)
+        }))
+    }
+
     /// Slopes at the two interval ends, given the secant `d` of the interval.
     fn knot_slopes(&self, y: [f64; 4], d: f64) -> (f64, f64) {
         let mono = self.slopes == Slopes::Monotone;
@@ -321,6 +335,26 @@ mod tests {
         for (x, y) in xs.iter().zip(ys) {
             assert!((interp(&xs, &ys, *x) - y).abs() < 1e-14);
         }
+    }
+
+
+    #[test]
+    fn heading_weights_reproduce_the_interpolant() {
+        // Non-uniform periodic headings; data = smooth periodic function.
+        let knots: Vec<f64> = (0..24).map(|i| (i as f64 * 15.0 + if i % 3 == 0 { 2.0 } else { 0.0 }).to_radians()).collect();
+        let ax = CircularAxis::new(knots.clone());
+        let y: Vec<f64> = knots.iter().map(|b| (2.0 * b).sin() + 0.3 * b.cos()).collect();
+        for deg in [-170.0, -89.5, 0.0, 3.3, 181.0, 359.9] {
+            let s = ax.locate(f64::to_radians(deg)).unwrap();
+            let w = s.weights().unwrap();
+            let by_weights: f64 = s.idx.iter().zip(w).map(|(&i, w)| w * y[i]).sum();
+            assert!((by_weights - s.eval(s.idx.map(|i| y[i]))).abs() < 1e-14);
+            assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-14, "constants are reproduced");
+        }
+        // The monotone rule is not linear in the data: no weights.
+        let xs = [0.0, 1.0, 2.0, 3.0];
+        let Locate::Inside(s) = locate(&xs, 1.5) else { panic!() };
+        assert!(s.weights().is_none());
     }
 
     #[test]

@@ -17,7 +17,7 @@ use crate::fem::Bridge;
 use crate::response::Response;
 use crate::C64;
 use nalgebra::{DMatrix, DVector, Matrix6};
-pub use pontoons::{PontoonExcitation, PontoonHydro, Radiation};
+pub use pontoons::{DirectionPlan, PontoonExcitation, PontoonHydro, Radiation};
 use rayon::prelude::*;
 
 /// Everything a frequency-domain solve needs.
@@ -27,6 +27,19 @@ pub struct System<'a> {
     pub responses: &'a [Response],
     /// Additional linear damping on the pontoon DOFs (6P × 6P, node DOFs), e.g. linearised drag.
     pub extra_damping: Option<&'a DMatrix<f64>>,
+}
+
+/// Scratch storage of [`System::solve_frequency_in`], one per thread: the unit-load solutions
+/// (n_dof × 6P), reused from one frequency to the next.
+#[derive(Debug)]
+pub struct Workspace {
+    g: PlanarRhs,
+}
+
+impl Default for Workspace {
+    fn default() -> Self {
+        Workspace { g: PlanarRhs::zeros(0, 0) }
+    }
 }
 
 /// The solution at one frequency.
@@ -61,8 +74,8 @@ impl System<'_> {
     /// the inter-pontoon part H_off (6P × 6P) if any.
     fn assemble(&self, omega: f64, rad: &Radiation) -> (BlockTridiag<C64>, Option<DMatrix<C64>>) {
         let m = &self.bridge.matrices;
-        let k = m.stiffness();
-        let mut s = BlockTridiag::<C64>::combine(&[(&k, C64::new(1.0, 0.0)), (&m.damping, C64::new(0.0, omega)), (&m.mass, C64::new(-omega * omega, 0.0))]);
+        let one = C64::new(1.0, 0.0);
+        let mut s = BlockTridiag::<C64>::combine(&[(&m.elastic, one), (&m.restoring, one), (&m.damping, C64::new(0.0, omega)), (&m.mass, C64::new(-omega * omega, 0.0))]);
         let np = self.hydro.n_pontoons();
         let h = DMatrix::from_fn(6 * np, 6 * np, |r, c| {
             let b = rad.damping[(r, c)] + self.extra_damping.map_or(0.0, |d| d[(r, c)]);
@@ -95,11 +108,11 @@ impl System<'_> {
         Ok(DMatrix::from_fn(s.n_dof(), g.k, |d, j| g.get(d, j)))
     }
 
-    /// G = S⁻¹P in planar storage (see [`PlanarRhs`]).
-    fn unit_load_planar(&self, s: &BlockTridiag<C64>) -> Result<PlanarRhs> {
-        let lu = BlockLu::factor(s)?;
+    /// G = S⁻¹P in planar storage (see [`PlanarRhs`]), written into `g`.
+    fn unit_load_planar_into(&self, s: BlockTridiag<C64>, g: &mut PlanarRhs) -> Result<()> {
+        let lu = BlockLu::factor_owned(s)?;
         let dofs = self.pontoon_dofs();
-        let mut g = PlanarRhs::zeros(s.n_dof(), dofs.len());
+        g.reset(lu.n_dof(), dofs.len());
         for (j, &d) in dofs.iter().enumerate() {
             if !self.bridge.fixed.contains(&d) {
                 g.set(d, j, C64::new(1.0, 0.0));
@@ -109,15 +122,28 @@ impl System<'_> {
         // pontoon order, so sorted by node when the pontoons are listed along the arc).
         let first: Vec<usize> = dofs.iter().map(|d| d / 6).collect();
         let sorted = first.windows(2).all(|w| w[0] <= w[1]);
-        lu.solve_planar(&mut g, sorted.then_some(&first[..]));
+        lu.solve_planar(g, sorted.then_some(&first[..]));
+        Ok(())
+    }
+
+    /// G = S⁻¹P in planar storage (see [`PlanarRhs`]).
+    fn unit_load_planar(&self, s: &BlockTridiag<C64>) -> Result<PlanarRhs> {
+        let mut g = PlanarRhs::zeros(0, 0);
+        self.unit_load_planar_into(s.clone(), &mut g)?;
         Ok(g)
     }
 
     /// Solves one frequency.
     pub fn solve_frequency(&self, omega: f64) -> Result<FrequencySolution> {
+        self.solve_frequency_in(&mut Workspace::default(), omega)
+    }
+
+    /// Solves one frequency using the scratch storage `ws` (reused across frequencies).
+    pub fn solve_frequency_in(&self, ws: &mut Workspace, omega: f64) -> Result<FrequencySolution> {
         let rad = self.hydro.radiation(omega)?;
         let (s, off) = self.assemble(omega, &rad);
-        let g = self.unit_load_planar(&s)?;
+        self.unit_load_planar_into(s, &mut ws.g)?;
+        let g = &ws.g;
         let dofs = self.pontoon_dofs();
         let np6 = dofs.len();
         let at = |d: usize, j: usize| g.get(d, j);
@@ -147,9 +173,10 @@ impl System<'_> {
     /// Solves every frequency, in parallel when `parallel`.
     pub fn solve(&self, omegas: &[f64], parallel: bool) -> Result<TransferFunctions> {
         let frequencies: Result<Vec<FrequencySolution>> = if parallel {
-            omegas.par_iter().map(|&w| self.solve_frequency(w)).collect()
+            omegas.par_iter().map_init(Workspace::default, |ws, &w| self.solve_frequency_in(ws, w)).collect()
         } else {
-            omegas.iter().map(|&w| self.solve_frequency(w)).collect()
+            let mut ws = Workspace::default();
+            omegas.iter().map(|&w| self.solve_frequency_in(&mut ws, w)).collect()
         };
         Ok(TransferFunctions { responses: self.responses.to_vec(), frequencies: frequencies? })
     }
@@ -206,32 +233,24 @@ impl TransferFunctions {
         self.frequencies.iter().map(|f| f.omega).collect()
     }
 
-    /// Combines the unit-force solutions with the excitation of each wave direction.
-    /// `excitation(ω)` prepares the excitation at one frequency and returns a function of the
-    /// direction θ [rad] giving the 6P pontoon force vector per metre of wave amplitude.
-    pub fn for_directions<F, G>(&self, directions: &[f64], excitation: F) -> Result<DirectionalTransfer>
-    where
-        F: Fn(f64) -> Result<G> + Sync,
-        G: Fn(f64) -> Result<DVector<C64>>,
-    {
+    /// Combines the unit-force solutions with the excitation of each wave direction: per ω one
+    /// matrix product H = Z F (n_resp × 6P times 6P × n_dir), frequencies in parallel.
+    pub fn for_directions<E: DirectionalExcitation>(&self, excitation: &E) -> Result<DirectionalTransfer> {
+        let directions = excitation.directions();
         let values: Result<Vec<DMatrix<C64>>> = self
             .frequencies
             .par_iter()
-            .map(|fs| {
-                let np6 = fs.z.ncols();
-                let at = excitation(fs.omega)?;
-                let mut f = faer::Mat::<C64>::zeros(np6, directions.len());
-                for (j, &th) in directions.iter().enumerate() {
-                    let x = at(th)?;
-                    for r in 0..np6 {
-                        f[(r, j)] = x[r];
-                    }
+            .map_init(|| DMatrix::<C64>::zeros(0, 0), |f, fs| {
+                let (nr, np6, nd) = (fs.z.nrows(), fs.z.ncols(), directions.len());
+                if f.shape() != (np6, nd) {
+                    *f = DMatrix::zeros(np6, nd);
                 }
-                let z = faer::MatRef::from_column_major_slice(fs.z.as_slice(), fs.z.nrows(), np6);
-                let mut h = DMatrix::<C64>::zeros(fs.z.nrows(), directions.len());
-                let (nr, nd) = (h.nrows(), h.ncols());
+                excitation.fill(fs.omega, f)?;
+                let mut h = DMatrix::<C64>::zeros(nr, nd);
+                let z = faer::MatRef::from_column_major_slice(fs.z.as_slice(), nr, np6);
+                let fm = faer::MatRef::from_column_major_slice(f.as_slice(), np6, nd);
                 let hm = faer::MatMut::from_column_major_slice_mut(h.as_mut_slice(), nr, nd);
-                faer::linalg::matmul::matmul(hm, faer::Accum::Replace, z, f.as_ref(), C64::new(1.0, 0.0), faer::Par::Seq);
+                faer::linalg::matmul::matmul(hm, faer::Accum::Replace, z, fm, C64::new(1.0, 0.0), faer::Par::Seq);
                 Ok(h)
             })
             .collect();
@@ -239,14 +258,41 @@ impl TransferFunctions {
     }
 }
 
+/// Wave excitation of a fixed set of directions, evaluated one frequency at a time.
+pub trait DirectionalExcitation: Sync {
+    /// The wave directions θ [rad], one per column of [`Self::fill`].
+    fn directions(&self) -> &[f64];
+    /// Writes the pontoon forces (6P node DOFs) per metre of wave amplitude at ω [rad/s] into the
+    /// columns of `out` (6P × n_dir), overwriting every entry (the buffer is reused across
+    /// frequencies).
+    fn fill(&self, omega: f64, out: &mut DMatrix<C64>) -> Result<()>;
+}
+
 /// Excitation of the incident waves without current: the wave number from the linear
-/// dispersion relation at the model's depth. Returns the per-frequency factory that
-/// [`TransferFunctions::for_directions`] takes.
-pub fn incident_excitation<'a>(hydro: &'a PontoonHydro, depth: crate::waves::Depth, g: f64) -> impl Fn(f64) -> Result<Box<dyn Fn(f64) -> Result<DVector<C64>> + 'a>> + Sync + 'a {
-    move |omega| {
-        let k = crate::waves::wave_number(omega, depth, g)?;
-        let table = hydro.excitation_at(omega)?;
-        Ok(Box::new(move |theta| table.eval(theta, k)) as Box<dyn Fn(f64) -> Result<DVector<C64>> + 'a>)
+/// dispersion relation at the model's depth, the heading interpolation planned once.
+pub struct IncidentExcitation<'a> {
+    hydro: &'a PontoonHydro,
+    plan: DirectionPlan,
+    depth: crate::waves::Depth,
+    g: f64,
+}
+
+impl<'a> IncidentExcitation<'a> {
+    /// Directions θ [rad]; depth and g [m/s²] from the model's environment.
+    pub fn new(hydro: &'a PontoonHydro, directions: &[f64], depth: crate::waves::Depth, g: f64) -> Result<Self> {
+        Ok(IncidentExcitation { hydro, plan: hydro.direction_plan(directions)?, depth, g })
+    }
+}
+
+impl DirectionalExcitation for IncidentExcitation<'_> {
+    fn directions(&self) -> &[f64] {
+        self.plan.directions()
+    }
+
+    fn fill(&self, omega: f64, out: &mut DMatrix<C64>) -> Result<()> {
+        let k = crate::waves::wave_number(omega, self.depth, self.g)?;
+        self.hydro.excitation_at(omega)?.fill(&self.plan, &[k], out);
+        Ok(())
     }
 }
 
@@ -279,7 +325,7 @@ pub fn raos(bridge: &Bridge, responses: &[Response], periods: &[f64], dirs_deg: 
     let off = bridge.model().analysis.direction_offset;
     let dirs: Vec<f64> = dirs_deg.iter().map(|d| (d + off).to_radians()).collect();
     let env = &bridge.model().environment;
-    tf.for_directions(&dirs, incident_excitation(&hydro, env.depth, env.g))
+    tf.for_directions(&IncidentExcitation::new(&hydro, &dirs, env.depth, env.g)?)
 }
 
 impl System<'_> {
@@ -312,3 +358,4 @@ impl System<'_> {
         }))
     }
 }
+

@@ -6,9 +6,10 @@
 use crate::error::{Error, Result};
 use crate::hydro::transform::body_rotation;
 use crate::fem::Bridge;
-use crate::hydro::{HydroDatabase, WamitConvention};
+use crate::hydro::{HeadingWeights, HydroDatabase, WamitConvention};
+use crate::waves::phase::cis;
 use crate::C64;
-use nalgebra::{DMatrix, DVector, Matrix6, Vector6};
+use nalgebra::{DMatrix, DVector, Matrix6};
 use std::collections::HashMap;
 use std::path::Path;
 use std::sync::Arc;
@@ -174,21 +175,6 @@ impl PontoonHydro {
         }
         Some(a)
     }
-
-    /// Wave excitation (6P node DOFs) per metre of wave amplitude for wave direction θ [rad]
-    /// with wave number k [rad/m], phase relative to the incident crest at the global origin.
-    pub fn excitation(&self, omega: f64, theta: f64, k: f64) -> Result<DVector<C64>> {
-        self.excitation_at(omega)?.eval(theta, k)
-    }
-
-    /// The excitation tables of every database at ω, for evaluation at many directions.
-    pub fn excitation_at(&self, omega: f64) -> Result<PontoonExcitation<'_>> {
-        let tables = match &self.coupled {
-            Some(db) => vec![db.excitation_at(omega)?],
-            None => self.pontoons.iter().map(|p| p.db.excitation_at(omega)).collect::<Result<_>>()?,
-        };
-        Ok(PontoonExcitation { hydro: self, tables })
-    }
 }
 
 /// (X + Xᵀ)/2: radiation coefficients are symmetric in exact theory (A_ij = A_ji, B_ij = B_ji);
@@ -198,41 +184,145 @@ fn symmetric(x: DMatrix<f64>) -> DMatrix<f64> {
     (&x + x.transpose()) * 0.5
 }
 
-/// f[6i..6i+6] = Gᵀ x: a body force moved to the node DOFs.
-fn put(f: &mut DVector<C64>, i: usize, g: &Matrix6<f64>, x: &Vector6<C64>) {
-    for r in 0..6 {
-        f[6 * i + r] = (0..6).map(|c| x[c] * g[(c, r)]).sum();
+/// The heading interpolation of every pontoon for a fixed set of wave directions: independent of
+/// the frequency, so computed once and reused at every ω ([`PontoonExcitation::fill`]).
+#[derive(Debug, Clone)]
+pub struct DirectionPlan {
+    /// Wave directions θ [rad].
+    directions: Vec<f64>,
+    /// Per direction j and pontoon p (index j·P + p): the database heading weights and the
+    /// phase arm x_p cos θ + y_p sin θ [m] (zero for the coupled database, whose phase is
+    /// already relative to the global origin).
+    entries: Vec<(HeadingWeights, f64)>,
+}
+
+impl DirectionPlan {
+    pub fn directions(&self) -> &[f64] {
+        &self.directions
     }
 }
 
 /// All pontoons' excitation at one frequency ([`PontoonHydro::excitation_at`]).
 pub struct PontoonExcitation<'a> {
     hydro: &'a PontoonHydro,
-    tables: Vec<crate::hydro::ExcitationAtOmega<'a>>,
+    /// Per pontoon and heading knot ib (index ib·6 + r): the force at node DOF r for the knot's
+    /// heading, phase relative to the database origin. The link to the node is applied on the
+    /// knots, once per frequency, rather than on every direction.
+    node_knots: Vec<Vec<C64>>,
+}
+
+impl PontoonHydro {
+    /// The plan of [`PontoonExcitation::fill`] for wave directions θ [rad]; an out-of-range
+    /// error if a pontoon's database does not cover a heading.
+    pub fn direction_plan(&self, directions: &[f64]) -> Result<DirectionPlan> {
+        let mut entries = Vec::with_capacity(directions.len() * self.pontoons.len());
+        for &theta in directions {
+            for p in &self.pontoons {
+                let e = match &self.coupled {
+                    Some(db) => (db.heading_weights(theta.rem_euclid(std::f64::consts::TAU))?, 0.0),
+                    None => (p.db.heading_weights((theta - p.heading).rem_euclid(std::f64::consts::TAU))?, p.x * theta.cos() + p.y * theta.sin()),
+                };
+                entries.push(e);
+            }
+        }
+        Ok(DirectionPlan { directions: directions.to_vec(), entries })
+    }
+
+    /// Wave excitation (6P node DOFs) per metre of wave amplitude for wave direction θ [rad]
+    /// with wave number k [rad/m], phase relative to the incident crest at the global origin.
+    pub fn excitation(&self, omega: f64, theta: f64, k: f64) -> Result<DVector<C64>> {
+        self.excitation_at(omega)?.eval(theta, k)
+    }
+
+    /// The excitation of every pontoon at ω on its database's heading knots, moved to the node
+    /// DOFs (each distinct database interpolated in ω once), for evaluation at many directions.
+    pub fn excitation_at(&self, omega: f64) -> Result<PontoonExcitation<'_>> {
+        let node_knots = match &self.coupled {
+            Some(db) => {
+                let t = db.excitation_at(omega)?;
+                self.pontoons.iter().enumerate().map(|(p, a)| to_node_knots(&t, 6 * p, &a.link_global)).collect()
+            }
+            None => {
+                let mut distinct: Vec<(&Arc<HydroDatabase>, crate::hydro::ExcitationAtOmega<'_>)> = Vec::new();
+                let mut out = Vec::with_capacity(self.pontoons.len());
+                for a in &self.pontoons {
+                    let i = match distinct.iter().position(|(d, _)| Arc::ptr_eq(d, &a.db)) {
+                        Some(i) => i,
+                        None => {
+                            distinct.push((&a.db, a.db.excitation_at(omega)?));
+                            distinct.len() - 1
+                        }
+                    };
+                    out.push(to_node_knots(&distinct[i].1, 0, &a.link));
+                }
+                out
+            }
+        };
+        Ok(PontoonExcitation { hydro: self, node_knots })
+    }
+}
+
+/// Gᵀ x for modes `first..first + 6` of every heading knot: body forces moved to the node DOFs.
+fn to_node_knots(t: &crate::hydro::ExcitationAtOmega<'_>, first: usize, g: &Matrix6<f64>) -> Vec<C64> {
+    let mut out = Vec::with_capacity(6 * t.n_knots());
+    for ib in 0..t.n_knots() {
+        let x = &t.knot(ib)[first..first + 6];
+        for r in 0..6 {
+            let gc = g.column(r);
+            out.push(x.iter().zip(gc.iter()).map(|(v, &w)| v * w).sum());
+        }
+    }
+    out
 }
 
 impl PontoonExcitation<'_> {
     /// Pontoon forces (6P node DOFs) per metre of wave amplitude for direction θ [rad] and wave
     /// number k [rad/m].
     pub fn eval(&self, theta: f64, k: f64) -> Result<DVector<C64>> {
-        let h = self.hydro;
-        let mut f = DVector::zeros(6 * h.pontoons.len());
-        if h.coupled.is_some() {
-            // Coupled database: global axes, phase already relative to the global origin.
-            let x = self.tables[0].heading(theta.rem_euclid(std::f64::consts::TAU))?;
-            for (i, p) in h.pontoons.iter().enumerate() {
-                let xi: Vector6<C64> = Vector6::from_fn(|r, _| x[6 * i + r]);
-                put(&mut f, i, &p.link_global, &xi);
-            }
-        } else {
-            for (i, (p, t)) in h.pontoons.iter().zip(&self.tables).enumerate() {
-                let beta = (theta - p.heading).rem_euclid(std::f64::consts::TAU);
-                let phase = C64::from_polar(1.0, -k * (p.x * theta.cos() + p.y * theta.sin()));
-                let x = t.heading(beta)?;
-                let xi: Vector6<C64> = Vector6::from_fn(|r, _| x[r] * phase);
-                put(&mut f, i, &p.link, &xi);
+        let plan = self.hydro.direction_plan(&[theta])?;
+        let mut f = DMatrix::zeros(6 * self.node_knots.len(), 1);
+        self.fill(&plan, &[k], &mut f);
+        Ok(DVector::from_column_slice(f.as_slice()))
+    }
+
+    /// Writes the pontoon forces (6P node DOFs, per metre of wave amplitude) of every direction
+    /// of `plan` into the columns of `out` (6P × n_dir). `k` holds the wave number [rad/m] of
+    /// each direction, or one for all.
+    pub fn fill(&self, plan: &DirectionPlan, k: &[f64], out: &mut DMatrix<C64>) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU supports the features the function is compiled for (checked above).
+            return unsafe { self.fill_avx2(plan, k, out) };
+        }
+        self.fill_kernel(plan, k, out);
+    }
+
+    /// [`Self::fill`] compiled for AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn fill_avx2(&self, plan: &DirectionPlan, k: &[f64], out: &mut DMatrix<C64>) {
+        self.fill_kernel(plan, k, out);
+    }
+
+    #[inline(always)]
+    fn fill_kernel(&self, plan: &DirectionPlan, k: &[f64], out: &mut DMatrix<C64>) {
+        let np = self.node_knots.len();
+        // The phases first, in one independent pass (cis(0) = 1 exactly for the coupled database).
+        let phases: Vec<C64> = plan.entries.iter().enumerate().map(|(e, (_, arm))| cis(-k[if k.len() == 1 { 0 } else { e / np }] * arm)).collect();
+        let data = out.as_mut_slice();
+        for (j, col) in data.chunks_exact_mut(6 * np).enumerate().take(plan.directions.len()) {
+            let entries = plan.entries[j * np..(j + 1) * np].iter().zip(&phases[j * np..(j + 1) * np]);
+            for ((f, ((hw, _), &phase)), knots) in col.chunks_exact_mut(6).zip(entries).zip(&self.node_knots) {
+                let mut x = [C64::new(0.0, 0.0); 6];
+                for (&ib, &w) in hw.idx.iter().zip(&hw.w) {
+                    for (xr, v) in x.iter_mut().zip(&knots[6 * ib..6 * ib + 6]) {
+                        *xr += v * w;
+                    }
+                }
+                for (fr, xr) in f.iter_mut().zip(x) {
+                    *fr = xr * phase;
+                }
             }
         }
-        Ok(f)
     }
 }

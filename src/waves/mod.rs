@@ -6,6 +6,7 @@
 
 pub mod current;
 pub mod dispersion;
+pub mod phase;
 pub mod seastate;
 pub mod spectrum;
 pub mod spreading;
