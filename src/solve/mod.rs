@@ -157,9 +157,7 @@ impl System<'_> {
             }
             None => (None, gp),
         };
-        let rg = DMatrix::from_fn(self.responses.len(), np6, |i, j| {
-            self.responses[i].terms.iter().map(|t| C64::new(t.k - omega * omega * t.m, omega * t.c) * at(t.dof, j)).sum::<C64>()
-        });
+        let rg = response_rows(self.responses, g, omega);
         let z = match e {
             Some(e) => rg * e,
             None => rg,
@@ -359,3 +357,28 @@ impl System<'_> {
     }
 }
 
+
+/// R(ω) G: each response Σ_t (k_t − ω²m_t + iωc_t) u_{dof_t} applied to every column of the
+/// planar unit-load solutions G (n_resp × 6P). The columns of one DOF are contiguous in planar
+/// storage, so each term is one vectorised pass over them.
+fn response_rows(responses: &[Response], g: &PlanarRhs, omega: f64) -> DMatrix<C64> {
+    let k = g.k;
+    let mut out = DMatrix::zeros(responses.len(), k);
+    let (mut acc_r, mut acc_i) = (vec![0.0; k], vec![0.0; k]);
+    for (i, r) in responses.iter().enumerate() {
+        acc_r.fill(0.0);
+        acc_i.fill(0.0);
+        for t in &r.terms {
+            let (cr, ci) = (t.k - omega * omega * t.m, omega * t.c);
+            let (gr, gi) = (&g.re[t.dof * k..(t.dof + 1) * k], &g.im[t.dof * k..(t.dof + 1) * k]);
+            for j in 0..k {
+                acc_r[j] += cr * gr[j] - ci * gi[j];
+                acc_i[j] += cr * gi[j] + ci * gr[j];
+            }
+        }
+        for j in 0..k {
+            out[(i, j)] = C64::new(acc_r[j], acc_i[j]);
+        }
+    }
+    out
+}
