@@ -143,6 +143,11 @@ fn fast_path_matches_dense_sequential_and_single_direction() {
         let seq = sys.solve(&omegas, false).unwrap().for_directions(&exc).unwrap();
         let j = 45; // −90°
         let one = sys.solve(&omegas, true).unwrap().for_directions(&IncidentExcitation::new(&h, &dirs[j..j + 1], env.depth, env.g).unwrap()).unwrap();
+        // A kept result of another shape is resized and overwritten: the same values as a fresh one.
+        let mut kept = one.clone();
+        sys.solve(&omegas, true).unwrap().for_directions_into(&exc, &mut kept).unwrap();
+        assert_eq!(kept.values, par.values);
+        assert_eq!(kept.directions, par.directions);
         for (k, &w) in omegas.iter().enumerate() {
             let fp = excitation(&b, &h, w, dirs[j].to_degrees());
             let u = sys.solve_dense(w, &fp).unwrap();

@@ -2,7 +2,7 @@
 
 use super::ModelArgs;
 use floatbridge::response;
-use floatbridge::solve::{DirectionalExcitation, IncidentExcitation, PontoonHydro, System};
+use floatbridge::solve::{DirectionalExcitation, DirectionalTransfer, IncidentExcitation, PontoonHydro, System};
 use floatbridge::{Result, C64};
 use nalgebra::{DMatrix, DVector};
 use std::time::Instant;
@@ -50,7 +50,13 @@ pub fn run(args: &Args) -> Result<()> {
     println!("model: {} nodes, {} DOFs, {} pontoons, {} responses; {} threads", bridge.nodes.len(), bridge.n_dof(), hydro.n_pontoons(), responses.len(), threads);
     let full = best(args.repeat, || sys.solve(&omegas, true)?.for_directions(&incident(&dirs)?).map(|_| ()))?;
     let one = best(args.repeat, || sys.solve(&omegas, true)?.for_directions(&incident(&dirs[..1])?).map(|_| ()))?;
-    let seq = best(1, || sys.solve(&omegas, false)?.for_directions(&incident(&dirs)?).map(|_| ()))?;
+    // Repeated sweeps into a kept result (what an interactive session does): the 39 MB of
+    // 181-direction output is then written into memory already mapped.
+    let (mut keep_full, mut keep_one) = (DirectionalTransfer::default(), DirectionalTransfer::default());
+    let full_kept = best(args.repeat, || sys.solve(&omegas, true)?.for_directions_into(&incident(&dirs)?, &mut keep_full))?;
+    let one_kept = best(args.repeat, || sys.solve(&omegas, true)?.for_directions_into(&incident(&dirs[..1])?, &mut keep_one))?;
+    let single = rayon::ThreadPoolBuilder::new().num_threads(1).build().map_err(|e| floatbridge::Error::Numerical(format!("thread pool: {e}")))?;
+    let seq = single.install(|| best(1, || sys.solve(&omegas, false)?.for_directions(&incident(&dirs)?).map(|_| ())))?;
     let first = incident(&dirs[..1])?;
     let dense = best(1, || {
         let mut f = DMatrix::<C64>::zeros(6 * hydro.n_pontoons(), 1);
@@ -61,9 +67,11 @@ pub fn run(args: &Args) -> Result<()> {
         }
         Ok(())
     })?;
-    println!("(a) {} ω × {} directions, all responses, parallel: {:.4} s", omegas.len(), dirs.len(), full);
-    println!("    same, sequential:                              {:.4} s  (parallel speed-up {:.2})", seq, seq / full);
+    let nd = dirs.len();
+    println!("(a) {} ω × {nd} directions, all responses, parallel: {:.4} s", omegas.len(), full);
+    println!("    same, one thread:                              {:.4} s  (parallel speed-up {:.2})", seq, seq / full);
     println!("(b) dense LU per frequency, 1 direction:          {:.4} s  (ratio b/a = {:.1})", dense, dense / full);
-    println!("(c) 1 direction: {:.4} s; {} directions: {:.4} s  (ratio {:.2})", one, dirs.len(), full, full / one);
+    println!("(c) 1 direction: {:.4} s; {nd} directions: {:.4} s  (ratio {:.2})", one, full, full / one);
+    println!("    into a kept result: 1 direction {:.4} s; {nd} directions {:.4} s  (ratio {:.2})", one_kept, full_kept, full_kept / one_kept);
     Ok(())
 }

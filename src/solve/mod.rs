@@ -61,7 +61,7 @@ pub struct TransferFunctions {
 
 /// Response transfer functions for a set of wave directions: per ω, n_resp × n_dir complex
 /// amplitudes per metre of wave amplitude.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct DirectionalTransfer {
     pub omegas: Vec<f64>,
     /// Wave directions [rad].
@@ -234,25 +234,39 @@ impl TransferFunctions {
     /// Combines the unit-force solutions with the excitation of each wave direction: per ω one
     /// matrix product H = Z F (n_resp × 6P times 6P × n_dir), frequencies in parallel.
     pub fn for_directions<E: DirectionalExcitation>(&self, excitation: &E) -> Result<DirectionalTransfer> {
+        let mut out = DirectionalTransfer::default();
+        self.for_directions_into(excitation, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`Self::for_directions`] into an existing result, reusing its storage when the shape is
+    /// unchanged: repeated direction sweeps (interactive exploration) then write into memory
+    /// that is already mapped instead of allocating n_ω × n_resp × n_dir values anew.
+    pub fn for_directions_into<E: DirectionalExcitation>(&self, excitation: &E, out: &mut DirectionalTransfer) -> Result<()> {
         let directions = excitation.directions();
-        let values: Result<Vec<DMatrix<C64>>> = self
-            .frequencies
-            .par_iter()
-            .map_init(|| DMatrix::<C64>::zeros(0, 0), |f, fs| {
-                let (nr, np6, nd) = (fs.z.nrows(), fs.z.ncols(), directions.len());
+        let nd = directions.len();
+        out.values.resize_with(self.frequencies.len(), || DMatrix::zeros(0, 0));
+        out.values
+            .par_iter_mut()
+            .zip(self.frequencies.par_iter())
+            .try_for_each_init(|| DMatrix::<C64>::zeros(0, 0), |f, (h, fs)| {
+                let (nr, np6) = (fs.z.nrows(), fs.z.ncols());
                 if f.shape() != (np6, nd) {
                     *f = DMatrix::zeros(np6, nd);
                 }
+                if h.shape() != (nr, nd) {
+                    *h = DMatrix::zeros(nr, nd);
+                }
                 excitation.fill(fs.omega, f)?;
-                let mut h = DMatrix::<C64>::zeros(nr, nd);
                 let z = faer::MatRef::from_column_major_slice(fs.z.as_slice(), nr, np6);
                 let fm = faer::MatRef::from_column_major_slice(f.as_slice(), np6, nd);
                 let hm = faer::MatMut::from_column_major_slice_mut(h.as_mut_slice(), nr, nd);
                 faer::linalg::matmul::matmul(hm, faer::Accum::Replace, z, fm, C64::new(1.0, 0.0), faer::Par::Seq);
-                Ok(h)
-            })
-            .collect();
-        Ok(DirectionalTransfer { omegas: self.omegas(), directions: directions.to_vec(), values: values? })
+                Ok(())
+            })?;
+        out.omegas = self.omegas();
+        out.directions = directions.to_vec();
+        Ok(())
     }
 }
 
