@@ -203,6 +203,7 @@ pub fn run(args: &Args) -> Result<()> {
             },
             ..Default::default()
         },
+        ..Default::default()
     };
     let model = ReducedBridge::build(&bridge, &hydro, &opts)?;
     report_model(&model, t0.elapsed().as_secs_f64());

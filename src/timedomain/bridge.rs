@@ -17,6 +17,11 @@
 //! and are transformed back to body axes, A_b = G⁻ᵀ A_node G⁻¹ and f_b = G⁻ᵀ f_node, where the
 //! database's sparsity (surge–pitch, sway–roll couplings) keeps the number of memory kernels low.
 //!
+//! Coupled database (`hydrodynamics.interaction`): the radiation data are prepared by
+//! [`fitdata::prepare_coupled`] and fitted as one matrix with common poles
+//! ([`RadiationModel::fit_matrix`], options [`ReductionOptions::matrix_fit`]); the per-kernel fit
+//! is used for single-body databases only.
+//!
 //! Drag (paper Eq. 5, same definitions as [`crate::irregular`]): per pontoon and pontoon axis
 //! j = x, y, z, f_j = ½ρ C_j A_j u_r|u_r| at the centre of buoyancy, u_r = r(t)(U_j + u_w,j) − v_j
 //! with the current U, the incident-wave particle velocity u_w (intrinsic frequency, wave number
@@ -32,6 +37,7 @@ use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, SMatrix, Vector3};
 use super::decay::{DecayEstimate, decay_test};
 use super::fitdata::{self, FitData, FitDataOptions};
 use super::newmark::{Bodies, BodyLoads, NewmarkParams, Output, RunOptions, Simulator, StructuralSystem};
+use super::matrixfit::{MatrixFitError, MatrixFitOptions};
 use super::statespace::{FitOptions, RadiationModel};
 use super::synthesis::WaveRecord;
 use crate::C64;
@@ -39,6 +45,7 @@ use crate::error::{Error, Result};
 use crate::fem::Bridge;
 use crate::fem::geometry::frame_from_angle;
 use crate::fem::rigid;
+use crate::hydro::{HydroDatabase, WamitConvention};
 use crate::irregular::PontoonDragState;
 use crate::modal::{Mode, generalized_symmetric};
 use crate::response::Response;
@@ -61,6 +68,8 @@ pub struct ReductionOptions {
     pub fit_data: FitDataOptions,
     /// Radiation kernel fit (default: target 0.3 %, at most 12 states per kernel).
     pub fit: FitOptions,
+    /// Common-pole matrix fit, used instead of `fit` with a coupled database.
+    pub matrix_fit: MatrixFitOptions,
 }
 
 impl Default for ReductionOptions {
@@ -71,6 +80,7 @@ impl Default for ReductionOptions {
             static_correction: true,
             fit_data: FitDataOptions::default(),
             fit: FitOptions { target_error: 3e-3, max_order: 12, ..FitOptions::default() },
+            matrix_fit: MatrixFitOptions::default(),
         }
     }
 }
@@ -149,9 +159,18 @@ impl ReducedBridge {
     /// Builds the reduced model: modes with A∞, radiation data in body axes and their fit.
     pub fn build(bridge: &Bridge, hydro: &PontoonHydro, opts: &ReductionOptions) -> Result<Self> {
         let links = Links::new(bridge)?;
-        let fit_data = fitdata::prepare(hydro, &block_diag(&links.force_transform), &opts.fit_data)?;
-        let a_inf = fit_data.data.a_inf().expect("prepared with A∞").clone();
-        let radiation = RadiationModel::fit(&fit_data.data, &a_inf, &opts.fit)?;
+        let transform = block_diag(&links.force_transform);
+        let (fit_data, radiation) = if hydro.is_coupled() {
+            let fit_data = fitdata::prepare_coupled(hydro, &transform, &coupled_knots(bridge)?, &opts.fit_data)?;
+            let a_inf = prepared_a_inf(&fit_data)?;
+            let radiation = RadiationModel::fit_matrix(&fit_data.data, &a_inf, fit_data.omega_data_max, &opts.matrix_fit)?;
+            (fit_data, radiation)
+        } else {
+            let fit_data = fitdata::prepare(hydro, &transform, &opts.fit_data)?;
+            let a_inf = prepared_a_inf(&fit_data)?;
+            let radiation = RadiationModel::fit(&fit_data.data, &a_inf, &opts.fit)?;
+            (fit_data, radiation)
+        };
         Self::assemble(bridge, hydro, opts, links, fit_data, radiation)
     }
 
@@ -255,6 +274,28 @@ impl ReducedBridge {
     }
 }
 
+/// Finite frequencies [rad/s] of the coupled database's radiation rows (its own grid).
+fn coupled_knots(bridge: &Bridge) -> Result<Vec<f64>> {
+    let m = bridge.model();
+    let h = &m.hydrodynamics;
+    let stem = h
+        .coupled
+        .as_ref()
+        .ok_or_else(|| Error::input("model", "hydrodynamics.coupled", "interaction needs the coupled database"))?;
+    let conv = if h.dimensional {
+        WamitConvention::dimensional()
+    } else {
+        WamitConvention::nondimensional(m.environment.rho, m.environment.g, h.ulen)
+    };
+    let db = HydroDatabase::read_wamit(&bridge.file.resolve(stem), &conv)?;
+    Ok(db.radiation_points().iter().map(|p| p.omega).filter(|w| w.is_finite() && *w > 0.0).collect())
+}
+
+/// A∞ of prepared fit data (always set by [`fitdata`]).
+fn prepared_a_inf(d: &FitData) -> Result<DMatrix<f64>> {
+    d.data.a_inf().cloned().ok_or_else(|| Error::Numerical("fit data prepared without A∞".into()))
+}
+
 /// Accuracy figures of the radiation memory of a [`ReducedBridge`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RadiationSummary {
@@ -274,6 +315,19 @@ pub struct RadiationSummary {
     /// Last database frequency and last fitted frequency [rad/s].
     pub omega_data_max: f64,
     pub omega_fit_max: f64,
+    /// Common-pole matrix model (coupled database): matrix-norm errors over the database band
+    /// and over all fitted frequencies, number of poles.
+    pub matrix: Option<MatrixSummary>,
+}
+
+/// Accuracy of a common-pole matrix memory model ([`super::matrixfit`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MatrixSummary {
+    pub poles: usize,
+    pub band: MatrixFitError,
+    pub all: MatrixFitError,
+    /// The target of [`MatrixFitOptions::target_error`] (on `band.matrix`).
+    pub target: f64,
 }
 
 impl ReducedBridge {
@@ -312,6 +366,12 @@ impl ReducedBridge {
             a_inf_database_difference,
             omega_data_max: d.omega_data_max,
             omega_fit_max: *omega.last().expect("non-empty"),
+            matrix: rad.matrix().map(|m| MatrixSummary {
+                poles: m.n_poles(),
+                band: m.errors(&d.data, a_inf, 0..band),
+                all: m.errors(&d.data, a_inf, 0..omega.len()),
+                target: m.target_error(),
+            }),
         }
     }
 }

@@ -15,11 +15,27 @@
 //! would trade in-band accuracy for it. The least-squares A∞ of [`kramers_kronig`] makes the
 //! data consistent (the database's A∞ differs by 1–4 % on the diagonal for the paper's pontoon);
 //! both are reported.
+//!
+//! Coupled multi-body databases ([`prepare_coupled`]): the inter-body terms hold waves
+//! travelling between the bodies (delays up to ~300 s for the bridge's farthest pair at
+//! 2 rad/s) and oscillate in ω faster than the database grid resolves (0.04 rad/s, see the
+//! database README). Fitted directly, neither the database values at its frequencies (a rational
+//! function through them swings between the points and is strongly non-passive) nor values
+//! resampled from the database interpolant (PCHIP on Re and Im separately, not causal: ~17 %
+//! irreducible misfit) give a usable model. The coupled path therefore follows the paper's Eq. 2
+//! literally: k(t) = (2/π)∫B(ω) cos ωt dω from the database's B at its own frequencies (linear
+//! between them, B(0) = 0, power-law tail above Ω, t_max = 400 s), and the fit target is the
+//! transform of that kernel, K_c(iω) = ∫₀^{t_max} k e^{−iωt} dt, on a dense grid over (0, 3Ω]. K_c
+//! is causal by construction and Re K_c is the interpolated B, a convex combination of the
+//! database's positive semi-definite damping matrices, hence passive. The added mass it implies,
+//! A∞ + Im K_c/ω, equals the database's to within the Kramers–Kronig consistency of the data
+//! (reported), with A∞ the least-squares Kramers–Kronig estimate for every term.
 
 use nalgebra::DMatrix;
 
 use super::data::RadiationData;
-use super::retardation::{KkCheck, Retardation, RetardationOptions, kramers_kronig, retardation_functions};
+use super::filon::{Trig, accumulate_weights};
+use super::retardation::{KkCheck, Retardation, RetardationOptions, Tail, kramers_kronig, retardation_functions};
 use crate::C64;
 use crate::error::Result;
 use crate::solve::PontoonHydro;
@@ -107,6 +123,104 @@ pub fn prepare(hydro: &PontoonHydro, t: &DMatrix<f64>, opts: &FitDataOptions) ->
     }
     let data = RadiationData::new(omega, added, damping, Some(a_inf))?;
     Ok(FitData { data, omega_data_max: hi, kramers_kronig: kk, a_inf_database })
+}
+
+/// Prepares the fit data of a coupled database (module documentation): all n_b × n_b terms in
+/// body axes (`t`: node → body force transform), from the database's B at its frequencies
+/// `knots` [rad/s]; `opts.n_omega` equally spaced frequencies on (0, Ω] plus the continuation.
+pub fn prepare_coupled(hydro: &PontoonHydro, t: &DMatrix<f64>, knots: &[f64], opts: &FitDataOptions) -> Result<FitData> {
+    let (lo, hi) = hydro.omega_range();
+    let tol = 1e-6 * hi;
+    let mut grid: Vec<f64> = knots.iter().copied().filter(|w| *w >= lo - tol && *w <= hi + tol).collect();
+    grid.sort_by(f64::total_cmp);
+    grid.dedup();
+    let to_body = |x: &DMatrix<f64>| {
+        let y = t * x * t.transpose();
+        (&y + y.transpose()) * 0.5
+    };
+    let (mut added, mut damping) = (Vec::with_capacity(grid.len()), Vec::with_capacity(grid.len()));
+    for &w in &grid {
+        let r = hydro.radiation(w)?;
+        added.push(to_body(&r.added_mass));
+        damping.push(to_body(&r.damping));
+    }
+    let a_inf_database = hydro.added_mass_inf().map(|a| to_body(&a));
+    let band = RadiationData::new(grid, added, damping, a_inf_database.clone())?;
+    let tail = Tail::PowerLaw { exponent: common_tail_exponent(&band) };
+    let ret = retardation_functions(&band, &RetardationOptions { t_max: 400.0, tail, ..Default::default() })?;
+    let kk = kramers_kronig(&band, &ret);
+    let nb = band.n_dof();
+    let a_inf = match (opts.a_inf, &a_inf_database) {
+        (AInfSource::Database, Some(a)) => a.clone(),
+        _ => {
+            let e = DMatrix::from_fn(nb, nb, |i, j| kk.term(i, j).a_inf_kk);
+            (&e + e.transpose()) * 0.5
+        }
+    };
+    let n = opts.n_omega.max(4);
+    let mut omega: Vec<f64> = (1..=n).map(|k| hi * k as f64 / n as f64).collect();
+    if opts.tail_factor > 1.0 {
+        omega.extend((1..=opts.tail_points).map(|k| hi * opts.tail_factor.powf(k as f64 / opts.tail_points as f64)));
+    }
+    let kw = transfer_matrices(&ret, &omega);
+    let added = omega.iter().zip(&kw).map(|(w, k)| &a_inf + k.map(|z| z.im / w)).collect();
+    let damping = kw.iter().map(|k| k.map(|z| z.re)).collect();
+    let data = RadiationData::new(omega, added, damping, Some(a_inf))?;
+    Ok(FitData { data, omega_data_max: hi, kramers_kronig: kk, a_inf_database })
+}
+
+/// One power-law exponent n for the damping tail B(ω) = B(Ω)(Ω/ω)^n of all terms (which keeps
+/// the continued damping matrix positive semi-definite): the log–log slope of tr(S B S),
+/// S = diag(1/√max_ω B_ii), over the top 20 % of the frequencies, clamped to [2, 8] and rounded
+/// to 0.5 (2 when undefined).
+fn common_tail_exponent(data: &RadiationData) -> f64 {
+    let n = data.n_dof();
+    let peak: Vec<f64> = (0..n).map(|i| data.damping().iter().map(|b| b[(i, i)].abs()).fold(0.0, f64::max)).collect();
+    let trace = |b: &DMatrix<f64>| (0..n).filter(|&i| peak[i] > 0.0).map(|i| b[(i, i)] / peak[i]).sum::<f64>();
+    let nw = data.omega().len();
+    let first = nw - (nw / 5).max(2).min(nw);
+    let pts: Vec<(f64, f64)> = (first..nw)
+        .filter_map(|k| {
+            let t = trace(&data.damping()[k]);
+            (t > 0.0).then(|| (data.omega()[k].ln(), t.ln()))
+        })
+        .collect();
+    if pts.len() < 2 {
+        return 2.0;
+    }
+    let m = pts.len() as f64;
+    let (mx, my) = (pts.iter().map(|p| p.0).sum::<f64>() / m, pts.iter().map(|p| p.1).sum::<f64>() / m);
+    let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    if sxx <= 0.0 {
+        return 2.0;
+    }
+    ((-sxy / sxx).clamp(2.0, 8.0) * 2.0).round() / 2.0
+}
+
+/// K(iω) = ∫₀^{t_max} k(t) e^{−iωt} dt of every term at every ω (k linear between samples,
+/// integrated exactly), symmetrised; two matrix products for all terms and frequencies.
+fn transfer_matrices(ret: &Retardation, omega: &[f64]) -> Vec<DMatrix<C64>> {
+    let time = ret.time();
+    let n = ret.n_dof();
+    let values = DMatrix::from_fn(time.len(), n * n, |m, col| ret.kernel(col % n, col / n)[m]);
+    let weights = |kind: Trig| {
+        let mut w = DMatrix::zeros(omega.len(), time.len());
+        let mut row = vec![0.0; time.len()];
+        for (k, &om) in omega.iter().enumerate() {
+            row.fill(0.0);
+            accumulate_weights(time, om, kind, &mut row);
+            w.row_mut(k).copy_from_slice(&row);
+        }
+        w
+    };
+    let (re, im) = (weights(Trig::Cos) * &values, weights(Trig::Sin) * &values);
+    (0..omega.len())
+        .map(|k| {
+            let m = DMatrix::from_fn(n, n, |i, j| C64::new(re[(k, i + n * j)], -im[(k, i + n * j)]));
+            (&m + m.transpose()) * C64::new(0.5, 0.0)
+        })
+        .collect()
 }
 
 /// K(iω) = ∫₀^{t_max} k(t) e^{−iωt} dt of every term, k linear between the samples (exact

@@ -17,6 +17,7 @@ pub mod data;
 pub mod decay;
 mod filon;
 pub mod fitdata;
+pub mod matrixfit;
 pub mod newmark;
 pub mod retardation;
 pub mod signal;
@@ -30,5 +31,6 @@ pub use newmark::{
     BodyLoads, Bodies, HarmonicLoad, NewmarkParams, NoLoads, Output, RunOptions, Simulator, State, StructuralSystem,
     ramp,
 };
+pub use matrixfit::{MatrixFitError, MatrixFitOptions, MatrixMemory};
 pub use retardation::{KkCheck, KkTerm, Retardation, RetardationOptions, Tail, kramers_kronig, retardation_functions};
 pub use statespace::{FitOptions, KernelFit, MemoryStepper, RadiationModel};

@@ -26,6 +26,7 @@ use nalgebra::DMatrix;
 use rayon::prelude::*;
 
 use super::data::RadiationData;
+use super::matrixfit::{DenseStepper, MatrixFitOptions, MatrixMemory};
 use super::vecfit::{self, Pole, Rational, VfSettings};
 use crate::C64;
 use crate::error::{Error, Result};
@@ -101,12 +102,15 @@ impl KernelFit {
     }
 }
 
-/// Radiation model of n_b body DOFs: A∞ and the fitted memory kernels.
+/// Radiation model of n_b body DOFs: A∞ and the fitted memory, either per kernel
+/// ([`RadiationModel::fit`]) or as one matrix model with common poles
+/// ([`RadiationModel::fit_matrix`], for coupled databases).
 #[derive(Debug, Clone)]
 pub struct RadiationModel {
     a_inf: DMatrix<f64>,
     kernels: Vec<KernelFit>,
     skipped: Vec<(usize, usize)>,
+    matrix: Option<MatrixMemory>,
 }
 
 impl RadiationModel {
@@ -146,7 +150,19 @@ impl RadiationModel {
                 rational,
             }))
             .collect::<Result<Vec<_>>>()?;
-        Ok(Self { a_inf: a_inf.clone(), kernels, skipped })
+        Ok(Self { a_inf: a_inf.clone(), kernels, skipped, matrix: None })
+    }
+
+    /// Fits the whole kernel matrix of `data` with poles common to all entries (see
+    /// [`super::matrixfit`]); no per-kernel fits. `omega_band` [rad/s]: top of the database band.
+    pub fn fit_matrix(data: &RadiationData, a_inf: &DMatrix<f64>, omega_band: f64, opts: &MatrixFitOptions) -> Result<Self> {
+        let matrix = MatrixMemory::fit(data, a_inf, omega_band, opts)?;
+        Ok(Self { a_inf: a_inf.clone(), kernels: Vec::new(), skipped: Vec::new(), matrix: Some(matrix) })
+    }
+
+    /// The common-pole matrix model, when fitted with [`fit_matrix`](Self::fit_matrix).
+    pub fn matrix(&self) -> Option<&MatrixMemory> {
+        self.matrix.as_ref()
     }
 
     /// Number of body DOFs n_b.
@@ -171,7 +187,7 @@ impl RadiationModel {
 
     /// Total number of memory states.
     pub fn n_states(&self) -> usize {
-        self.kernels.iter().map(|k| k.order).sum()
+        self.kernels.iter().map(|k| k.order).sum::<usize>() + self.matrix.as_ref().map_or(0, |m| m.n_states())
     }
 
     /// Largest normalised fit error over the kernels (0 without kernels).
@@ -181,6 +197,9 @@ impl RadiationModel {
 
     /// The fitted K_ij(iω) (zero for skipped kernels).
     pub fn transfer(&self, i: usize, j: usize, omega: f64) -> C64 {
+        if let Some(m) = &self.matrix {
+            return m.transfer(omega)[(i, j)];
+        }
         self.kernels.iter().find(|k| k.i == i && k.j == j).map_or(C64::new(0.0, 0.0), |k| k.transfer(omega))
     }
 
@@ -194,6 +213,13 @@ impl RadiationModel {
             b[(k.i, k.j)] = z.re;
             if omega > 0.0 {
                 a[(k.i, k.j)] += z.im / omega;
+            }
+        }
+        if let Some(m) = &self.matrix {
+            let k = m.transfer(omega);
+            b = k.map(|z| z.re);
+            if omega > 0.0 {
+                a += k.map(|z| z.im / omega);
             }
         }
         (a, b)
@@ -213,6 +239,10 @@ impl RadiationModel {
                 let re = k.transfer(w).re;
                 b[(k.i, k.j)] += 0.5 * re;
                 b[(k.j, k.i)] += 0.5 * re;
+            }
+            if let Some(m) = &self.matrix {
+                let re = m.transfer(w).map(|z| z.re);
+                b += (&re + re.transpose()) * 0.5;
             }
             b
         };
@@ -277,6 +307,7 @@ impl RadiationModel {
         }
         m.z_real = vec![0.0; m.reals.len()];
         m.z_pair = vec![[0.0; 2]; m.pairs.len()];
+        m.dense = self.matrix.as_ref().map(|x| x.discretize(dt));
         Ok(m)
     }
 }
@@ -298,12 +329,12 @@ fn fit_kernel(omega: &[f64], samples: &[C64], opts: &FitOptions) -> Result<(usiz
 }
 
 /// φ₁(x) = (eˣ − 1)/x, by series for small |x|.
-fn phi1(x: C64) -> C64 {
+pub(super) fn phi1(x: C64) -> C64 {
     if x.norm() < 0.25 { series(x, 1) } else { (x.exp() - 1.0) / x }
 }
 
 /// φ₂(x) = (eˣ − 1 − x)/x², by series for small |x|.
-fn phi2(x: C64) -> C64 {
+pub(super) fn phi2(x: C64) -> C64 {
     if x.norm() < 0.25 { series(x, 2) } else { (x.exp() - 1.0 - x) / (x * x) }
 }
 
@@ -350,6 +381,8 @@ pub struct MemoryStepper {
     pairs: Vec<PairBlock>,
     z_real: Vec<f64>,
     z_pair: Vec<[f64; 2]>,
+    /// States of a common-pole matrix model.
+    dense: Option<DenseStepper>,
 }
 
 impl MemoryStepper {
@@ -360,7 +393,7 @@ impl MemoryStepper {
 
     /// Number of states.
     pub fn n_states(&self) -> usize {
-        self.reals.len() + 2 * self.pairs.len()
+        self.reals.len() + 2 * self.pairs.len() + self.dense.as_ref().map_or(0, |d| d.n_states())
     }
 
     /// Feed-through G = C Γ₁ (n_b × n_b): μ_{n+1} = μ̂_{n+1} + G v_{n+1}.
@@ -371,6 +404,9 @@ impl MemoryStepper {
         }
         for b in &self.pairs {
             g[(b.output, b.input)] += b.c[0] * b.g1[0] + b.c[1] * b.g1[1];
+        }
+        if let Some(d) = &self.dense {
+            d.add_feedthrough(&mut g);
         }
         g
     }
@@ -392,6 +428,9 @@ impl MemoryStepper {
             *z = [w0, w1];
             mu_hat[b.output] += b.c[0] * w0 + b.c[1] * w1;
         }
+        if let Some(d) = self.dense.as_mut() {
+            d.predict(v_body, mu_hat);
+        }
     }
 
     /// End of step: z_{n+1} = z + Γ₁ v_{n+1}.
@@ -405,6 +444,9 @@ impl MemoryStepper {
             z[0] += b.g1[0] * v;
             z[1] += b.g1[1] * v;
         }
+        if let Some(d) = self.dense.as_mut() {
+            d.correct(v_body_new);
+        }
     }
 
     /// Current memory force μ = C z on the body DOFs (overwrites `out`).
@@ -416,11 +458,17 @@ impl MemoryStepper {
         for (b, z) in self.pairs.iter().zip(&self.z_pair) {
             out[b.output] += b.c[0] * z[0] + b.c[1] * z[1];
         }
+        if let Some(d) = &self.dense {
+            d.force(out);
+        }
     }
 
     /// Zeroes all states (body at rest for all past time).
     pub fn reset(&mut self) {
         self.z_real.fill(0.0);
         self.z_pair.fill([0.0; 2]);
+        if let Some(d) = self.dense.as_mut() {
+            d.reset();
+        }
     }
 }

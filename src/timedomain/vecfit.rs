@@ -21,7 +21,7 @@ pub(crate) enum Pole {
 }
 
 impl Pole {
-    fn n_basis(self) -> usize {
+    pub(crate) fn n_basis(self) -> usize {
         match self {
             Pole::Real(_) => 1,
             Pole::Pair(_) => 2,
@@ -47,7 +47,7 @@ impl Rational {
 }
 
 /// Basis functions at s, appended to `out`.
-fn basis(poles: &[Pole], s: C64, out: &mut Vec<C64>) {
+pub(crate) fn basis(poles: &[Pole], s: C64, out: &mut Vec<C64>) {
     let i = C64::new(0.0, 1.0);
     for p in poles {
         match *p {
@@ -101,7 +101,7 @@ pub(crate) fn fit(omega: &[f64], samples: &[C64], set: &VfSettings) -> Result<(R
 
 /// Starting poles: pairs −β/100 ± iβ with β spread linearly over the data band, plus one real
 /// pole at minus the band centre for odd orders.
-fn initial_poles(omega: &[f64], order: usize) -> Vec<Pole> {
+pub(crate) fn initial_poles(omega: &[f64], order: usize) -> Vec<Pole> {
     let (lo, hi) = (omega[0], *omega.last().expect("non-empty"));
     let n_pair = order / 2;
     let mut poles: Vec<Pole> = (0..n_pair)
@@ -197,7 +197,13 @@ fn relocate(s: &[C64], f: &[C64], poles: &[Pole], zero_dc: bool) -> Result<Vec<P
 }
 
 /// Eigenvalues of A − b c̃ᵀ (A, b the real block realisation of the basis), stabilised.
-fn zeros_of_sigma(poles: &[Pole], c_tilde: &[f64]) -> Vec<Pole> {
+pub(crate) fn zeros_of_sigma(poles: &[Pole], c_tilde: &[f64]) -> Vec<Pole> {
+    let eig = sigma_zero_matrix(poles, c_tilde).complex_eigenvalues();
+    poles_from_eigenvalues(eig.as_slice(), c_tilde.len())
+}
+
+/// A − b c̃ᵀ, whose eigenvalues are the zeros of σ(s) = 1 + Σ c̃ φ(s).
+pub(crate) fn sigma_zero_matrix(poles: &[Pole], c_tilde: &[f64]) -> DMatrix<f64> {
     let n = c_tilde.len();
     let mut a = DMatrix::zeros(n, n);
     let mut b = vec![0.0; n];
@@ -224,7 +230,11 @@ fn zeros_of_sigma(poles: &[Pole], c_tilde: &[f64]) -> Vec<Pole> {
             a[(r, c)] -= b[r] * c_tilde[c];
         }
     }
-    let eig = a.complex_eigenvalues();
+    a
+}
+
+/// Stable poles (n basis functions in all) from the eigenvalues of a real matrix.
+pub(crate) fn poles_from_eigenvalues(eig: &[C64], n: usize) -> Vec<Pole> {
     let mut out = Vec::with_capacity(n);
     let mut reals = Vec::new();
     for z in eig.iter() {
