@@ -18,7 +18,7 @@ use floatbridge::timedomain::bridge::{
 use floatbridge::timedomain::fitdata::{AInfSource, FitDataOptions};
 use floatbridge::timedomain::signal::{SeriesStats, harmonic_fit, series_stats, welch};
 use floatbridge::timedomain::synthesis::{Amplitudes, SynthesisOptions, WaveRecord};
-use floatbridge::timedomain::{FitOptions, NewmarkParams};
+use floatbridge::timedomain::{FitOptions, MatrixFitOptions, NewmarkParams};
 use floatbridge::waves::{SeaState, SeaStates};
 use floatbridge::{C64, Error, Result};
 use std::f64::consts::PI;
@@ -108,6 +108,9 @@ pub struct Args {
     /// Largest number of states per memory kernel.
     #[arg(long, default_value_t = 12)]
     pub fit_order: usize,
+    /// Coupled database: number of common pole pairs of the matrix fit of the radiation memory.
+    #[arg(long, default_value_t = 40)]
+    pub fit_poles: usize,
     /// Memory kernels whose peak is below this fraction of the geometric mean of the two
     /// diagonal peaks are neglected (raise it for the coupled database).
     #[arg(long, default_value_t = 1e-3)]
@@ -161,6 +164,9 @@ pub fn run(args: &Args) -> Result<()> {
     if !(args.lead_in.is_finite() && args.lead_in >= 0.0 && args.ramp.is_finite() && args.ramp >= 0.0) {
         return Err(Error::Usage("--lead-in and --ramp must be finite numbers >= 0".into()));
     }
+    if args.fit_poles == 0 {
+        return Err(Error::Usage("--fit-poles must be >= 1".into()));
+    }
     if args.modes == Some(0) {
         return Err(Error::Usage("--modes must be >= 1".into()));
     }
@@ -203,7 +209,7 @@ pub fn run(args: &Args) -> Result<()> {
             },
             ..Default::default()
         },
-        ..Default::default()
+        matrix_fit: MatrixFitOptions { pole_pairs: args.fit_poles, ..Default::default() },
     };
     let model = ReducedBridge::build(&bridge, &hydro, &opts)?;
     report_model(&model, t0.elapsed().as_secs_f64());
@@ -224,6 +230,18 @@ fn report_model(model: &ReducedBridge, seconds: f64) {
         model.n_modes() - model.n_eigenmodes,
         seconds
     );
+    match &s.matrix {
+        Some(m) => report_matrix_fit(&s, m),
+        None => report_kernel_fit(&s),
+    }
+    println!(
+        "Kramers–Kronig: largest relative error of a diagonal term {:.2e}; A∞ used differs from the database's by up to {:.2} % (diagonal)",
+        s.kk_max_rel_error,
+        100.0 * s.a_inf_database_difference
+    );
+}
+
+fn report_kernel_fit(s: &td::RadiationSummary) {
     println!(
         "radiation memory: {} kernels, {} states; fit error {:.2e} in the database band (to {:.2} rad/s), {:.2e} with the causal continuation (to {:.2} rad/s); passivity {:+.2e} at {:.2} rad/s",
         s.kernels,
@@ -235,15 +253,34 @@ fn report_model(model: &ReducedBridge, seconds: f64) {
         s.passivity.0,
         s.passivity.1
     );
-    println!(
-        "Kramers–Kronig: largest relative error of a diagonal term {:.2e}; A∞ used differs from the database's by up to {:.2} % (diagonal)",
-        s.kk_max_rel_error,
-        100.0 * s.a_inf_database_difference
-    );
     if s.max_fit_error_band > 0.05 {
         println!(
-            "warning: a memory kernel misses the database by {:.0} % (e.g. the coupled database's oscillating interaction terms): the time domain does not represent the radiation accurately",
+            "warning: a memory kernel misses the database by {:.0} %: the time domain does not represent the radiation accurately",
             100.0 * s.max_fit_error_band
+        );
+    }
+}
+
+fn report_matrix_fit(s: &td::RadiationSummary, m: &td::MatrixSummary) {
+    println!(
+        "radiation memory (coupled, common poles): {} poles, {} states; matrix-norm fit error {:.2e} in the database band (to {:.2} rad/s), {:.2e} with the continuation (to {:.2} rad/s); worst pontoon-pair block {:.2e} (pontoons {}, {}); passivity {:+.2e} at {:.2} rad/s",
+        m.poles,
+        s.states,
+        m.band.matrix,
+        s.omega_data_max,
+        m.all.matrix,
+        s.omega_fit_max,
+        m.band.block,
+        m.band.block_pair.0 + 1,
+        m.band.block_pair.1 + 1,
+        s.passivity.0,
+        s.passivity.1
+    );
+    if m.band.matrix > m.target {
+        println!(
+            "warning: the radiation-memory fit misses the coupled kernels by {:.1} % (matrix norm), above its target of {:.1} %: raise --fit-poles",
+            100.0 * m.band.matrix,
+            100.0 * m.target
         );
     }
 }

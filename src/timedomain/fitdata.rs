@@ -24,7 +24,8 @@
 //! resampled from the database interpolant (PCHIP on Re and Im separately, not causal: ~17 %
 //! irreducible misfit) give a usable model. The coupled path therefore follows the paper's Eq. 2
 //! literally: k(t) = (2/π)∫B(ω) cos ωt dω from the database's B at its own frequencies (linear
-//! between them, B(0) = 0, power-law tail above Ω, t_max = 400 s), and the fit target is the
+//! between them, B(0) = 0, power-law tail above Ω with per-DOF exponents, [`Tail::AutoPerDof`],
+//! which keeps the continued damping matrix positive semi-definite; t_max = 400 s), and the fit target is the
 //! transform of that kernel, K_c(iω) = ∫₀^{t_max} k e^{−iωt} dt, on a dense grid over (0, 3Ω]. K_c
 //! is causal by construction and Re K_c is the interpolated B, a convex combination of the
 //! database's positive semi-definite damping matrices, hence passive. The added mass it implies,
@@ -146,8 +147,7 @@ pub fn prepare_coupled(hydro: &PontoonHydro, t: &DMatrix<f64>, knots: &[f64], op
     }
     let a_inf_database = hydro.added_mass_inf().map(|a| to_body(&a));
     let band = RadiationData::new(grid, added, damping, a_inf_database.clone())?;
-    let tail = Tail::PowerLaw { exponent: common_tail_exponent(&band) };
-    let ret = retardation_functions(&band, &RetardationOptions { t_max: 400.0, tail, ..Default::default() })?;
+    let ret = retardation_functions(&band, &RetardationOptions { t_max: 400.0, tail: Tail::AutoPerDof, ..Default::default() })?;
     let kk = kramers_kronig(&band, &ret);
     let nb = band.n_dof();
     let a_inf = match (opts.a_inf, &a_inf_database) {
@@ -167,35 +167,6 @@ pub fn prepare_coupled(hydro: &PontoonHydro, t: &DMatrix<f64>, knots: &[f64], op
     let damping = kw.iter().map(|k| k.map(|z| z.re)).collect();
     let data = RadiationData::new(omega, added, damping, Some(a_inf))?;
     Ok(FitData { data, omega_data_max: hi, kramers_kronig: kk, a_inf_database })
-}
-
-/// One power-law exponent n for the damping tail B(ω) = B(Ω)(Ω/ω)^n of all terms (which keeps
-/// the continued damping matrix positive semi-definite): the log–log slope of tr(S B S),
-/// S = diag(1/√max_ω B_ii), over the top 20 % of the frequencies, clamped to [2, 8] and rounded
-/// to 0.5 (2 when undefined).
-fn common_tail_exponent(data: &RadiationData) -> f64 {
-    let n = data.n_dof();
-    let peak: Vec<f64> = (0..n).map(|i| data.damping().iter().map(|b| b[(i, i)].abs()).fold(0.0, f64::max)).collect();
-    let trace = |b: &DMatrix<f64>| (0..n).filter(|&i| peak[i] > 0.0).map(|i| b[(i, i)] / peak[i]).sum::<f64>();
-    let nw = data.omega().len();
-    let first = nw - (nw / 5).max(2).min(nw);
-    let pts: Vec<(f64, f64)> = (first..nw)
-        .filter_map(|k| {
-            let t = trace(&data.damping()[k]);
-            (t > 0.0).then(|| (data.omega()[k].ln(), t.ln()))
-        })
-        .collect();
-    if pts.len() < 2 {
-        return 2.0;
-    }
-    let m = pts.len() as f64;
-    let (mx, my) = (pts.iter().map(|p| p.0).sum::<f64>() / m, pts.iter().map(|p| p.1).sum::<f64>() / m);
-    let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
-    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
-    if sxx <= 0.0 {
-        return 2.0;
-    }
-    ((-sxy / sxx).clamp(2.0, 8.0) * 2.0).round() / 2.0
 }
 
 /// K(iω) = ∫₀^{t_max} k(t) e^{−iωt} dt of every term at every ω (k linear between samples,

@@ -40,6 +40,10 @@ pub enum Tail {
     /// Power law with n estimated per term from the log–log slope of |B| over the top 20 % of the
     /// data points (clamped to [2, 8], rounded to 0.5; n = 2 when the slope is undefined).
     Auto,
+    /// Per DOF: n_i estimated as for `Auto` from the diagonal term B_ii, and n_ij = (n_i + n_j)/2,
+    /// i.e. B(ω) = D B(Ω) D with D = diag((Ω/ω)^{n_i/2}) above Ω: a congruence, so a positive
+    /// semi-definite B(Ω) stays so (a passive continuation of a coupled matrix).
+    AutoPerDof,
 }
 
 /// Time grid and tail treatment of the retardation functions.
@@ -145,6 +149,10 @@ pub fn retardation_functions(data: &RadiationData, opts: &RetardationOptions) ->
             Tail::Truncate => None,
             Tail::PowerLaw { exponent } => Some(exponent),
             Tail::Auto => Some(auto_exponent(omega, data, col % n_b, col / n_b)),
+            Tail::AutoPerDof => {
+                let (i, j) = (col % n_b, col / n_b);
+                Some(0.5 * (auto_exponent(omega, data, i, i) + auto_exponent(omega, data, j, j)))
+            }
         })
         .collect();
     let mut distinct: BTreeMap<u64, f64> = BTreeMap::new();
