@@ -161,9 +161,11 @@ impl ReducedBridge {
         let links = Links::new(bridge)?;
         let transform = block_diag(&links.force_transform);
         let (fit_data, radiation) = if hydro.is_coupled() {
-            let fit_data = fitdata::prepare_coupled(hydro, &transform, &coupled_knots(bridge)?, &opts.fit_data)?;
+            let knots = coupled_knots(bridge)?;
+            let fit_data = fitdata::prepare_coupled(hydro, &transform, &knots, &opts.fit_data)?;
             let a_inf = prepared_a_inf(&fit_data)?;
-            let radiation = RadiationModel::fit_matrix(&fit_data.data, &a_inf, fit_data.omega_data_max, &opts.matrix_fit)?;
+            let band = fit_data.omega_data_max;
+            let radiation = RadiationModel::fit_matrix(&fit_data.data, &a_inf, band, &knots, &opts.matrix_fit)?;
             (fit_data, radiation)
         } else {
             let fit_data = fitdata::prepare(hydro, &transform, &opts.fit_data)?;

@@ -61,11 +61,14 @@ pub struct FitDataOptions {
     /// Number of continuation frequencies (geometric spacing).
     pub tail_points: usize,
     pub a_inf: AInfSource,
+    /// Coupled databases: include the database's own values at its frequencies in the fit data
+    /// (besides the causal completion elsewhere), see [`prepare_coupled`].
+    pub knot_values: bool,
 }
 
 impl Default for FitDataOptions {
     fn default() -> Self {
-        Self { n_omega: 200, tail_factor: 3.0, tail_points: 20, a_inf: AInfSource::KramersKronig }
+        Self { n_omega: 200, tail_factor: 3.0, tail_points: 20, a_inf: AInfSource::KramersKronig, knot_values: false }
     }
 }
 
@@ -158,13 +161,28 @@ pub fn prepare_coupled(hydro: &PontoonHydro, t: &DMatrix<f64>, knots: &[f64], op
         }
     };
     let n = opts.n_omega.max(4);
-    let mut omega: Vec<f64> = (1..=n).map(|k| hi * k as f64 / n as f64).collect();
+    let knots = band.omega();
+    let is_knot = |w: f64| knots.iter().any(|k| (k - w).abs() <= 1e-9 * w);
+    let mut omega: Vec<f64> = (1..=n).map(|k| hi * k as f64 / n as f64).filter(|w| !is_knot(*w)).collect();
+    if opts.knot_values {
+        omega.extend_from_slice(knots);
+        omega.sort_by(f64::total_cmp);
+    }
     if opts.tail_factor > 1.0 {
         omega.extend((1..=opts.tail_points).map(|k| hi * opts.tail_factor.powf(k as f64 / opts.tail_points as f64)));
     }
     let kw = transfer_matrices(&ret, &omega);
-    let added = omega.iter().zip(&kw).map(|(w, k)| &a_inf + k.map(|z| z.im / w)).collect();
-    let damping = kw.iter().map(|k| k.map(|z| z.re)).collect();
+    let at = |w: f64| knots.iter().position(|k| (k - w).abs() <= 1e-9 * w).filter(|_| opts.knot_values);
+    let added = omega
+        .iter()
+        .zip(&kw)
+        .map(|(w, k)| at(*w).map_or_else(|| &a_inf + k.map(|z| z.im / w), |q| band.added_mass()[q].clone()))
+        .collect();
+    let damping = omega
+        .iter()
+        .zip(&kw)
+        .map(|(w, k)| at(*w).map_or_else(|| k.map(|z| z.re), |q| band.damping()[q].clone()))
+        .collect();
     let data = RadiationData::new(omega, added, damping, Some(a_inf))?;
     Ok(FitData { data, omega_data_max: hi, kramers_kronig: kk, a_inf_database })
 }

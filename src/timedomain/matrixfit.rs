@@ -57,6 +57,8 @@ pub struct MatrixFitOptions {
     /// memory of ~1/δ s; the data cannot determine narrower features than their frequency step,
     /// and narrower fitted ones swing between the data points (non-passive).
     pub min_pole_damping: f64,
+    /// Weight of the data at frequencies listed in `knots` relative to the others (1: none).
+    pub knot_weight: f64,
 }
 
 impl Default for MatrixFitOptions {
@@ -68,6 +70,7 @@ impl Default for MatrixFitOptions {
             target_error: 0.03,
             zero_dc: true,
             min_pole_damping: 0.02,
+            knot_weight: 1.0,
         }
     }
 }
@@ -111,7 +114,7 @@ impl MatrixMemory {
     /// Fits K(iω) = B + iω(A − A∞) of `data` (all entries) with common poles; the starting
     /// poles are spread over the data up to `omega_band` [rad/s] (the database band, without a
     /// continuation).
-    pub fn fit(data: &RadiationData, a_inf: &DMatrix<f64>, omega_band: f64, opts: &MatrixFitOptions) -> Result<Self> {
+    pub fn fit(data: &RadiationData, a_inf: &DMatrix<f64>, omega_band: f64, knots: &[f64], opts: &MatrixFitOptions) -> Result<Self> {
         let n = data.n_dof();
         if a_inf.nrows() != n || a_inf.ncols() != n {
             return Err(Error::input("matrix fit", "a_inf", format!("must be {n}x{n}")));
@@ -127,9 +130,14 @@ impl MatrixMemory {
             let (i, j) = entries[m];
             let a = &data.added_mass()[k];
             let z = C64::new(data.damping()[k][(i, j)], omega[k] * (a[(i, j)] - a_inf[(i, j)]));
-            z * (scale[i] * scale[j] * weight(i, j))
+            let at_knot = knots.iter().any(|w| (w - omega[k]).abs() <= 1e-9 * omega[k]);
+            z * (scale[i] * scale[j] * weight(i, j) * if at_knot { opts.knot_weight } else { 1.0 })
         });
-        let (poles, coeffs, ls_error) = fit_common(omega, &f, omega_band, opts)?;
+        let row_weight: Vec<f64> = omega
+            .iter()
+            .map(|&x| if knots.iter().any(|w| (w - x).abs() <= 1e-9 * x) { opts.knot_weight } else { 1.0 })
+            .collect();
+        let (poles, coeffs, ls_error) = fit_common(omega, &row_weight, &f, omega_band, opts)?;
         let peak = (0..omega.len())
             .map(|k| f.row(k).iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt())
             .fold(0.0, f64::max);
@@ -324,7 +332,7 @@ fn truncate(pole: C64, real: bool, residue: &DMatrix<C64>, scale: &[f64], thresh
 
 /// Common-pole vector fit of the columns of `f` (K frequencies × M entries). Returns the poles,
 /// the basis coefficients (N × M, the basis of [`vecfit`]) and the relative LS error.
-fn fit_common(omega: &[f64], f: &DMatrix<C64>, band: f64, opts: &MatrixFitOptions) -> Result<(Vec<Pole>, DMatrix<f64>, f64)> {
+fn fit_common(omega: &[f64], weight: &[f64], f: &DMatrix<C64>, band: f64, opts: &MatrixFitOptions) -> Result<(Vec<Pole>, DMatrix<f64>, f64)> {
     let s: Vec<C64> = omega.iter().map(|w| C64::new(0.0, *w)).collect();
     let mut poles = vecfit::initial_poles(&[omega[0], band.min(*omega.last().expect("non-empty"))], 2 * opts.pole_pairs);
     let f_norm = f.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
@@ -333,13 +341,13 @@ fn fit_common(omega: &[f64], f: &DMatrix<C64>, band: f64, opts: &MatrixFitOption
     }
     let mut best: Option<(Vec<Pole>, DMatrix<f64>, f64)> = None;
     for it in 0..opts.iterations {
-        match relocate(&s, f, &poles, opts.zero_dc) {
+        match relocate(&s, weight, f, &poles, opts.zero_dc) {
             Ok(p) => poles = p.into_iter().map(|p| damp(p, opts.min_pole_damping)).collect(),
             Err(e) if it == 0 => return Err(e),
             Err(_) => break,
         }
-        let coeffs = residues(&s, f, &poles, opts.zero_dc)?;
-        let fit = basis_matrix(&poles, &s) * coeffs.map(|c| C64::new(c, 0.0));
+        let coeffs = residues(&s, weight, f, &poles, opts.zero_dc)?;
+        let fit = basis_matrix(&poles, &s, weight) * coeffs.map(|c| C64::new(c, 0.0));
         let err = (fit - f).iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt() / f_norm;
         if best.as_ref().is_none_or(|b| err < b.2) {
             best = Some((poles.clone(), coeffs, err));
@@ -357,7 +365,7 @@ fn damp(p: Pole, delta: f64) -> Pole {
 }
 
 /// Basis functions φ_n(s_k) (K × N).
-fn basis_matrix(poles: &[Pole], s: &[C64]) -> DMatrix<C64> {
+fn basis_matrix(poles: &[Pole], s: &[C64], weight: &[f64]) -> DMatrix<C64> {
     let n: usize = poles.iter().map(|p| p.n_basis()).sum();
     let mut out = DMatrix::from_element(s.len(), n, C64::new(0.0, 0.0));
     let mut row = Vec::with_capacity(n);
@@ -365,7 +373,7 @@ fn basis_matrix(poles: &[Pole], s: &[C64]) -> DMatrix<C64> {
         row.clear();
         vecfit::basis(poles, *sk, &mut row);
         for (c, v) in row.iter().enumerate() {
-            out[(k, c)] = *v;
+            out[(k, c)] = *v * weight[k];
         }
     }
     out
@@ -412,11 +420,12 @@ fn column_space(a: &DMatrix<f64>) -> DMatrix<f64> {
 
 /// One relaxed pole-relocation step with the residues eliminated (module documentation):
 /// minimise Σ_m ‖P⊥ X_m x‖² subject to Re Σ_k σ(s_k) = K, x = (c̃, d̃).
-fn relocate(s: &[C64], f: &DMatrix<C64>, poles: &[Pole], zero_dc: bool) -> Result<Vec<Pole>> {
+fn relocate(s: &[C64], weight: &[f64], f: &DMatrix<C64>, poles: &[Pole], zero_dc: bool) -> Result<Vec<Pole>> {
     let (nk, nm) = f.shape();
-    let phi = basis_matrix(poles, s);
+    // Row k carries weight w_k: w_k Σ c φ − (w_k f) σ, with f already weighted.
+    let phi = basis_matrix(poles, s, &vec![1.0; s.len()]);
     let n = phi.ncols();
-    let q = column_space(&real_rows(&phi, poles, zero_dc));
+    let q = column_space(&real_rows(&basis_matrix(poles, s, weight), poles, zero_dc));
     let nq = q.ncols();
     let tilde = |k: usize, j: usize| if j < n { phi[(k, j)] } else { C64::new(1.0, 0.0) };
     // Σ_m X_mᵀX_m = Σ_k (Σ_m |f_mk|²) Re(conj φ̃_j φ̃_l).
@@ -483,9 +492,9 @@ fn constrained_minimum(g: &DMatrix<f64>, rho: &DVector<f64>, c: f64) -> Result<D
 }
 
 /// Basis coefficients for fixed poles, all entries at once (column-scaled SVD least squares).
-fn residues(s: &[C64], f: &DMatrix<C64>, poles: &[Pole], zero_dc: bool) -> Result<DMatrix<f64>> {
+fn residues(s: &[C64], weight: &[f64], f: &DMatrix<C64>, poles: &[Pole], zero_dc: bool) -> Result<DMatrix<f64>> {
     let (nk, nm) = f.shape();
-    let mut a = real_rows(&basis_matrix(poles, s), poles, zero_dc);
+    let mut a = real_rows(&basis_matrix(poles, s, weight), poles, zero_dc);
     let rhs = DMatrix::from_fn(a.nrows(), nm, |r, m| match (r / 2, r % 2) {
         (k, 0) if k < nk => f[(k, m)].re,
         (k, 1) if k < nk => f[(k, m)].im,
@@ -649,7 +658,7 @@ mod tests {
             .unzip();
         let data = RadiationData::new(omega.clone(), added, damping, Some(a_inf.clone())).unwrap();
         let opts = MatrixFitOptions { pole_pairs: 3, iterations: 20, rank_tolerance: 0.0, zero_dc: false, ..Default::default() };
-        let m = MatrixMemory::fit(&data, &a_inf, 3.0, &opts).unwrap();
+        let m = MatrixMemory::fit(&data, &a_inf, 3.0, &[], &opts).unwrap();
         assert!(m.ls_error() < 1e-8, "LS error {}", m.ls_error());
         for w in [0.0, 0.37, 1.1, 5.0, 30.0] {
             let d = (m.transfer(w) - exact(C64::new(0.0, w))).norm();

@@ -155,8 +155,15 @@ impl RadiationModel {
 
     /// Fits the whole kernel matrix of `data` with poles common to all entries (see
     /// [`super::matrixfit`]); no per-kernel fits. `omega_band` [rad/s]: top of the database band.
-    pub fn fit_matrix(data: &RadiationData, a_inf: &DMatrix<f64>, omega_band: f64, opts: &MatrixFitOptions) -> Result<Self> {
-        let matrix = MatrixMemory::fit(data, a_inf, omega_band, opts)?;
+    /// `knots`: frequencies whose data carry [`MatrixFitOptions::knot_weight`].
+    pub fn fit_matrix(
+        data: &RadiationData,
+        a_inf: &DMatrix<f64>,
+        omega_band: f64,
+        knots: &[f64],
+        opts: &MatrixFitOptions,
+    ) -> Result<Self> {
+        let matrix = MatrixMemory::fit(data, a_inf, omega_band, knots, opts)?;
         Ok(Self { a_inf: a_inf.clone(), kernels: Vec::new(), skipped: Vec::new(), matrix: Some(matrix) })
     }
 
