@@ -18,7 +18,9 @@
 //! per-entry residues are eliminated by projecting on the orthogonal complement of the (common)
 //! basis matrix, so the pole least-squares problem is one (N+1)×(N+1) system assembled with two
 //! matrix products, whatever the number of entries. Relocated poles are reflected into the left
-//! half-plane (stability by construction); K(0) = 0 is imposed as an extra equation. Residues
+//! half-plane (stability by construction) and kept at least `min_pole_damping` from the
+//! imaginary axis (no resonance narrower than the data can determine); K(0) = 0 is imposed as
+//! an extra equation. Residues
 //! for the final poles come from one least-squares solve with all entries as right-hand sides.
 //!
 //! Realisation (Gilbert): each residue matrix is factorised by SVD, R_n = U Σ Vᴴ, and the
@@ -269,8 +271,8 @@ impl MatrixMemory {
             n_dof: n,
             input_re: DMatrix::zeros(n_s, n),
             input_im: DMatrix::zeros(n_s, n),
-            output_re: DMatrix::zeros(n_s, n),
-            output_im: DMatrix::zeros(n_s, n),
+            output_re: DMatrix::zeros(n, n_s),
+            output_im: DMatrix::zeros(n, n_s),
             phi: Vec::with_capacity(n_s),
             g0: Vec::with_capacity(n_s),
             g1: Vec::with_capacity(n_s),
@@ -294,8 +296,8 @@ impl MatrixMemory {
                     st.input_re[(row, c)] = t.input[(k, c)].re;
                     st.input_im[(row, c)] = t.input[(k, c)].im;
                     // μ = factor · Re(output z): store factor · (Re, −Im) of the output row.
-                    st.output_re[(row, c)] = factor * t.output[(c, k)].re;
-                    st.output_im[(row, c)] = -factor * t.output[(c, k)].im;
+                    st.output_re[(c, row)] = factor * t.output[(c, k)].re;
+                    st.output_im[(c, row)] = -factor * t.output[(c, k)].im;
                 }
                 row += 1;
             }
@@ -524,7 +526,7 @@ pub(crate) struct DenseStepper {
     n_dof: usize,
     input_re: DMatrix<f64>,
     input_im: DMatrix<f64>,
-    /// Column c: factor · Re and −factor · Im of output row c over the states.
+    /// n_b × S: factor · Re and −factor · Im of the output factors (column = state).
     output_re: DMatrix<f64>,
     output_im: DMatrix<f64>,
     phi: Vec<C64>,
@@ -570,11 +572,13 @@ impl DenseStepper {
 
     /// Adds μ = Re(output z) to `out`.
     fn add_force(&self, out: &mut [f64]) {
-        for (c, o) in out.iter_mut().enumerate().take(self.n_dof) {
-            let (a, b) = (self.output_re.column(c), self.output_im.column(c));
-            let s: f64 = a.iter().zip(&self.z_re).map(|(x, z)| x * z).sum::<f64>()
-                + b.iter().zip(&self.z_im).map(|(x, z)| x * z).sum::<f64>();
-            *o += s;
+        let out = &mut out[..self.n_dof];
+        for k in 0..self.z_re.len() {
+            let (zr, zi) = (self.z_re[k], self.z_im[k]);
+            let (a, b) = (self.output_re.column(k), self.output_im.column(k));
+            for ((o, x), y) in out.iter_mut().zip(a.iter()).zip(b.iter()) {
+                *o += x * zr + y * zi;
+            }
         }
     }
 
@@ -613,7 +617,7 @@ impl DenseStepper {
                 let w = g1 * C64::new(self.input_re[(k, j)], self.input_im[(k, j)]);
                 for i in 0..self.n_dof {
                     // Re(out · w) with out = (output_re − i output_im)/factor·factor.
-                    g[(i, j)] += self.output_re[(k, i)] * w.re + self.output_im[(k, i)] * w.im;
+                    g[(i, j)] += self.output_re[(i, k)] * w.re + self.output_im[(i, k)] * w.im;
                 }
             }
         }
@@ -663,6 +667,40 @@ mod tests {
         for w in [0.0, 0.37, 1.1, 5.0, 30.0] {
             let d = (m.transfer(w) - exact(C64::new(0.0, w))).norm();
             assert!(d < 1e-6 * (1.0 + exact(C64::new(0.0, w)).norm()), "ω = {w}: {d}");
+        }
+    }
+
+    /// Discrete stepping: a constant velocity v drives the memory force to K(0) v, and the
+    /// feed-through is the part of the step response that responds within the step.
+    #[test]
+    fn stepper_reaches_static_response() {
+        let omega: Vec<f64> = (1..=150).map(|k| 0.02 * k as f64).collect();
+        let n = 3;
+        let a_inf = DMatrix::from_element(n, n, 10.0);
+        let (added, damping): (Vec<_>, Vec<_>) = omega
+            .iter()
+            .map(|w| {
+                let k = exact(C64::new(0.0, *w));
+                (DMatrix::from_fn(n, n, |i, j| a_inf[(i, j)] + k[(i, j)].im / w), k.map(|z| z.re))
+            })
+            .unzip();
+        let data = RadiationData::new(omega, added, damping, Some(a_inf.clone())).unwrap();
+        let opts = MatrixFitOptions { pole_pairs: 3, iterations: 20, rank_tolerance: 0.0, zero_dc: false, ..Default::default() };
+        let m = MatrixMemory::fit(&data, &a_inf, 3.0, &[], &opts).unwrap();
+        let mut st = m.discretize(0.05);
+        let v = [1.0, -0.5, 2.0];
+        let mut mu = vec![0.0; n];
+        for _ in 0..4000 {
+            mu.fill(0.0);
+            st.predict(&v, &mut mu);
+            st.correct(&v);
+        }
+        mu.fill(0.0);
+        st.force(&mut mu);
+        let k0 = m.transfer(0.0);
+        for i in 0..n {
+            let expect: f64 = (0..n).map(|j| k0[(i, j)].re * v[j]).sum();
+            assert!((mu[i] - expect).abs() < 1e-6 * (1.0 + expect.abs()), "{i}: {} against {expect}", mu[i]);
         }
     }
 }

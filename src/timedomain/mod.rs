@@ -6,7 +6,9 @@
 //! 2. [`retardation_functions`] → k(t) (paper Eq. 2, e^{+iωt} convention) and
 //!    [`kramers_kronig`] → consistency per term and A∞ when not given.
 //! 3. [`RadiationModel::fit`] → stable rational fits of K_ij(iω) = B_ij + iω(A_ij − A∞_ij),
-//!    discretised to a [`MemoryStepper`] in O(states) per step.
+//!    discretised to a [`MemoryStepper`] in O(states) per step; for a coupled multi-body
+//!    database [`RadiationModel::fit_matrix`] instead fits the whole matrix K(iω) with common
+//!    poles ([`matrixfit`], data from [`fitdata::prepare_coupled`]), O(states × n_b) per step.
 //! 4. [`Simulator`] (Newmark-β, effective matrix factorised once) with body map, loads
 //!    ([`BodyLoads`]), ramp and sampled responses; [`decay_test`] for natural period and damping.
 //!

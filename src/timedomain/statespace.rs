@@ -21,6 +21,9 @@
 //! with Φ = e^{Ah}, Γ₁ = h φ₂(Ah) b, Γ₀ = h (φ₁(Ah) − φ₂(Ah)) b, φ₁(x) = (eˣ − 1)/x,
 //! φ₂(x) = (eˣ − 1 − x)/x². The term C Γ₁ v_{n+1} is linear in the unknown velocity and is
 //! handled implicitly by the integrator as a constant damping-like matrix G = C Γ₁.
+//!
+//! Coupled multi-body databases use the common-pole matrix model of [`super::matrixfit`]
+//! instead ([`RadiationModel::fit_matrix`]); its states live in the same [`MemoryStepper`].
 
 use nalgebra::DMatrix;
 use rayon::prelude::*;
@@ -197,12 +200,14 @@ impl RadiationModel {
         self.kernels.iter().map(|k| k.order).sum::<usize>() + self.matrix.as_ref().map_or(0, |m| m.n_states())
     }
 
-    /// Largest normalised fit error over the kernels (0 without kernels).
+    /// Largest normalised fit error over the kernels (0 without kernels, e.g. for a matrix
+    /// model: see [`MatrixMemory::errors`]).
     pub fn max_fit_error(&self) -> f64 {
         self.kernels.iter().map(|k| k.fit_error).fold(0.0, f64::max)
     }
 
-    /// The fitted K_ij(iω) (zero for skipped kernels).
+    /// The fitted K_ij(iω) (zero for skipped kernels; a matrix model evaluates the whole matrix,
+    /// use [`MatrixMemory::transfer`] for many entries).
     pub fn transfer(&self, i: usize, j: usize, omega: f64) -> C64 {
         if let Some(m) = &self.matrix {
             return m.transfer(omega)[(i, j)];
