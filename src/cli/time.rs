@@ -102,17 +102,17 @@ pub struct Args {
     /// Leave out the static correction vectors of the reduced model.
     #[arg(long)]
     pub no_static_correction: bool,
-    /// Target relative error of the radiation-memory fit per kernel.
+    /// Target relative error of the radiation-memory fit per kernel (single-body databases).
     #[arg(long, default_value_t = 0.003)]
     pub fit_error: f64,
-    /// Largest number of states per memory kernel.
+    /// Largest number of states per memory kernel (single-body databases).
     #[arg(long, default_value_t = 12)]
     pub fit_order: usize,
     /// Coupled database: number of common pole pairs of the matrix fit of the radiation memory.
     #[arg(long, default_value_t = 40)]
     pub fit_poles: usize,
     /// Memory kernels whose peak is below this fraction of the geometric mean of the two
-    /// diagonal peaks are neglected (raise it for the coupled database).
+    /// diagonal peaks are neglected (single-body databases).
     #[arg(long, default_value_t = 1e-3)]
     pub fit_skip: f64,
     /// Infinite-frequency added mass: the Kramers–Kronig estimate consistent with A(ω), B(ω)
