@@ -208,7 +208,7 @@ pub struct PontoonExcitation<'a> {
     /// Per pontoon and heading knot ib (index ib·6 + r): the force at node DOF r for the knot's
     /// heading, phase relative to the database origin. The link to the node is applied on the
     /// knots, once per frequency, rather than on every direction.
-    node_knots: Vec<Vec<C64>>,
+    node_knots: Vec<Vec<KnotForce>>,
 }
 
 impl PontoonHydro {
@@ -263,16 +263,19 @@ impl PontoonHydro {
 }
 
 /// Gᵀ x for modes `first..first + 6` of every heading knot: body forces moved to the node DOFs.
-fn to_node_knots(t: &crate::hydro::ExcitationAtOmega<'_>, first: usize, g: &Matrix6<f64>) -> Vec<C64> {
-    let mut out = Vec::with_capacity(6 * t.n_knots());
-    for ib in 0..t.n_knots() {
-        let x = &t.knot(ib)[first..first + 6];
-        for r in 0..6 {
-            let gc = g.column(r);
-            out.push(x.iter().zip(gc.iter()).map(|(v, &w)| v * w).sum());
-        }
-    }
-    out
+/// The six node-DOF forces at one heading knot, real and imaginary parts apart (planar, so that
+/// the heading interpolation runs on real vectors).
+type KnotForce = [[f64; 6]; 2];
+
+fn to_node_knots(t: &crate::hydro::ExcitationAtOmega<'_>, first: usize, g: &Matrix6<f64>) -> Vec<KnotForce> {
+    (0..t.n_knots())
+        .map(|ib| {
+            let x = &t.knot(ib)[first..first + 6];
+            let node = |r: usize| -> C64 { x.iter().zip(g.column(r).iter()).map(|(v, &w)| v * w).sum() };
+            let f: [C64; 6] = std::array::from_fn(node);
+            [f.map(|v| v.re), f.map(|v| v.im)]
+        })
+        .collect()
 }
 
 impl PontoonExcitation<'_> {
@@ -313,14 +316,16 @@ impl PontoonExcitation<'_> {
         for (j, col) in data.chunks_exact_mut(6 * np).enumerate().take(plan.directions.len()) {
             let entries = plan.entries[j * np..(j + 1) * np].iter().zip(&phases[j * np..(j + 1) * np]);
             for ((f, ((hw, _), &phase)), knots) in col.chunks_exact_mut(6).zip(entries).zip(&self.node_knots) {
-                let mut x = [C64::new(0.0, 0.0); 6];
+                let (mut xr, mut xi) = ([0.0; 6], [0.0; 6]);
                 for (&ib, &w) in hw.idx.iter().zip(&hw.w) {
-                    for (xr, v) in x.iter_mut().zip(&knots[6 * ib..6 * ib + 6]) {
-                        *xr += v * w;
+                    let [kr, ki] = &knots[ib];
+                    for r in 0..6 {
+                        xr[r] += w * kr[r];
+                        xi[r] += w * ki[r];
                     }
                 }
-                for (fr, xr) in f.iter_mut().zip(x) {
-                    *fr = xr * phase;
+                for (r, fr) in f.iter_mut().enumerate() {
+                    *fr = C64::new(xr[r] * phase.re - xi[r] * phase.im, xr[r] * phase.im + xi[r] * phase.re);
                 }
             }
         }
