@@ -648,32 +648,9 @@ mod tests {
         k
     }
 
-    #[test]
-    fn recovers_exact_matrix_rational_function() {
-        let omega: Vec<f64> = (1..=150).map(|k| 0.02 * k as f64).collect();
-        let n = 3;
-        let a_inf = DMatrix::from_element(n, n, 10.0);
-        let (added, damping): (Vec<_>, Vec<_>) = omega
-            .iter()
-            .map(|w| {
-                let k = exact(C64::new(0.0, *w));
-                (DMatrix::from_fn(n, n, |i, j| a_inf[(i, j)] + k[(i, j)].im / w), k.map(|z| z.re))
-            })
-            .unzip();
-        let data = RadiationData::new(omega.clone(), added, damping, Some(a_inf.clone())).unwrap();
-        let opts = MatrixFitOptions { pole_pairs: 3, iterations: 20, rank_tolerance: 0.0, zero_dc: false, ..Default::default() };
-        let m = MatrixMemory::fit(&data, &a_inf, 3.0, &[], &opts).unwrap();
-        assert!(m.ls_error() < 1e-8, "LS error {}", m.ls_error());
-        for w in [0.0, 0.37, 1.1, 5.0, 30.0] {
-            let d = (m.transfer(w) - exact(C64::new(0.0, w))).norm();
-            assert!(d < 1e-6 * (1.0 + exact(C64::new(0.0, w)).norm()), "ω = {w}: {d}");
-        }
-    }
-
-    /// Discrete stepping: a constant velocity v drives the memory force to K(0) v, and the
-    /// feed-through is the part of the step response that responds within the step.
-    #[test]
-    fn stepper_reaches_static_response() {
+    /// The exact rational function sampled as radiation data (A∞ = 10 everywhere) on 0.02–3 rad/s
+    /// and fitted with its own number of poles.
+    fn fitted_exact() -> MatrixMemory {
         let omega: Vec<f64> = (1..=150).map(|k| 0.02 * k as f64).collect();
         let n = 3;
         let a_inf = DMatrix::from_element(n, n, 10.0);
@@ -686,7 +663,25 @@ mod tests {
             .unzip();
         let data = RadiationData::new(omega, added, damping, Some(a_inf.clone())).unwrap();
         let opts = MatrixFitOptions { pole_pairs: 3, iterations: 20, rank_tolerance: 0.0, zero_dc: false, ..Default::default() };
-        let m = MatrixMemory::fit(&data, &a_inf, 3.0, &[], &opts).unwrap();
+        MatrixMemory::fit(&data, &a_inf, 3.0, &[], &opts).unwrap()
+    }
+
+    #[test]
+    fn recovers_exact_matrix_rational_function() {
+        let m = fitted_exact();
+        assert!(m.ls_error() < 1e-8, "LS error {}", m.ls_error());
+        for w in [0.0, 0.37, 1.1, 5.0, 30.0] {
+            let d = (m.transfer(w) - exact(C64::new(0.0, w))).norm();
+            assert!(d < 1e-6 * (1.0 + exact(C64::new(0.0, w)).norm()), "ω = {w}: {d}");
+        }
+    }
+
+    /// Discrete stepping: a constant velocity v drives the memory force to K(0) v, and the
+    /// feed-through is the part of the step response that responds within the step.
+    #[test]
+    fn stepper_reaches_static_response() {
+        let m = fitted_exact();
+        let n = 3;
         let mut st = m.discretize(0.05);
         let v = [1.0, -0.5, 2.0];
         let mut mu = vec![0.0; n];
