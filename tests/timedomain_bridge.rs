@@ -8,6 +8,8 @@
 //! ([`relative_std_sampling_error`]); for case 532 and T = 1800 s it is 3.5–4.9 % depending on
 //! the response (printed).
 
+mod common;
+
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
@@ -307,10 +309,6 @@ fn decay_y2_matches_modal_analysis() {
     assert!((est.damping_ratio / y2.damping_ratio - 1.0).abs() < 0.1);
 }
 
-fn energy(sys: &StructuralSystem, extra_mass: &DMatrix<f64>, u: &DVector<f64>, v: &DVector<f64>) -> f64 {
-    0.5 * v.dot(&((&sys.mass + extra_mass) * v)) + 0.5 * u.dot(&(&sys.stiffness * u))
-}
-
 /// The reduced bridge without damping: with A∞ only (no memory) and the average-acceleration
 /// rule the energy is conserved to rounding; with the fitted radiation memory it can only
 /// decrease, monotonically over 1000 s, from a state exciting every basis vector (passivity, in
@@ -320,10 +318,8 @@ fn energy(sys: &StructuralSystem, extra_mass: &DMatrix<f64>, u: &DVector<f64>, v
 fn reduced_bridge_energy() {
     let m = &fixture().model;
     let n = m.n_modes();
-    let sys = StructuralSystem { damping: DMatrix::zeros(n, n), ..m.system.clone() };
+    let (sys, added) = common::undamped_reduced(m);
     let rad = m.radiation();
-    let added = m.bodies.map.transpose() * rad.a_inf() * &m.bodies.map;
-    let added = (&added + added.transpose()) * 0.5;
     let mass_inf = StructuralSystem { mass: &sys.mass + &added, ..sys.clone() };
     let all = DVector::from_fn(n, |i, _| 0.05 / (1.0 + i as f64));
     let opts = RunOptions {
@@ -336,8 +332,8 @@ fn reduced_bridge_energy() {
     let zero = DMatrix::zeros(n, n);
     let mut sim = Simulator::new(&mass_inf, None, 0.01, NewmarkParams::AVERAGE_ACCELERATION).unwrap();
     let out = sim.run(&mut NoLoads, &DMatrix::identity(n, n), &opts, None).unwrap();
-    let e0 = energy(&mass_inf, &zero, &all, &DVector::zeros(n));
-    let e1 = energy(&mass_inf, &zero, &out.final_state.u, &out.final_state.v);
+    let e0 = common::reduced_energy(&mass_inf, &zero, &all, &DVector::zeros(n));
+    let e1 = common::reduced_energy(&mass_inf, &zero, &out.final_state.u, &out.final_state.v);
     println!("no memory: E0 = {e0:.6e}, E(200 s) = {e1:.6e}, relative change {:.2e}", e1 / e0 - 1.0);
     assert!((e1 / e0 - 1.0).abs() < 1e-9);
 
@@ -346,7 +342,7 @@ fn reduced_bridge_energy() {
     let modes_only = DVector::from_fn(n, |i, _| if i < m.n_eigenmodes { all[i] } else { 0.0 });
     for (name, u0) in [("every basis vector", all), ("eigenmodes only", modes_only)] {
         let (mut u, mut v) = (u0, DVector::zeros(n));
-        let mut e = vec![energy(&sys, &added, &u, &v)];
+        let mut e = vec![common::reduced_energy(&sys, &added, &u, &v)];
         for _ in 0..10 {
             let o = RunOptions {
                 duration: 100.0,
@@ -356,7 +352,7 @@ fn reduced_bridge_energy() {
             };
             let out = sim.run(&mut NoLoads, &DMatrix::identity(n, n), &o, None).unwrap();
             (u, v) = (out.final_state.u, out.final_state.v);
-            e.push(energy(&sys, &added, &u, &v));
+            e.push(common::reduced_energy(&sys, &added, &u, &v));
         }
         println!("with radiation memory, {name}: energy every 100 s {e:.4?}");
         assert!(e.windows(2).all(|w| w[1] < w[0]), "{name}: energy must decrease: {e:?}");

@@ -3,6 +3,8 @@
 //! high-frequency damping against the single-body database), regular-wave amplitudes against
 //! the coupled frequency-domain RAOs, and energy decay of the free reduced bridge.
 
+mod common;
+
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 use std::time::Instant;
@@ -14,7 +16,7 @@ use floatbridge::solve::{self, PontoonHydro};
 use floatbridge::timedomain::bridge::{BridgeLoads, DragModel, ReducedBridge, ReductionOptions, RunConfig, simulate, stiffness_only};
 use floatbridge::timedomain::signal::harmonic_fit;
 use floatbridge::timedomain::synthesis::WaveRecord;
-use floatbridge::timedomain::{Bodies, NewmarkParams, NoLoads, RunOptions, Simulator, StructuralSystem};
+use floatbridge::timedomain::{Bodies, NewmarkParams, NoLoads, RunOptions, Simulator};
 use nalgebra::{DMatrix, DVector};
 
 struct Fixture {
@@ -209,10 +211,6 @@ fn regular_wave_with_database_values_equals_rao_on_the_grid() {
     assert!(horizontal.max(vertical) < 0.02, "amplitude error {horizontal}, {vertical}");
 }
 
-fn energy(sys: &StructuralSystem, added: &DMatrix<f64>, u: &DVector<f64>, v: &DVector<f64>) -> f64 {
-    0.5 * v.dot(&((&sys.mass + added) * v)) + 0.5 * u.dot(&(&sys.stiffness * u))
-}
-
 /// Free vibration of the reduced bridge without structural damping (average-acceleration rule,
 /// energy-conserving without memory): with the coupled radiation memory the mechanical energy
 /// can only decrease, every 50 s over 500 s, from a state exciting every basis vector.
@@ -220,14 +218,12 @@ fn energy(sys: &StructuralSystem, added: &DMatrix<f64>, u: &DVector<f64>, v: &DV
 fn free_vibration_energy_decreases() {
     let m = &fixture().model;
     let n = m.n_modes();
-    let sys = StructuralSystem { damping: DMatrix::zeros(n, n), ..m.system.clone() };
+    let (sys, added) = common::undamped_reduced(m);
     let rad = m.radiation();
-    let added = m.bodies.map.transpose() * rad.a_inf() * &m.bodies.map;
-    let added = (&added + added.transpose()) * 0.5;
     let bodies = Bodies { map: m.bodies.map.clone(), radiation: Some(rad.clone()) };
     let mut sim = Simulator::new(&sys, Some(&bodies), 0.01, NewmarkParams::AVERAGE_ACCELERATION).unwrap();
     let (mut u, mut v) = (DVector::from_fn(n, |i, _| 0.05 / (1.0 + i as f64)), DVector::zeros(n));
-    let mut e = vec![energy(&sys, &added, &u, &v)];
+    let mut e = vec![common::reduced_energy(&sys, &added, &u, &v)];
     for _ in 0..10 {
         let o = RunOptions {
             duration: 50.0,
@@ -239,7 +235,7 @@ fn free_vibration_energy_decreases() {
         };
         let out = sim.run(&mut NoLoads, &DMatrix::identity(n, n), &o, None).unwrap();
         (u, v) = (out.final_state.u, out.final_state.v);
-        e.push(energy(&sys, &added, &u, &v));
+        e.push(common::reduced_energy(&sys, &added, &u, &v));
     }
     println!("energy every 50 s {e:.4?}");
     assert!(e.windows(2).all(|w| w[1] < w[0]), "energy must decrease: {e:?}");

@@ -86,3 +86,17 @@ s = 0.0
         hi = length / 2.0
     )
 }
+
+/// The reduced bridge without structural damping and its infinite-frequency added mass in reduced
+/// coordinates, Bᵀ A∞ B symmetrised: the ingredients of the time-domain energy checks.
+pub fn undamped_reduced(m: &floatbridge::timedomain::bridge::ReducedBridge) -> (floatbridge::timedomain::StructuralSystem, nalgebra::DMatrix<f64>) {
+    let n = m.n_modes();
+    let sys = floatbridge::timedomain::StructuralSystem { damping: nalgebra::DMatrix::zeros(n, n), ..m.system.clone() };
+    let added = m.bodies.map.transpose() * m.radiation().a_inf() * &m.bodies.map;
+    (sys, (&added + added.transpose()) * 0.5)
+}
+
+/// Mechanical energy ½ vᵀ(M + A)v + ½ uᵀKu of a reduced state [kJ].
+pub fn reduced_energy(sys: &floatbridge::timedomain::StructuralSystem, added: &nalgebra::DMatrix<f64>, u: &nalgebra::DVector<f64>, v: &nalgebra::DVector<f64>) -> f64 {
+    0.5 * v.dot(&((&sys.mass + added) * v)) + 0.5 * u.dot(&(&sys.stiffness * u))
+}
