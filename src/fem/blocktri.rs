@@ -11,6 +11,15 @@ use crate::error::{Error, Result};
 use crate::C64;
 use nalgebra::{ComplexField, DMatrix, DVector, Matrix6};
 
+/// True when the CPU runs the AVX2 + FMA builds of the kernels here and in the excitation
+/// assembly (`#[target_feature(enable = "avx2,fma")]` functions, the same plain loops compiled
+/// four-wide). The result is cached by the standard library.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+pub(crate) fn has_avx2_fma() -> bool {
+    std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+}
+
 /// Square block-tridiagonal matrix of `n` nodes × 6 DOFs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BlockTridiag<T: ComplexField + Copy> {
@@ -116,7 +125,7 @@ impl<T: ComplexField + Copy> BlockTridiag<T> {
         T: Into<C64>,
     {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        if has_avx2_fma() {
             // SAFETY: the CPU supports the features the function is compiled for (checked above).
             return unsafe { combine_avx2(terms) };
         }
@@ -178,7 +187,7 @@ impl<T: ComplexField + Copy> BlockLu<T> {
     /// Factorises `a` in its own storage (no allocation).
     pub fn factor_owned(a: BlockTridiag<T>) -> Result<Self> {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        if has_avx2_fma() {
             // SAFETY: the CPU supports the features the function is compiled for (checked above).
             return unsafe { Self::factor_avx2(a) };
         }
@@ -445,7 +454,7 @@ impl BlockLu<C64> {
             return;
         }
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        if has_avx2_fma() {
             // SAFETY: the CPU supports the features the function is compiled for (checked above).
             unsafe { self.solve_planar_avx2(b, leading_zero) };
             return;

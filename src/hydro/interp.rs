@@ -337,7 +337,6 @@ mod tests {
         }
     }
 
-
     #[test]
     fn heading_weights_reproduce_the_interpolant() {
         // Non-uniform periodic headings; data = smooth periodic function.

@@ -31,7 +31,7 @@ pub mod props;
 pub mod transform;
 pub mod wamit;
 
-pub use database::{ExcitationAtOmega, HeadingWeights, ExcitationTable, HydroData, HydroDatabase, RadiationPoint};
+pub use database::{ExcitationAtOmega, ExcitationTable, HeadingWeights, HydroData, HydroDatabase, RadiationPoint};
 pub use props::PontoonProps;
 pub use transform::BodyPose;
 pub use wamit::{FirstColumn, Scaling, WamitConvention};

@@ -371,7 +371,6 @@ impl System<'_> {
     }
 }
 
-
 /// R(ω) G: each response Σ_t (k_t − ω²m_t + iωc_t) u_{dof_t} applied to every column of the
 /// planar unit-load solutions G (n_resp × 6P). The columns of one DOF are contiguous in planar
 /// storage, so each term is one vectorised pass over them.

@@ -6,6 +6,8 @@
 use crate::error::{Error, Result};
 use crate::hydro::transform::body_rotation;
 use crate::fem::Bridge;
+#[cfg(target_arch = "x86_64")]
+use crate::fem::blocktri::has_avx2_fma;
 use crate::hydro::{HeadingWeights, HydroDatabase, WamitConvention};
 use crate::waves::phase::cis;
 use crate::C64;
@@ -293,7 +295,7 @@ impl PontoonExcitation<'_> {
     /// each direction, or one for all.
     pub fn fill(&self, plan: &DirectionPlan, k: &[f64], out: &mut DMatrix<C64>) {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        if has_avx2_fma() {
             // SAFETY: the CPU supports the features the function is compiled for (checked above).
             return unsafe { self.fill_avx2(plan, k, out) };
         }
