@@ -53,4 +53,7 @@ fn bad_command_line_values_exit_with_2() {
     let (code, err) = run(&["modes", "--set", "girder.f_ei=-1", "--out", &tmp]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("girder.f_ei"), "{err}");
+    let (code, err) = run(&["bench", "--n-dir", "0"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--n-dir"), "{err}");
 }

@@ -36,6 +36,9 @@ fn best<F: FnMut() -> Result<()>>(n: usize, mut f: F) -> Result<f64> {
 }
 
 pub fn run(args: &Args) -> Result<()> {
+    if args.n_omega < 2 || args.n_dir < 1 {
+        return Err(floatbridge::Error::Usage(format!("bench needs --n-omega >= 2 and --n-dir >= 1 (got {} and {})", args.n_omega, args.n_dir)));
+    }
     let bridge = args.model.bridge()?;
     let hydro = PontoonHydro::load(&bridge)?;
     let (lo, hi) = hydro.omega_range();
