@@ -1,4 +1,4 @@
-//! Uncertainty rules and the conversion of the paper's tables (`../shared/data/`) into the
+//! Uncertainty rules and the conversion of the paper's tables (`validation/paper/`) into the
 //! measured-data format.
 //!
 //! Uncertainty of a measured standard deviation d of response q (one σ, unit of d):
@@ -7,7 +7,7 @@
 //!   upper part of that range is taken to be the statistical scatter, which is added explicitly:
 //! * δ_T: the sampling error of a std estimated from one record of the test's duration (3 h full
 //!   scale assumed), √(π∫S²dω / (2T m0²)) from the model's response spectrum of that test
-//!   ([`crate::stochastic::relative_std_sampling_error`]);
+//!   ([`crate::statistics::relative_std_sampling_error`]);
 //! * 0.01: force transducers and bending/shear gauges, 0.5–1 % (upper value);
 //! * ε_q: absolute instrument floor ([`super::measured::instrument_floor`]): 65 kN shear,
 //!   0.08° rotations, 0.4 mm displacements.
@@ -18,9 +18,9 @@
 use super::evaluate::{std_analysis, Setup};
 use super::measured::{expected_unit, instrument_floor, Kind, Observation};
 use crate::error::{Error, Result};
-use crate::fem::Bridge;
-use crate::irregular::DragOptions;
-use crate::response::Quantity;
+use crate::structure::Bridge;
+use crate::statistics::sea_response::DragOptions;
+use crate::frequency::response::Quantity;
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -55,7 +55,7 @@ pub fn sampling_errors(setup: &Setup, obs: &[Observation]) -> Result<Vec<f64>> {
         let offset = members[0].direction_deg.unwrap_or(sea.direction_deg) - sea.direction_deg;
         let r = std_analysis(&bridge, &setup.seastates, &case, offset, &members, &DragOptions::default())?;
         for (k, &i) in idx.iter().enumerate() {
-            let e = crate::stochastic::relative_std_sampling_error(&r.omegas, &r.spectra[k], sea.duration_s)?;
+            let e = crate::statistics::relative_std_sampling_error(&r.omegas, &r.spectra[k], sea.duration_s)?;
             out[i] = if e.is_finite() { e } else { 0.0 };
         }
     }
@@ -206,7 +206,7 @@ pub fn convert_paper_data(data_dir: &Path, setup: &Setup) -> Result<Vec<Converte
     }
     let cwd = std::env::current_dir().unwrap_or_default();
     let model = setup.model_path.strip_prefix(&cwd).unwrap_or(&setup.model_path).display().to_string();
-    let common = |what: &str| vec![format!("{what} Converted by `floatbridge calibrate --convert-paper-data` from ../shared/data (Viuff et al. 2020); see README.md.")];
+    let common = |what: &str| vec![format!("{what} Converted by `floatbridge calibrate --convert-paper-data` from validation/paper (Viuff et al. 2020); see README.md.")];
     let std_note = format!(
         "uncertainty = sqrt((5 % d)^2 + (1 % d, forces)^2 + floor^2 + (sampling d)^2); floor 65 kN shear, 0.08 deg rotation, 0.4 mm displacement; sampling = 3-h std sampling error from the response spectra of {model}"
     );

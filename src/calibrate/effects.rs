@@ -11,7 +11,7 @@
 
 use crate::error::{Error, Result};
 use crate::model::{BridgeModel, ModelFile};
-use crate::output::fmt_f64;
+use crate::report::output::fmt_f64;
 
 /// Map between the physical parameter p and the fitted variable x.
 #[derive(Debug, Clone, Copy, PartialEq)]

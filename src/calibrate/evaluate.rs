@@ -8,7 +8,7 @@
 //!
 //! Like with like:
 //! * period: the damped pole period 2π/ω_d of the mode with the observation's label
-//!   ([`crate::modal::Mode::damped_period`]) — what a decay test measures, and the peak of a
+//!   ([`crate::frequency::modal::Mode::damped_period`]) — what a decay test measures, and the peak of a
 //!   response spectrum or RAO for a single mode; the undamped eigenperiod is not used.
 //! * std: the standard deviation of the response spectrum in the test's sea state, the direction
 //!   offset by (declared − sea-state) direction; section forces are taken where the gauge sits
@@ -18,12 +18,13 @@
 use super::effects::Effect;
 use super::measured::{parse_label, Kind, Observation};
 use crate::error::{Error, Result};
-use crate::fem::Bridge;
-use crate::irregular::{self, DragOptions, SeaResponse};
-use crate::modal::{self, HydroAttachment, Mode, ModalOptions};
+use crate::structure::Bridge;
+use crate::statistics::sea_response::{self, DragOptions, SeaResponse};
+use crate::frequency::modal::{self, HydroAttachment, Mode, ModalOptions};
 use crate::model::ModelFile;
-use crate::response::{self, Response};
-use crate::solve::{self, PontoonHydro};
+use crate::frequency::response::{self, Response};
+use crate::frequency::solve;
+use crate::hydro::PontoonHydro;
 use crate::waves::SeaStates;
 use rayon::prelude::*;
 use std::collections::{BTreeSet, HashMap};
@@ -310,7 +311,7 @@ pub fn std_analysis(bridge: &Bridge, seas: &SeaStates, case: &str, offset_deg: f
     let responses: Vec<Response> = members.iter().map(|o| find_response(&set, o)).collect::<Result<_>>()?;
     let hydro = PontoonHydro::load(bridge)?;
     let sea = seas.case(case)?;
-    irregular::analyse(bridge, &hydro, &responses, sea, &irregular::omega_grid(bridge), offset_deg, drag)
+    sea_response::analyse(bridge, &hydro, &responses, sea, &sea_response::omega_grid(bridge), offset_deg, drag)
 }
 
 fn static_values(bridge: &Bridge, members: &[&Observation]) -> Result<Vec<f64>> {
@@ -319,9 +320,9 @@ fn static_values(bridge: &Bridge, members: &[&Observation]) -> Result<Vec<f64>> 
         .iter()
         .map(|o| {
             if !solved.contains_key(&o.case) {
-                let loads = crate::statics::parse_load(&o.case)?;
-                let f = crate::statics::load_vector(bridge, &loads)?;
-                solved.insert(o.case.clone(), crate::statics::solve(bridge, &f)?.displacement.as_slice().to_vec());
+                let loads = crate::structure::statics::parse_load(&o.case)?;
+                let f = crate::structure::statics::load_vector(bridge, &loads)?;
+                solved.insert(o.case.clone(), crate::structure::statics::solve(bridge, &f)?.displacement.as_slice().to_vec());
             }
             let u = &solved[&o.case];
             let node = bridge.named_node(&o.position).ok_or_else(|| Error::input(&o.source, "position", format!("unknown position `{}`", o.position)))?;

@@ -15,7 +15,7 @@
 //! comments. Directions are the propagation direction ("towards"), counter-clockwise from +X [deg].
 
 use crate::error::{Error, Result};
-use crate::response::Quantity;
+use crate::frequency::response::Quantity;
 use std::path::Path;
 
 /// The kind of a measurement, which decides how the model reproduces it.
@@ -248,7 +248,7 @@ fn check_row(o: &Observation) -> std::result::Result<(), String> {
         }
         Kind::Static => {
             need(!o.case.is_empty(), "the load spec in `case`, e.g. Pos3:FZ=-6396")?;
-            crate::statics::parse_load(&o.case).map_err(|e| e.to_string())?;
+            crate::structure::statics::parse_load(&o.case).map_err(|e| e.to_string())?;
             need(o.response.is_some_and(|q| !q.is_force()) && !o.position.is_empty(), "a displacement or rotation `response` and `position`")?;
         }
     }
@@ -272,8 +272,8 @@ pub fn parse_label(label: &str) -> Option<(&str, usize)> {
 
 /// Writes observations in the CSV format, with `comments` as leading `#` lines.
 pub fn to_csv(obs: &[Observation], comments: &[String]) -> String {
-    let mut t = crate::output::CsvTable::new(HEADER);
-    let f = |v: Option<f64>| v.map_or(String::new(), crate::output::fmt_f64);
+    let mut t = crate::report::output::CsvTable::new(HEADER);
+    let f = |v: Option<f64>| v.map_or(String::new(), crate::report::output::fmt_f64);
     for o in obs {
         t.push_row([
             o.kind.name().to_string(),
@@ -298,7 +298,7 @@ pub fn to_csv(obs: &[Observation], comments: &[String]) -> String {
 fn format_sig(v: f64) -> String {
     let s = format!("{v:.5e}");
     let back: f64 = s.parse().unwrap_or(v);
-    crate::output::fmt_f64(back)
+    crate::report::output::fmt_f64(back)
 }
 
 /// A holdout filter: `key=v1|v2` (equal to one of the values) or `key~text` (contains), with

@@ -23,9 +23,9 @@ pub use report::Report;
 pub use select::SelectOptions;
 
 use crate::error::{Error, Result};
-use crate::fem::Bridge;
-use crate::irregular::DragOptions;
-use crate::solve::PontoonHydro;
+use crate::structure::Bridge;
+use crate::statistics::sea_response::DragOptions;
+use crate::hydro::PontoonHydro;
 use effects::Effect;
 use evaluate::Evaluator;
 use fit::Problem;

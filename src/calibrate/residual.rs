@@ -94,7 +94,7 @@ pub fn chi2_upper_tail(x: f64, k: usize) -> f64 {
 mod tests {
     use super::*;
     use crate::calibrate::measured::Kind;
-    use crate::response::Quantity;
+    use crate::frequency::response::Quantity;
 
     fn obs(kind: Kind, q: Quantity, value: f64, unc: f64) -> Observation {
         Observation {

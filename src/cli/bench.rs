@@ -1,8 +1,9 @@
 //! `floatbridge bench`: speed of the frequency-domain solver, measured as ratios in one run.
 
 use super::ModelArgs;
-use floatbridge::response;
-use floatbridge::solve::{DirectionalExcitation, DirectionalTransfer, IncidentExcitation, PontoonHydro, System};
+use floatbridge::frequency::response;
+use floatbridge::frequency::solve::{DirectionalExcitation, DirectionalTransfer, IncidentExcitation, System};
+use floatbridge::hydro::{PontoonHydro};
 use floatbridge::{Result, C64};
 use nalgebra::{DMatrix, DVector};
 use std::time::Instant;

@@ -4,7 +4,7 @@
 use super::stats::default_seastates;
 use super::ModelArgs;
 use floatbridge::calibrate::{self, convert, measured, Filter, Input, Setup};
-use floatbridge::output::write_text_atomic;
+use floatbridge::report::output::write_text_atomic;
 use floatbridge::waves::SeaStates;
 use floatbridge::{Error, Result};
 use std::path::PathBuf;
@@ -59,7 +59,7 @@ pub struct Args {
     /// Summarise finished runs NAME=DIR/report.json (repeatable) into --markdown and exit.
     #[arg(long, value_name = "NAME=FILE")]
     pub summarize: Vec<String>,
-    /// Convert the paper's tables in DIR (../shared/data) into the measured-data format in --out
+    /// Convert the paper's tables in DIR (validation/paper) into the measured-data format in --out
     /// and exit.
     #[arg(long, value_name = "DIR")]
     pub convert_paper_data: Option<PathBuf>,

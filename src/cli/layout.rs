@@ -1,7 +1,7 @@
 //! `floatbridge layout`: checks the pontoon layout against the mass balance.
 
 use super::ModelArgs;
-use floatbridge::layout;
+use floatbridge::structure::layout;
 use floatbridge::Result;
 
 /// Superstructure weight carried by every pontoon and end on level rigid supports, against the

@@ -2,9 +2,10 @@
 //! check our numbers.
 
 use super::ModelArgs;
-use floatbridge::fem::blocktri::BlockTridiag;
-use floatbridge::output::{fmt_f64, write_text_atomic, CsvTable};
-use floatbridge::solve::{self, DirectionalExcitation, IncidentExcitation, PontoonHydro};
+use floatbridge::numeric::blocktri::BlockTridiag;
+use floatbridge::report::output::{fmt_f64, write_text_atomic, CsvTable};
+use floatbridge::frequency::solve::{self, DirectionalExcitation, IncidentExcitation};
+use floatbridge::hydro::{PontoonHydro};
 use floatbridge::{Result, C64};
 use nalgebra::DMatrix;
 use std::fmt::Write;

@@ -12,7 +12,7 @@ pub mod stats;
 pub mod statics;
 pub mod time;
 
-use floatbridge::fem::Bridge;
+use floatbridge::structure::Bridge;
 use floatbridge::model::ModelFile;
 use floatbridge::Result;
 use std::path::PathBuf;

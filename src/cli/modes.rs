@@ -1,8 +1,8 @@
 //! `floatbridge modes`: natural periods, labels, damping of the hydroelastic system.
 
 use super::ModelArgs;
-use floatbridge::modal::{self, Mode};
-use floatbridge::output::{fmt_f64, CsvTable};
+use floatbridge::frequency::modal::{self, Mode};
+use floatbridge::report::output::{fmt_f64, CsvTable};
 use floatbridge::Result;
 use std::path::{Path, PathBuf};
 
@@ -50,7 +50,7 @@ pub fn run(args: &Args) -> Result<()> {
     }
     let path = args.out.join("modes.csv");
     write_csv(&modes, &path)?;
-    floatbridge::figures::mode_shapes_figure(&bridge, &modes[..modes.len().min(12)]).write_svg(&args.out.join("modes.svg"))?;
+    floatbridge::report::figures::mode_shapes_figure(&bridge, &modes[..modes.len().min(12)]).write_svg(&args.out.join("modes.svg"))?;
     println!("wrote {}", path.display());
     Ok(())
 }

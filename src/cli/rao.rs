@@ -1,10 +1,10 @@
 //! `floatbridge rao`: regular-wave response amplitude operators.
 
 use super::ModelArgs;
-use floatbridge::output::{fmt_f64, CsvTable};
-use floatbridge::figures::RaoPoint;
-use floatbridge::response::{self, Quantity, Response};
-use floatbridge::solve::{self, DirectionalTransfer};
+use floatbridge::report::output::{fmt_f64, CsvTable};
+use floatbridge::report::figures::RaoPoint;
+use floatbridge::frequency::response::{self, Quantity, Response};
+use floatbridge::frequency::solve::{self, DirectionalTransfer};
 use floatbridge::{Error, Result};
 use std::path::PathBuf;
 
@@ -93,7 +93,7 @@ pub fn run(args: &Args) -> Result<()> {
         None => Vec::new(),
     };
     let svg = args.out.join("rao.svg");
-    floatbridge::figures::rao_figure(&responses, &rao, &measured).write_svg(&svg)?;
+    floatbridge::report::figures::rao_figure(&responses, &rao, &measured).write_svg(&svg)?;
     println!("wrote {}", svg.display());
     Ok(())
 }

@@ -1,8 +1,8 @@
 //! `floatbridge static`: the paper's static load tests.
 
 use super::ModelArgs;
-use floatbridge::output::{fmt_f64, CsvTable};
-use floatbridge::statics::{self, StaticLoad};
+use floatbridge::report::output::{fmt_f64, CsvTable};
+use floatbridge::structure::statics::{self, StaticLoad};
 use floatbridge::Result;
 use std::path::PathBuf;
 

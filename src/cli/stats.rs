@@ -1,11 +1,11 @@
 //! `floatbridge stats` and `floatbridge sweep`: irregular-sea response statistics.
 
 use super::ModelArgs;
-use floatbridge::fem::Bridge;
-use floatbridge::irregular::{self, DragOptions, SeaResponse};
-use floatbridge::output::{fmt_f64, CsvTable};
-use floatbridge::response::{self, Quantity};
-use floatbridge::solve::PontoonHydro;
+use floatbridge::structure::Bridge;
+use floatbridge::statistics::sea_response::{self, DragOptions, SeaResponse};
+use floatbridge::report::output::{fmt_f64, CsvTable};
+use floatbridge::frequency::response::{self, Quantity};
+use floatbridge::hydro::PontoonHydro;
 use floatbridge::waves::SeaStates;
 use floatbridge::Result;
 use std::path::PathBuf;
@@ -63,7 +63,7 @@ pub struct Args {
 pub fn analyse_case(bridge: &Bridge, hydro: &PontoonHydro, seas: &SeaStates, case: &str, offset: f64, drag: &DragOptions) -> Result<SeaResponse> {
     let sea = seas.case(case)?;
     let responses = response::standard_set(bridge);
-    irregular::analyse(bridge, hydro, &responses, sea, &irregular::omega_grid(bridge), offset, drag)
+    sea_response::analyse(bridge, hydro, &responses, sea, &sea_response::omega_grid(bridge), offset, drag)
 }
 
 /// The responses of the paper's Fig. 7 (horizontal response types and torsion where they are
@@ -110,7 +110,7 @@ pub fn run(args: &Args) -> Result<()> {
     stats.write(&args.out.join("stats.csv"))?;
     spectra.write(&args.out.join("spectra.csv"))?;
     let labelled: Vec<(String, &SeaResponse)> = runs.iter().map(|r| (format!("test {}", r.case), r)).collect();
-    floatbridge::figures::spectra_figure("Response spectra", &labelled, &FIG7_RESPONSES).write_svg(&args.out.join("spectra.svg"))?;
+    floatbridge::report::figures::spectra_figure("Response spectra", &labelled, &FIG7_RESPONSES).write_svg(&args.out.join("spectra.svg"))?;
     println!("wrote {}/stats.csv and spectra.csv", args.out.display());
     Ok(())
 }
@@ -140,7 +140,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<()> {
     let base = analyse_case(&bridge, &hydro, &seas, &args.case, 0.0, &args.sea.drag())?;
     let t1 = Instant::now();
     let offsets: Vec<f64> = dirs.iter().map(|d| d - sea.direction_deg).collect();
-    let stds = irregular::sweep(&bridge, &hydro, sea, &base, &offsets)?;
+    let stds = sea_response::sweep(&bridge, &hydro, sea, &base, &offsets)?;
     let t2 = Instant::now();
     let mut t = CsvTable::new(["case", "direction_deg", "response", "position", "unit", "std"]);
     for (d, row) in dirs.iter().zip(&stds) {
@@ -149,7 +149,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<()> {
         }
     }
     t.write(&args.out.join("sweep.csv"))?;
-    floatbridge::figures::sweep_figure(&format!("Test {}: std against wave direction", args.case), &base.responses, &dirs, &stds).write_svg(&args.out.join("sweep.svg"))?;
+    floatbridge::report::figures::sweep_figure(&format!("Test {}: std against wave direction", args.case), &base.responses, &dirs, &stds).write_svg(&args.out.join("sweep.svg"))?;
     println!(
         "case {}: base analysis {:.3} s, sweep of {} directions {:.3} s; wrote {}/sweep.csv",
         args.case, (t1 - t0).as_secs_f64(), dirs.len(), (t2 - t1).as_secs_f64(), args.out.display()

@@ -26,12 +26,14 @@
 //!   X [kN/m, kN·m/m]; angles in radians in the code, degrees in the files.
 
 pub mod database;
+pub mod pontoons;
 mod interp;
 pub mod props;
 pub mod transform;
 pub mod wamit;
 
 pub use database::{ExcitationAtOmega, ExcitationTable, HeadingWeights, HydroData, HydroDatabase, RadiationPoint};
+pub use pontoons::{DirectionPlan, PontoonExcitation, PontoonHydro, Radiation};
 pub use props::PontoonProps;
 pub use transform::BodyPose;
 pub use wamit::{FirstColumn, Scaling, WamitConvention};

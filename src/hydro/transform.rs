@@ -5,37 +5,14 @@
 //! All functions accept 6N-mode quantities (N bodies, body b in rows/columns 6b..6b+6); the
 //! per-body heading or offset is given as a slice of length N.
 
-use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3};
+use nalgebra::{DMatrix, DVector, Matrix6, Vector3};
 
 use super::database::HydroDatabase;
 use super::interp::wrap_angle;
 use crate::C64;
+use crate::frames::{body_rotation, rigid_offset};
 use crate::error::{Error, Result};
 use crate::waves::{Depth, wave_number};
-
-/// Rotation by `psi` [rad] counter-clockwise about +z: v_global = R v_local.
-pub fn rotation_z(psi: f64) -> Matrix3<f64> {
-    let (s, c) = psi.sin_cos();
-    Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
-}
-
-/// T(ψ) = blockdiag(R, R): body-axes 6-vector (translations, rotations) to global axes.
-pub fn body_rotation(psi: f64) -> Matrix6<f64> {
-    let r = rotation_z(psi);
-    let mut t = Matrix6::zeros();
-    t.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
-    t.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
-    t
-}
-
-/// `T_r = [[I, −[r]×], [0, I]]`: motion of a point P rigidly attached to node N, x_P = T_r x_N,
-/// with r = P − N (small rotations θ: u_P = u_N + θ × r).
-pub fn rigid_offset(r: &Vector3<f64>) -> Matrix6<f64> {
-    let mut t = Matrix6::identity();
-    t.fixed_view_mut::<3, 3>(0, 3)
-        .copy_from(&(-r.cross_matrix()));
-    t
-}
 
 /// Checks that an `n`-mode quantity has 6 modes for each of `per_body` bodies.
 fn check_bodies(n: usize, per_body: usize, what: &str) -> Result<()> {

@@ -1,7 +1,11 @@
-//! Time-domain core: Cummins' equation (paper Eq. 1) integrated by Newmark-β, with the radiation
+//! Time domain: Cummins' equation (paper Eq. 1) integrated by Newmark-β, with the radiation
 //! memory represented by fitted state-space models.
 //!
-//! Pipeline on generic inputs (no dependence on the FE model or the hydrodynamic reader):
+//! Two rooms. [`core`] works on generic inputs (no dependence on the FE model or the hydrodynamic
+//! reader); [`bridge`] builds the reduced bridge from the FE model and the pontoon databases,
+//! synthesises the wave loads and drives the simulation.
+//!
+//! Pipeline of [`core`]:
 //! 1. [`RadiationData`]: A(ω), B(ω) (and A∞ if known) of the n_b body DOFs.
 //! 2. [`retardation_functions`] → k(t) (paper Eq. 2, e^{+iωt} convention) and
 //!    [`kramers_kronig`] → consistency per term and A∞ when not given.
@@ -15,24 +19,11 @@
 //! Units: kN, t, m, s, rad inside. Complex amplitudes multiply e^{+iωt}.
 
 pub mod bridge;
-pub mod data;
-pub mod decay;
-mod filon;
-pub mod fitdata;
-pub mod matrixfit;
-pub mod newmark;
-pub mod retardation;
-pub mod signal;
-pub mod statespace;
-pub mod synthesis;
-mod vecfit;
+pub mod core;
 
-pub use data::RadiationData;
-pub use decay::{DecayEstimate, decay_test, estimate_decay};
-pub use newmark::{
-    BodyLoads, Bodies, HarmonicLoad, NewmarkParams, NoLoads, Output, RunOptions, Simulator, State, StructuralSystem,
-    ramp,
+pub use self::core::{
+    Bodies, BodyLoads, DecayEstimate, FitOptions, HarmonicLoad, KernelFit, KkCheck, KkTerm, MatrixFitError,
+    MatrixFitOptions, MatrixMemory, MemoryStepper, NewmarkParams, NoLoads, Output, RadiationData, RadiationModel,
+    Retardation, RetardationOptions, RunOptions, Simulator, State, StructuralSystem, Tail, decay_test, estimate_decay,
+    kramers_kronig, ramp, retardation_functions,
 };
-pub use matrixfit::{MatrixFitError, MatrixFitOptions, MatrixMemory};
-pub use retardation::{KkCheck, KkTerm, Retardation, RetardationOptions, Tail, kramers_kronig, retardation_functions};
-pub use statespace::{FitOptions, KernelFit, MemoryStepper, RadiationModel};

@@ -16,4 +16,4 @@ pub use dispersion::{wave_number, Depth};
 pub use seastate::{SeaState, SeaStates, SpreadingSpec};
 pub use spectrum::Spectrum;
 pub use spreading::{DirectionWeight, Spreading};
-pub use crate::stochastic::quadrature_weights;
+pub use crate::numeric::quadrature_weights;

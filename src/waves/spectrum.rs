@@ -6,7 +6,7 @@
 use std::path::Path;
 
 use crate::error::{Error, Result};
-use crate::stochastic::quadrature_weights;
+use crate::numeric::quadrature_weights;
 
 /// Column names a tabulated spectrum CSV must have, in this order.
 pub const SPECTRUM_CSV_HEADER: [&str; 2] = ["omega_rad_s", "density"];

@@ -1,0 +1,335 @@
+//! The pontoons' hydrodynamics attached to the bridge: added mass, radiation damping and wave
+//! excitation of every pontoon, transformed from the hydrodynamic database (pontoon axes about
+//! the waterline centre, or global axes for the coupled multi-body database) to the girder node
+//! DOFs through each pontoon's rigid link.
+
+use crate::error::{Error, Result};
+use crate::frames::body_rotation;
+use crate::structure::Bridge;
+#[cfg(target_arch = "x86_64")]
+use crate::numeric::blocktri::has_avx2_fma;
+use crate::hydro::{HeadingWeights, HydroDatabase, WamitConvention};
+use crate::waves::phase::cis;
+use crate::C64;
+use nalgebra::{DMatrix, DVector, Matrix6};
+use std::collections::HashMap;
+use std::path::Path;
+use std::sync::Arc;
+
+/// One pontoon's link to its database.
+#[derive(Debug, Clone)]
+struct Attached {
+    db: Arc<HydroDatabase>,
+    /// G: node DOFs → pontoon-axes DOFs at the waterline centre.
+    link: Matrix6<f64>,
+    /// G in global axes at the waterline centre (for the coupled database).
+    link_global: Matrix6<f64>,
+    heading: f64,
+    x: f64,
+    y: f64,
+}
+
+/// Hydrodynamic model of all pontoons, in girder-node DOFs (6 per pontoon, pontoon order).
+#[derive(Debug, Clone)]
+pub struct PontoonHydro {
+    pontoons: Vec<Attached>,
+    coupled: Option<Arc<HydroDatabase>>,
+    /// Node of each pontoon.
+    pub nodes: Vec<usize>,
+    /// √ of the per-DOF added-mass scale, applied symmetrically in pontoon axes.
+    scale_sqrt: [f64; 6],
+}
+
+/// Radiation matrices (6P × 6P, node DOFs).
+#[derive(Debug, Clone)]
+pub struct Radiation {
+    pub added_mass: DMatrix<f64>,
+    pub damping: DMatrix<f64>,
+}
+
+fn convention(bridge: &Bridge) -> WamitConvention {
+    let m = bridge.model();
+    if m.hydrodynamics.dimensional {
+        WamitConvention::dimensional()
+    } else {
+        WamitConvention::nondimensional(m.environment.rho, m.environment.g, m.hydrodynamics.ulen)
+    }
+}
+
+fn read(stem: &Path, conv: &WamitConvention) -> Result<HydroDatabase> {
+    HydroDatabase::read_wamit(stem, conv)
+}
+
+impl PontoonHydro {
+    /// Loads every pontoon's database (each distinct file once) and, if interaction is on, the
+    /// coupled database.
+    pub fn load(bridge: &Bridge) -> Result<PontoonHydro> {
+        let conv = convention(bridge);
+        let mut cache: HashMap<std::path::PathBuf, Arc<HydroDatabase>> = HashMap::new();
+        let mut pontoons = Vec::new();
+        for p in &bridge.pontoons {
+            let db = match cache.get(&p.hydro) {
+                Some(db) => db.clone(),
+                None => {
+                    let db = Arc::new(read(&p.hydro, &conv)?);
+                    if db.n_modes() != 6 {
+                        return Err(Error::input(p.hydro.display().to_string(), "modes", format!("a single-pontoon database needs 6 modes, found {}", db.n_modes())));
+                    }
+                    cache.insert(p.hydro.clone(), db.clone());
+                    db
+                }
+            };
+            let link_global = body_rotation(p.heading) * p.link;
+            pontoons.push(Attached { db, link: p.link, link_global, heading: p.heading, x: p.reference.x, y: p.reference.y });
+        }
+        let h = &bridge.model().hydrodynamics;
+        let coupled = match (&h.interaction, &h.coupled) {
+            (true, Some(stem)) => {
+                let db = read(&bridge.file.resolve(stem), &conv)?;
+                if db.n_modes() != 6 * pontoons.len() {
+                    return Err(Error::input(stem.clone(), "modes", format!("the coupled database has {} modes, the model has {} pontoons", db.n_modes(), pontoons.len())));
+                }
+                Some(Arc::new(db))
+            }
+            _ => None,
+        };
+        let s = h.added_mass_scale;
+        Ok(PontoonHydro {
+            pontoons,
+            coupled,
+            nodes: bridge.pontoons.iter().map(|p| p.node).collect(),
+            scale_sqrt: s.map(f64::sqrt),
+        })
+    }
+
+    pub fn n_pontoons(&self) -> usize {
+        self.pontoons.len()
+    }
+
+    pub fn is_coupled(&self) -> bool {
+        self.coupled.is_some()
+    }
+
+    /// Frequency range covered by all databases [rad/s].
+    pub fn omega_range(&self) -> (f64, f64) {
+        let mut r = (0.0f64, f64::INFINITY);
+        let dbs = self.pontoons.iter().map(|p| &p.db).chain(self.coupled.iter());
+        for db in dbs {
+            let (lo, hi) = db.omega_range();
+            r = (r.0.max(lo), r.1.min(hi));
+        }
+        r
+    }
+
+    fn scaled(&self, a: &DMatrix<f64>, i: usize, j: usize) -> Matrix6<f64> {
+        Matrix6::from_fn(|r, c| a[(6 * i + r, 6 * j + c)] * self.scale_sqrt[r] * self.scale_sqrt[c])
+    }
+
+    /// Added mass and radiation damping at ω, 6P × 6P in node DOFs. With the coupled database
+    /// the inter-pontoon blocks are filled; otherwise the matrix is block diagonal.
+    pub fn radiation(&self, omega: f64) -> Result<Radiation> {
+        let n = 6 * self.pontoons.len();
+        let mut a = DMatrix::zeros(n, n);
+        let mut b = DMatrix::zeros(n, n);
+        match &self.coupled {
+            Some(db) => {
+                let (ac, bc) = (symmetric(db.added_mass(omega)?), symmetric(db.damping(omega)?));
+                for (i, pi) in self.pontoons.iter().enumerate() {
+                    for (j, pj) in self.pontoons.iter().enumerate() {
+                        let gi = pi.link_global.transpose();
+                        a.view_mut((6 * i, 6 * j), (6, 6)).copy_from(&(gi * self.scaled(&ac, i, j) * pj.link_global));
+                        let bij = Matrix6::from_fn(|r, c| bc[(6 * i + r, 6 * j + c)]);
+                        b.view_mut((6 * i, 6 * j), (6, 6)).copy_from(&(gi * bij * pj.link_global));
+                    }
+                }
+            }
+            None => {
+                for (i, p) in self.pontoons.iter().enumerate() {
+                    let (al, bl) = (symmetric(p.db.added_mass(omega)?), symmetric(p.db.damping(omega)?));
+                    let bl = Matrix6::from_fn(|r, c| bl[(r, c)]);
+                    a.view_mut((6 * i, 6 * i), (6, 6)).copy_from(&(p.link.transpose() * self.scaled(&al, 0, 0) * p.link));
+                    b.view_mut((6 * i, 6 * i), (6, 6)).copy_from(&(p.link.transpose() * bl * p.link));
+                }
+            }
+        }
+        Ok(Radiation { added_mass: a, damping: b })
+    }
+
+    /// Infinite-frequency added mass (6P × 6P node DOFs), if every database has it.
+    pub fn added_mass_inf(&self) -> Option<DMatrix<f64>> {
+        let n = 6 * self.pontoons.len();
+        let mut a = DMatrix::zeros(n, n);
+        match &self.coupled {
+            Some(db) => {
+                let ac = &symmetric(db.a_inf()?.clone());
+                for (i, pi) in self.pontoons.iter().enumerate() {
+                    for (j, pj) in self.pontoons.iter().enumerate() {
+                        a.view_mut((6 * i, 6 * j), (6, 6)).copy_from(&(pi.link_global.transpose() * self.scaled(ac, i, j) * pj.link_global));
+                    }
+                }
+            }
+            None => {
+                for (i, p) in self.pontoons.iter().enumerate() {
+                    let al = &symmetric(p.db.a_inf()?.clone());
+                    a.view_mut((6 * i, 6 * i), (6, 6)).copy_from(&(p.link.transpose() * self.scaled(al, 0, 0) * p.link));
+                }
+            }
+        }
+        Some(a)
+    }
+}
+
+/// (X + Xᵀ)/2: radiation coefficients are symmetric in exact theory (A_ij = A_ji, B_ij = B_ji);
+/// a BEM solution is so only to its discretisation error (≈ 0.5 % here), and the symmetric part
+/// keeps the system reciprocal and its power balance exact.
+fn symmetric(x: DMatrix<f64>) -> DMatrix<f64> {
+    (&x + x.transpose()) * 0.5
+}
+
+/// The heading interpolation of every pontoon for a fixed set of wave directions: independent of
+/// the frequency, so computed once and reused at every ω ([`PontoonExcitation::fill`]).
+#[derive(Debug, Clone)]
+pub struct DirectionPlan {
+    /// Wave directions θ [rad].
+    directions: Vec<f64>,
+    /// Per direction j and pontoon p (index j·P + p): the database heading weights and the
+    /// phase arm x_p cos θ + y_p sin θ [m] (zero for the coupled database, whose phase is
+    /// already relative to the global origin).
+    entries: Vec<(HeadingWeights, f64)>,
+}
+
+impl DirectionPlan {
+    pub fn directions(&self) -> &[f64] {
+        &self.directions
+    }
+}
+
+/// All pontoons' excitation at one frequency ([`PontoonHydro::excitation_at`]).
+pub struct PontoonExcitation<'a> {
+    hydro: &'a PontoonHydro,
+    /// Per pontoon and heading knot ib (index ib·6 + r): the force at node DOF r for the knot's
+    /// heading, phase relative to the database origin. The link to the node is applied on the
+    /// knots, once per frequency, rather than on every direction.
+    node_knots: Vec<Vec<KnotForce>>,
+}
+
+impl PontoonHydro {
+    /// The plan of [`PontoonExcitation::fill`] for wave directions θ [rad]; an out-of-range
+    /// error if a pontoon's database does not cover a heading.
+    pub fn direction_plan(&self, directions: &[f64]) -> Result<DirectionPlan> {
+        let mut entries = Vec::with_capacity(directions.len() * self.pontoons.len());
+        for &theta in directions {
+            for p in &self.pontoons {
+                let e = match &self.coupled {
+                    Some(db) => (db.heading_weights(theta.rem_euclid(std::f64::consts::TAU))?, 0.0),
+                    None => (p.db.heading_weights((theta - p.heading).rem_euclid(std::f64::consts::TAU))?, p.x * theta.cos() + p.y * theta.sin()),
+                };
+                entries.push(e);
+            }
+        }
+        Ok(DirectionPlan { directions: directions.to_vec(), entries })
+    }
+
+    /// Wave excitation (6P node DOFs) per metre of wave amplitude for wave direction θ [rad]
+    /// with wave number k [rad/m], phase relative to the incident crest at the global origin.
+    pub fn excitation(&self, omega: f64, theta: f64, k: f64) -> Result<DVector<C64>> {
+        self.excitation_at(omega)?.eval(theta, k)
+    }
+
+    /// The excitation of every pontoon at ω on its database's heading knots, moved to the node
+    /// DOFs (each distinct database interpolated in ω once), for evaluation at many directions.
+    pub fn excitation_at(&self, omega: f64) -> Result<PontoonExcitation<'_>> {
+        let node_knots = match &self.coupled {
+            Some(db) => {
+                let t = db.excitation_at(omega)?;
+                self.pontoons.iter().enumerate().map(|(p, a)| to_node_knots(&t, 6 * p, &a.link_global)).collect()
+            }
+            None => {
+                let mut distinct: Vec<(&Arc<HydroDatabase>, crate::hydro::ExcitationAtOmega<'_>)> = Vec::new();
+                let mut out = Vec::with_capacity(self.pontoons.len());
+                for a in &self.pontoons {
+                    let i = match distinct.iter().position(|(d, _)| Arc::ptr_eq(d, &a.db)) {
+                        Some(i) => i,
+                        None => {
+                            distinct.push((&a.db, a.db.excitation_at(omega)?));
+                            distinct.len() - 1
+                        }
+                    };
+                    out.push(to_node_knots(&distinct[i].1, 0, &a.link));
+                }
+                out
+            }
+        };
+        Ok(PontoonExcitation { hydro: self, node_knots })
+    }
+}
+
+/// Gᵀ x for modes `first..first + 6` of every heading knot: body forces moved to the node DOFs.
+/// The six node-DOF forces at one heading knot, real and imaginary parts apart (planar, so that
+/// the heading interpolation runs on real vectors).
+type KnotForce = [[f64; 6]; 2];
+
+fn to_node_knots(t: &crate::hydro::ExcitationAtOmega<'_>, first: usize, g: &Matrix6<f64>) -> Vec<KnotForce> {
+    (0..t.n_knots())
+        .map(|ib| {
+            let x = &t.knot(ib)[first..first + 6];
+            let node = |r: usize| -> C64 { x.iter().zip(g.column(r).iter()).map(|(v, &w)| v * w).sum() };
+            let f: [C64; 6] = std::array::from_fn(node);
+            [f.map(|v| v.re), f.map(|v| v.im)]
+        })
+        .collect()
+}
+
+impl PontoonExcitation<'_> {
+    /// Pontoon forces (6P node DOFs) per metre of wave amplitude for direction θ [rad] and wave
+    /// number k [rad/m].
+    pub fn eval(&self, theta: f64, k: f64) -> Result<DVector<C64>> {
+        let plan = self.hydro.direction_plan(&[theta])?;
+        let mut f = DMatrix::zeros(6 * self.node_knots.len(), 1);
+        self.fill(&plan, &[k], &mut f);
+        Ok(DVector::from_column_slice(f.as_slice()))
+    }
+
+    /// Writes the pontoon forces (6P node DOFs, per metre of wave amplitude) of every direction
+    /// of `plan` into the columns of `out` (6P × n_dir). `k` holds the wave number [rad/m] of
+    /// each direction, or one for all.
+    pub fn fill(&self, plan: &DirectionPlan, k: &[f64], out: &mut DMatrix<C64>) {
+        #[cfg(target_arch = "x86_64")]
+        if has_avx2_fma() {
+            // SAFETY: the CPU supports the features the function is compiled for (checked above).
+            return unsafe { self.fill_avx2(plan, k, out) };
+        }
+        self.fill_kernel(plan, k, out);
+    }
+
+    /// [`Self::fill`] compiled for AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn fill_avx2(&self, plan: &DirectionPlan, k: &[f64], out: &mut DMatrix<C64>) {
+        self.fill_kernel(plan, k, out);
+    }
+
+    #[inline(always)]
+    fn fill_kernel(&self, plan: &DirectionPlan, k: &[f64], out: &mut DMatrix<C64>) {
+        let np = self.node_knots.len();
+        // The phases first, in one independent pass (cis(0) = 1 exactly for the coupled database).
+        let phases: Vec<C64> = plan.entries.iter().enumerate().map(|(e, (_, arm))| cis(-k[if k.len() == 1 { 0 } else { e / np }] * arm)).collect();
+        let data = out.as_mut_slice();
+        for (j, col) in data.chunks_exact_mut(6 * np).enumerate().take(plan.directions.len()) {
+            let entries = plan.entries[j * np..(j + 1) * np].iter().zip(&phases[j * np..(j + 1) * np]);
+            for ((f, ((hw, _), &phase)), knots) in col.chunks_exact_mut(6).zip(entries).zip(&self.node_knots) {
+                let (mut xr, mut xi) = ([0.0; 6], [0.0; 6]);
+                for (&ib, &w) in hw.idx.iter().zip(&hw.w) {
+                    let [kr, ki] = &knots[ib];
+                    for r in 0..6 {
+                        xr[r] += w * kr[r];
+                        xi[r] += w * ki[r];
+                    }
+                }
+                for (r, fr) in f.iter_mut().enumerate() {
+                    *fr = C64::new(xr[r] * phase.re - xi[r] * phase.im, xr[r] * phase.im + xi[r] * phase.re);
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,97 @@
+//! Static analysis: K u = F for point loads at named positions or arc positions, in girder axes.
+//! These reproduce the paper's static tests (F_ZG = −6396 kN, F_YG = −6101 kN at Pos 1, 3, 5).
+
+use crate::error::{Error, Result};
+use crate::numeric::blocktri::BlockLu;
+use crate::structure::Bridge;
+use nalgebra::DVector;
+
+/// Names of the six DOF components in girder axes (forces FX, FY, FZ, moments MX, MY, MZ).
+pub const LOAD_COMPONENTS: [&str; 6] = ["FX", "FY", "FZ", "MX", "MY", "MZ"];
+
+/// Where a load acts: a named position (`Pos3`, `End1`) or an arc position (`s=12.0`).
+#[derive(Debug, Clone, PartialEq)]
+pub enum LoadPoint {
+    Named(String),
+    Arc(f64),
+}
+
+/// A nodal point load in girder axes [kN or kN·m].
+#[derive(Debug, Clone, PartialEq)]
+pub struct StaticLoad {
+    pub point: LoadPoint,
+    /// 0..6: FX, FY, FZ, MX, MY, MZ.
+    pub component: usize,
+    pub value: f64,
+}
+
+/// Parses `Pos3:FZ=-6396` or `s=12:FY=-6101,FZ=-10` into loads.
+pub fn parse_load(spec: &str) -> Result<Vec<StaticLoad>> {
+    let bad = |m: &str| Error::Usage(format!("--load `{spec}`: {m} (expected e.g. Pos3:FZ=-6396 or s=12.0:FY=-6101)"));
+    let (at, comps) = spec.split_once(':').ok_or_else(|| bad("missing ':'"))?;
+    let point = match at.strip_prefix("s=") {
+        Some(v) => LoadPoint::Arc(v.trim().parse().map_err(|_| bad("arc position is not a number"))?),
+        None => LoadPoint::Named(at.trim().to_string()),
+    };
+    comps
+        .split(',')
+        .map(|c| {
+            let (name, v) = c.split_once('=').ok_or_else(|| bad("component needs NAME=VALUE"))?;
+            let component = LOAD_COMPONENTS
+                .iter()
+                .position(|n| n.eq_ignore_ascii_case(name.trim()))
+                .ok_or_else(|| bad(&format!("unknown component `{name}`")))?;
+            let value: f64 = v.trim().parse().map_err(|_| bad("value is not a number"))?;
+            if !value.is_finite() {
+                return Err(bad("value must be finite"));
+            }
+            Ok(StaticLoad { point: point.clone(), component, value })
+        })
+        .collect()
+}
+
+/// Static solution: displacements of every DOF (girder frames) and the reactions at the
+/// constrained DOFs and springs.
+#[derive(Debug, Clone)]
+pub struct StaticSolution {
+    pub displacement: DVector<f64>,
+    /// Force vector F applied.
+    pub load: DVector<f64>,
+    /// Reactions K u − F at every DOF (non-zero only at supports).
+    pub reaction: DVector<f64>,
+}
+
+/// Load vector of a set of loads.
+pub fn load_vector(bridge: &Bridge, loads: &[StaticLoad]) -> Result<DVector<f64>> {
+    let mut f = DVector::zeros(bridge.n_dof());
+    for l in loads {
+        let node = match &l.point {
+            LoadPoint::Named(n) => bridge.named_node(n).ok_or_else(|| Error::Usage(format!("--load: unknown position `{n}` (known: End1, End2, {})", bridge.positions.iter().map(|p| p.name.as_str()).collect::<Vec<_>>().join(", "))))?,
+            LoadPoint::Arc(s) => nearest_node(bridge, *s),
+        };
+        f[6 * node + l.component] += l.value;
+    }
+    Ok(f)
+}
+
+fn nearest_node(bridge: &Bridge, s: f64) -> usize {
+    (0..bridge.nodes.len()).min_by(|&a, &b| (bridge.nodes[a].s - s).abs().total_cmp(&(bridge.nodes[b].s - s).abs())).unwrap_or(0)
+}
+
+/// Solves K u = F with the supports of the model.
+pub fn solve(bridge: &Bridge, f: &DVector<f64>) -> Result<StaticSolution> {
+    let k = bridge.matrices.stiffness();
+    let mut kc = k.clone();
+    kc.constrain(&bridge.fixed);
+    let mut rhs = f.clone();
+    for &d in &bridge.fixed {
+        rhs[d] = 0.0;
+    }
+    let lu = BlockLu::factor(&kc)?;
+    let u = lu.solve(&rhs);
+    if u.iter().any(|v| !v.is_finite()) {
+        return Err(Error::Numerical("static solution is not finite".into()));
+    }
+    let reaction = k.mul_vec(&u) - f;
+    Ok(StaticSolution { displacement: u, load: f.clone(), reaction })
+}

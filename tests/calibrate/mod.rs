@@ -1,0 +1,9 @@
+//! Integration tests of the `calibrate` stage.
+
+mod cli;
+mod damping;
+mod direction;
+mod gauges;
+mod measured;
+mod nominal;
+mod pontoon;

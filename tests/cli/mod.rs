@@ -1,0 +1,3 @@
+//! Integration tests of the `cli` stage.
+
+mod errors;

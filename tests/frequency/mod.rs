@@ -1,0 +1,3 @@
+//! Integration tests of the `frequency` stage.
+
+mod solve_frequency;

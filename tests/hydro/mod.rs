@@ -1,0 +1,7 @@
+//! Integration tests of the `hydro` stage.
+
+mod interpolation;
+mod pontoon;
+mod transform;
+mod wamit_errors;
+mod wamit_roundtrip;

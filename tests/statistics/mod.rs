@@ -1,0 +1,6 @@
+//! Integration tests of the `statistics` stage.
+
+mod drag;
+mod irregular_bridge;
+mod pontoon_timedomain;
+mod spectral;

@@ -1,0 +1,9 @@
+//! Integration tests of the `timedomain` stage.
+
+mod bench;
+mod bridge;
+mod bridge_cli;
+mod bridge_signal;
+mod coupled;
+mod newmark;
+mod radiation;
