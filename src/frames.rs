@@ -27,7 +27,6 @@ pub fn block_rotation(r: &Matrix3<f64>) -> Matrix6<f64> {
 /// with r = P − N (small rotations θ: u_P = u_N + θ × r).
 pub fn rigid_offset(r: &Vector3<f64>) -> Matrix6<f64> {
     let mut t = Matrix6::identity();
-    t.fixed_view_mut::<3, 3>(0, 3)
-        .copy_from(&(-r.cross_matrix()));
+    t.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-r.cross_matrix()));
     t
 }

@@ -2,12 +2,12 @@
 
 mod support;
 
-mod structure;
-mod hydro;
-mod waves;
-mod frequency;
-mod statistics;
-mod timedomain;
 mod calibrate;
-mod report;
 mod cli;
+mod frequency;
+mod hydro;
+mod report;
+mod statistics;
+mod structure;
+mod timedomain;
+mod waves;

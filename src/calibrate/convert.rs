@@ -15,12 +15,12 @@
 //! Natural periods: 1 % for a decay test, 3 % for a period read from an RAO or response-spectrum
 //! peak of a 3-hour record (frequency resolution and the breadth of peaks damped by 15–20 %).
 
-use super::evaluate::{std_analysis, Setup};
-use super::measured::{expected_unit, instrument_floor, Kind, Observation};
+use super::evaluate::{Setup, std_analysis};
+use super::measured::{Kind, Observation, expected_unit, instrument_floor};
 use crate::error::{Error, Result};
-use crate::structure::Bridge;
-use crate::statistics::sea_response::DragOptions;
 use crate::frequency::response::Quantity;
+use crate::statistics::sea_response::DragOptions;
+use crate::structure::Bridge;
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -79,18 +79,35 @@ struct Table {
 impl Table {
     fn read(path: &Path) -> Result<Table> {
         let file = path.display().to_string();
-        let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_path(path).map_err(|e| Error::Parse { file: file.clone(), line: 0, message: e.to_string() })?;
-        let header = rdr.headers().map_err(|e| Error::Parse { file: file.clone(), line: 1, message: e.to_string() })?.iter().map(String::from).collect();
+        let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_path(path).map_err(|e| Error::Parse {
+            file: file.clone(),
+            line: 0,
+            message: e.to_string(),
+        })?;
+        let header = rdr
+            .headers()
+            .map_err(|e| Error::Parse { file: file.clone(), line: 1, message: e.to_string() })?
+            .iter()
+            .map(String::from)
+            .collect();
         let mut rows = Vec::new();
         for rec in rdr.records() {
-            let rec = rec.map_err(|e| Error::Parse { file: file.clone(), line: e.position().map_or(0, |p| p.line() as usize), message: e.to_string() })?;
+            let rec = rec.map_err(|e| Error::Parse {
+                file: file.clone(),
+                line: e.position().map_or(0, |p| p.line() as usize),
+                message: e.to_string(),
+            })?;
             rows.push((rec.position().map_or(0, |p| p.line() as usize), rec.iter().map(String::from).collect()));
         }
         Ok(Table { file, header, rows })
     }
 
     fn col(&self, name: &str) -> Result<usize> {
-        self.header.iter().position(|h| h == name).ok_or_else(|| Error::Parse { file: self.file.clone(), line: 1, message: format!("missing column `{name}`") })
+        self.header.iter().position(|h| h == name).ok_or_else(|| Error::Parse {
+            file: self.file.clone(),
+            line: 1,
+            message: format!("missing column `{name}`"),
+        })
     }
 
     fn cell<'t>(&self, row: &'t (usize, Vec<String>), name: &str) -> Result<&'t str> {
@@ -102,23 +119,55 @@ impl Table {
         if c.is_empty() {
             return Ok(None);
         }
-        c.parse().map(Some).map_err(|_| Error::Parse { file: self.file.clone(), line: row.0, message: format!("`{name}` = `{c}` is not a number") })
+        c.parse().map(Some).map_err(|_| Error::Parse {
+            file: self.file.clone(),
+            line: row.0,
+            message: format!("`{name}` = `{c}` is not a number"),
+        })
     }
 
     fn quantity(&self, row: &(usize, Vec<String>)) -> Result<Quantity> {
         let c = self.cell(row, "response")?;
-        Quantity::parse(c).ok_or_else(|| Error::Parse { file: self.file.clone(), line: row.0, message: format!("unknown response `{c}`") })
+        Quantity::parse(c).ok_or_else(|| Error::Parse {
+            file: self.file.clone(),
+            line: row.0,
+            message: format!("unknown response `{c}`"),
+        })
     }
 }
 
 /// A measured natural period with relative uncertainty `rel`.
 fn period(case: &str, label: &str, value: f64, rel: f64, source: String) -> Observation {
-    Observation { kind: Kind::Period, case: case.into(), response: None, position: String::new(), label: label.into(), direction_deg: None, period_s: None, value, uncertainty: rel * value, unit: expected_unit(Kind::Period, None), source }
+    Observation {
+        kind: Kind::Period,
+        case: case.into(),
+        response: None,
+        position: String::new(),
+        label: label.into(),
+        direction_deg: None,
+        period_s: None,
+        value,
+        uncertainty: rel * value,
+        unit: expected_unit(Kind::Period, None),
+        source,
+    }
 }
 
 /// A measured std of test `case` at the paper's declared direction −90°.
 fn std_obs(case: &str, q: Quantity, position: &str, value: f64, uncertainty: f64, source: String) -> Observation {
-    Observation { kind: Kind::Std, case: case.into(), response: Some(q), position: position.into(), label: String::new(), direction_deg: Some(-90.0), period_s: None, value, uncertainty, unit: expected_unit(Kind::Std, Some(q)), source }
+    Observation {
+        kind: Kind::Std,
+        case: case.into(),
+        response: Some(q),
+        position: position.into(),
+        label: String::new(),
+        direction_deg: Some(-90.0),
+        period_s: None,
+        value,
+        uncertainty,
+        unit: expected_unit(Kind::Std, Some(q)),
+        source,
+    }
 }
 
 /// Table 5: measured natural periods (labels of the f_EI = 1.16 column, whose row order follows
@@ -174,7 +223,11 @@ fn table8(dir: &Path) -> Result<(Vec<Observation>, Vec<Observation>)> {
     let t = Table::read(&dir.join("table8_std_per_hs_530_533.csv"))?;
     let (mut meas, mut refs) = (Vec::new(), Vec::new());
     for case in ["530", "533"] {
-        let h = *hs.get(case).ok_or_else(|| Error::Parse { file: t4.file.clone(), line: 0, message: format!("no Hs for test {case}") })?;
+        let h = *hs.get(case).ok_or_else(|| Error::Parse {
+            file: t4.file.clone(),
+            line: 0,
+            message: format!("no Hs for test {case}"),
+        })?;
         for row in &t.rows {
             let q = t.quantity(row)?;
             let pos = t.cell(row, "position")?;
@@ -206,7 +259,11 @@ pub fn convert_paper_data(data_dir: &Path, setup: &Setup) -> Result<Vec<Converte
     }
     let cwd = std::env::current_dir().unwrap_or_default();
     let model = setup.model_path.strip_prefix(&cwd).unwrap_or(&setup.model_path).display().to_string();
-    let common = |what: &str| vec![format!("{what} Converted by `floatbridge calibrate --convert-paper-data` from validation/paper (Viuff et al. 2020); see README.md.")];
+    let common = |what: &str| {
+        vec![format!(
+            "{what} Converted by `floatbridge calibrate --convert-paper-data` from validation/paper (Viuff et al. 2020); see README.md."
+        )]
+    };
     let std_note = format!(
         "uncertainty = sqrt((5 % d)^2 + (1 % d, forces)^2 + floor^2 + (sampling d)^2); floor 65 kN shear, 0.08 deg rotation, 0.4 mm displacement; sampling = 3-h std sampling error from the response spectra of {model}"
     );
@@ -214,12 +271,16 @@ pub fn convert_paper_data(data_dir: &Path, setup: &Setup) -> Result<Vec<Converte
     c5.push("Y2 from a decay test (1 %); the others from RAO / response-spectrum peaks of test 532 (3 %). Labels of the f_EI = 1.16 column.".into());
     let mut c6 = common("Paper Table 6: test 532 standard deviations, declared direction -90 deg.");
     c6.push(std_note.clone());
-    let mut c8 = common("Paper Table 8 (tests 530, 533): std per Hs multiplied back by the measured Hs of Table 4 (530: 1.04 m, 533: 0.96 m), so values are absolute stds.");
+    let mut c8 = common(
+        "Paper Table 8 (tests 530, 533): std per Hs multiplied back by the measured Hs of Table 4 (530: 1.04 m, 533: 0.96 m), so values are absolute stds.",
+    );
     c8.push(std_note);
     let mut refs = p_ref;
     refs.extend(s6_ref);
     refs.extend(s8_ref);
-    let c_ref = common("The paper's own SIMO-RIFLEX results as reference values (not measurements): Table 5 f_EI = 1.16, Table 6 at -89.5 deg, Table 8 (-89.5 deg) times the measured Hs. The uncertainty column is a placeholder.");
+    let c_ref = common(
+        "The paper's own SIMO-RIFLEX results as reference values (not measurements): Table 5 f_EI = 1.16, Table 6 at -89.5 deg, Table 8 (-89.5 deg) times the measured Hs. The uncertainty column is a placeholder.",
+    );
     Ok(vec![
         Converted { file_name: "table5_periods.csv".into(), observations: p, comments: c5 },
         Converted { file_name: "table6_test532_std.csv".into(), observations: s6, comments: c6 },
@@ -246,7 +307,13 @@ pub fn default_uncertainty(o: &Observation, v: f64) -> f64 {
 /// `setup` with the extra overrides `variant`, uncertainties from `uncertainty(observation,
 /// exact value)`, and seeded Gaussian noise of that size (log-normal for amplitudes, additive for
 /// static values). For identification tests and identifiability studies.
-pub fn synthesize(setup: &Setup, template: &[Observation], variant: &[String], seed: u64, uncertainty: &dyn Fn(&Observation, f64) -> f64) -> Result<Vec<Observation>> {
+pub fn synthesize(
+    setup: &Setup,
+    template: &[Observation],
+    variant: &[String],
+    seed: u64,
+    uncertainty: &dyn Fn(&Observation, f64) -> f64,
+) -> Result<Vec<Observation>> {
     use rand::{RngExt, SeedableRng};
     let grid = super::evaluate::Grid { overrides: variant.to_vec(), drag: DragOptions::default() };
     let ev = super::evaluate::Evaluator::new(setup, &[], template, grid)?;

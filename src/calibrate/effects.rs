@@ -101,23 +101,39 @@ impl Parameter {
 #[derive(Debug, Clone, PartialEq)]
 pub enum EffectKind {
     GirderBending,
-    GaugeStiffness { gauges: usize },
+    GaugeStiffness {
+        gauges: usize,
+    },
     EndSprings,
     Torsion,
     DirectionOffset,
     Spreading,
     DragScale,
-    StructuralDamping { mass_coefficient: f64, stiffness_coefficient: f64 },
+    StructuralDamping {
+        mass_coefficient: f64,
+        stiffness_coefficient: f64,
+    },
     /// Pontoon added mass of one DOF in pontoon axes (0 surge … 5 yaw).
-    AddedMass { dof: usize },
+    AddedMass {
+        dof: usize,
+    },
     HeaveStiffness,
     /// Coupled multi-body database; the analysis grid is restricted to its frequency range.
-    Interaction { on: bool, omega_range: [f64; 2] },
+    Interaction {
+        on: bool,
+        omega_range: [f64; 2],
+    },
     /// Constant A∞ (off) or A(ω) at each pole (on) in the modal analysis.
-    FrequencyDependentAddedMass { on: bool },
-    CurrentWaveInteraction { on: bool },
+    FrequencyDependentAddedMass {
+        on: bool,
+    },
+    CurrentWaveInteraction {
+        on: bool,
+    },
     /// Mass of pontoon `index` [t].
-    PontoonMass { index: usize },
+    PontoonMass {
+        index: usize,
+    },
 }
 
 /// Which observation groups an effect can change (the others are not re-evaluated).
@@ -133,7 +149,8 @@ pub struct Influence {
 }
 
 impl Influence {
-    const STRUCTURE: Influence = Influence { modal: true, statics: true, rao: true, std_still: true, std_current: true };
+    const STRUCTURE: Influence =
+        Influence { modal: true, statics: true, rao: true, std_still: true, std_current: true };
     const DYNAMIC: Influence = Influence { modal: true, statics: false, rao: true, std_still: true, std_current: true };
     const SEA: Influence = Influence { modal: false, statics: false, rao: false, std_still: true, std_current: true };
 }
@@ -171,7 +188,17 @@ pub const DEFAULT_EFFECTS: [&str; 13] = [
 const DOF_NAMES: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
 
 fn factor(name: &str, nominal: f64, lower: f64, upper: f64, prior_sigma: f64, step: f64) -> Parameter {
-    Parameter { name: name.into(), unit: "-".into(), nominal, lower, upper, prior_sigma, transform: Transform::Log, step, scan: Vec::new() }
+    Parameter {
+        name: name.into(),
+        unit: "-".into(),
+        nominal,
+        lower,
+        upper,
+        prior_sigma,
+        transform: Transform::Log,
+        step,
+        scan: Vec::new(),
+    }
 }
 
 impl Effect {
@@ -194,7 +221,9 @@ impl Effect {
         let v = |i: usize| fmt_f64(p[i]);
         match &self.kind {
             EffectKind::GirderBending => vec![format!("girder.f_ei={}", v(0))],
-            EffectKind::GaugeStiffness { gauges } => (0..*gauges).map(|i| format!("gauges.{i}.stiffness_factor={}", v(0))).collect(),
+            EffectKind::GaugeStiffness { gauges } => {
+                (0..*gauges).map(|i| format!("gauges.{i}.stiffness_factor={}", v(0))).collect()
+            }
             EffectKind::EndSprings => vec![format!("ends.f_bc={}", v(0))],
             EffectKind::Torsion => vec![format!("girder.f_gj={}", v(0))],
             EffectKind::DirectionOffset => vec![format!("analysis.direction_offset={}", v(0))],
@@ -230,7 +259,9 @@ impl Effect {
     /// The state the switch sets (for reports).
     pub fn switch_state(&self) -> Option<bool> {
         match self.kind {
-            EffectKind::Interaction { on, .. } | EffectKind::FrequencyDependentAddedMass { on } | EffectKind::CurrentWaveInteraction { on } => Some(on),
+            EffectKind::Interaction { on, .. }
+            | EffectKind::FrequencyDependentAddedMass { on }
+            | EffectKind::CurrentWaveInteraction { on } => Some(on),
             _ => None,
         }
     }
@@ -331,7 +362,10 @@ pub fn library(file: &ModelFile, coupled_range: Option<(f64, f64)>) -> Vec<Effec
     lib.push(Effect::new(
         "structural_damping",
         "multiplier on both Rayleigh coefficients (damping.mass_coefficient, damping.stiffness_coefficient)",
-        EffectKind::StructuralDamping { mass_coefficient: m.damping.mass_coefficient, stiffness_coefficient: m.damping.stiffness_coefficient },
+        EffectKind::StructuralDamping {
+            mass_coefficient: m.damping.mass_coefficient,
+            stiffness_coefficient: m.damping.stiffness_coefficient,
+        },
         vec![factor("factor", 1.0, 0.1, 30.0, 1.0, 0.1)],
         Influence::DYNAMIC,
     ));
@@ -399,10 +433,16 @@ pub fn library(file: &ModelFile, coupled_range: Option<(f64, f64)>) -> Vec<Effec
 pub fn choose(lib: &[Effect], list: &[String]) -> Result<Vec<Effect>> {
     let mut out: Vec<Effect> = Vec::new();
     for name in list.iter().flat_map(|s| s.split(',')).map(str::trim).filter(|s| !s.is_empty()) {
-        let hits: Vec<&Effect> = lib.iter().filter(|e| e.name == name || e.name.strip_prefix(name).is_some_and(|r| r.starts_with('.'))).collect();
+        let hits: Vec<&Effect> = lib
+            .iter()
+            .filter(|e| e.name == name || e.name.strip_prefix(name).is_some_and(|r| r.starts_with('.')))
+            .collect();
         if hits.is_empty() {
             let known: Vec<&str> = lib.iter().map(|e| e.name.as_str()).collect();
-            return Err(Error::Usage(format!("--effects: unknown or unavailable effect `{name}` (available: {})", known.join(", "))));
+            return Err(Error::Usage(format!(
+                "--effects: unknown or unavailable effect `{name}` (available: {})",
+                known.join(", ")
+            )));
         }
         for e in hits {
             if !out.iter().any(|o| o.name == e.name) {

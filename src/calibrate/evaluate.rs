@@ -16,15 +16,15 @@
 //! * rao: |H| at the observation's period and direction; static: K u = F at the named node.
 
 use super::effects::Effect;
-use super::measured::{parse_label, Kind, Observation};
+use super::measured::{Kind, Observation, parse_label};
 use crate::error::{Error, Result};
-use crate::structure::Bridge;
-use crate::statistics::sea_response::{self, DragOptions, SeaResponse};
-use crate::frequency::modal::{self, HydroAttachment, Mode, ModalOptions};
-use crate::model::ModelFile;
+use crate::frequency::modal::{self, HydroAttachment, ModalOptions, Mode};
 use crate::frequency::response::{self, Response};
 use crate::frequency::solve;
 use crate::hydro::PontoonHydro;
+use crate::model::ModelFile;
+use crate::statistics::sea_response::{self, DragOptions, SeaResponse};
+use crate::structure::Bridge;
 use crate::waves::SeaStates;
 use rayon::prelude::*;
 use std::collections::{BTreeSet, HashMap};
@@ -88,7 +88,13 @@ impl Group {
             Group::Modal => i.modal,
             Group::Static => i.statics,
             Group::Rao => i.rao,
-            Group::Std { current, .. } => if *current { i.std_current } else { i.std_still },
+            Group::Std { current, .. } => {
+                if *current {
+                    i.std_current
+                } else {
+                    i.std_still
+                }
+            }
         }
     }
 }
@@ -132,7 +138,18 @@ impl<'a> Evaluator<'a> {
         for (i, g) in group_of.iter().enumerate() {
             members[*g].push(i);
         }
-        Ok(Evaluator { setup, effects, obs, grid, groups, members, group_of, cache: Mutex::new(HashMap::new()), runs: AtomicUsize::new(0), notes: Mutex::new(BTreeSet::new()) })
+        Ok(Evaluator {
+            setup,
+            effects,
+            obs,
+            grid,
+            groups,
+            members,
+            group_of,
+            cache: Mutex::new(HashMap::new()),
+            runs: AtomicUsize::new(0),
+            notes: Mutex::new(BTreeSet::new()),
+        })
     }
 
     /// Number of analyses actually run (cache misses).
@@ -259,7 +276,9 @@ pub fn modes(bridge: &Bridge, n_modes: usize, frequency_dependent: bool) -> Resu
         return modal::analyse_bridge(bridge, n_modes, false);
     }
     let hydro = PontoonHydro::load(bridge)?;
-    let a_inf = hydro.added_mass_inf().ok_or_else(|| Error::Numerical("the hydrodynamic database has no infinite-frequency added mass".into()))?;
+    let a_inf = hydro
+        .added_mass_inf()
+        .ok_or_else(|| Error::Numerical("the hydrodynamic database has no infinite-frequency added mass".into()))?;
     let rad = |w: f64| hydro.radiation(w).map(|r| (a_inf.clone(), r.damping));
     let att = HydroAttachment { nodes: hydro.nodes.clone(), radiation: &rad, a_inf: Some(a_inf.clone()) };
     modal::analyse(bridge, &att, &ModalOptions { n_modes, frequency_dependent: false, ..Default::default() })
@@ -272,14 +291,26 @@ pub fn find_mode<'m>(modes: &'m [Mode], label: &str, period: f64) -> Option<(&'m
         return Some((m, true));
     }
     let (dom, _) = parse_label(label)?;
-    modes.iter().filter(|m| m.dominant.name() == dom).min_by(|a, b| (a.damped_period - period).abs().total_cmp(&(b.damped_period - period).abs())).map(|m| (m, false))
+    modes
+        .iter()
+        .filter(|m| m.dominant.name() == dom)
+        .min_by(|a, b| (a.damped_period - period).abs().total_cmp(&(b.damped_period - period).abs()))
+        .map(|m| (m, false))
 }
 
 fn group_for(o: &Observation, setup: &Setup, bridge: &Bridge, set: &[Response]) -> Result<Group> {
     let need_response = |o: &Observation| -> Result<()> {
         let q = o.response.ok_or_else(|| Error::input(&o.source, "response", "missing"))?;
-        let ok = if o.kind == Kind::Static { bridge.named_node(&o.position).is_some() } else { response::find(set, q, &o.position).is_some() };
-        if ok { Ok(()) } else { Err(Error::input(&o.source, "position", format!("the model has no {} at `{}`", q.name(), o.position))) }
+        let ok = if o.kind == Kind::Static {
+            bridge.named_node(&o.position).is_some()
+        } else {
+            response::find(set, q, &o.position).is_some()
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(Error::input(&o.source, "position", format!("the model has no {} at `{}`", q.name(), o.position)))
+        }
     };
     Ok(match o.kind {
         Kind::Period => Group::Modal,
@@ -295,18 +326,31 @@ fn group_for(o: &Observation, setup: &Setup, bridge: &Bridge, set: &[Response]) 
             need_response(o)?;
             let sea = setup.seastates.case(&o.case).map_err(|e| Error::input(&o.source, "case", e.to_string()))?;
             let declared = o.direction_deg.unwrap_or(sea.direction_deg);
-            Group::Std { case: o.case.clone(), offset_deg: declared - sea.direction_deg, current: sea.current.is_some_and(|c| c.speed_m_s > 0.0) }
+            Group::Std {
+                case: o.case.clone(),
+                offset_deg: declared - sea.direction_deg,
+                current: sea.current.is_some_and(|c| c.speed_m_s > 0.0),
+            }
         }
     })
 }
 
 fn find_response(set: &[Response], o: &Observation) -> Result<Response> {
     let q = o.response.ok_or_else(|| Error::input(&o.source, "response", "missing"))?;
-    response::find(set, q, &o.position).map(|(_, r)| r.clone()).ok_or_else(|| Error::input(&o.source, "position", format!("no {} at `{}`", q.name(), o.position)))
+    response::find(set, q, &o.position)
+        .map(|(_, r)| r.clone())
+        .ok_or_else(|| Error::input(&o.source, "position", format!("no {} at `{}`", q.name(), o.position)))
 }
 
 /// Irregular-sea analysis of test `case` for the responses of `members` (in their order).
-pub fn std_analysis(bridge: &Bridge, seas: &SeaStates, case: &str, offset_deg: f64, members: &[&Observation], drag: &DragOptions) -> Result<SeaResponse> {
+pub fn std_analysis(
+    bridge: &Bridge,
+    seas: &SeaStates,
+    case: &str,
+    offset_deg: f64,
+    members: &[&Observation],
+    drag: &DragOptions,
+) -> Result<SeaResponse> {
     let set = response::standard_set(bridge);
     let responses: Vec<Response> = members.iter().map(|o| find_response(&set, o)).collect::<Result<_>>()?;
     let hydro = PontoonHydro::load(bridge)?;
@@ -322,10 +366,15 @@ fn static_values(bridge: &Bridge, members: &[&Observation]) -> Result<Vec<f64>> 
             if !solved.contains_key(&o.case) {
                 let loads = crate::structure::statics::parse_load(&o.case)?;
                 let f = crate::structure::statics::load_vector(bridge, &loads)?;
-                solved.insert(o.case.clone(), crate::structure::statics::solve(bridge, &f)?.displacement.as_slice().to_vec());
+                solved.insert(
+                    o.case.clone(),
+                    crate::structure::statics::solve(bridge, &f)?.displacement.as_slice().to_vec(),
+                );
             }
             let u = &solved[&o.case];
-            let node = bridge.named_node(&o.position).ok_or_else(|| Error::input(&o.source, "position", format!("unknown position `{}`", o.position)))?;
+            let node = bridge
+                .named_node(&o.position)
+                .ok_or_else(|| Error::input(&o.source, "position", format!("unknown position `{}`", o.position)))?;
             let q = o.response.ok_or_else(|| Error::input(&o.source, "response", "missing"))?;
             Ok(response::displacement(q, &o.position, node).evaluate_static(u))
         })
@@ -347,8 +396,13 @@ fn rao_values(bridge: &Bridge, members: &[&Observation]) -> Result<Vec<f64>> {
         .enumerate()
         .map(|(k, o)| {
             let w = 2.0 * std::f64::consts::PI / o.period_s.unwrap_or(f64::NAN);
-            let i = (0..tf.omegas.len()).min_by(|&a, &b| (tf.omegas[a] - w).abs().total_cmp(&(tf.omegas[b] - w).abs())).ok_or_else(|| Error::Numerical("empty RAO grid".into()))?;
-            let j = dirs.iter().position(|d| Some(*d) == o.direction_deg).ok_or_else(|| Error::Numerical("RAO direction lost".into()))?;
+            let i = (0..tf.omegas.len())
+                .min_by(|&a, &b| (tf.omegas[a] - w).abs().total_cmp(&(tf.omegas[b] - w).abs()))
+                .ok_or_else(|| Error::Numerical("empty RAO grid".into()))?;
+            let j = dirs
+                .iter()
+                .position(|d| Some(*d) == o.direction_deg)
+                .ok_or_else(|| Error::Numerical("RAO direction lost".into()))?;
             Ok(tf.values[i][(k, j)].norm())
         })
         .collect()

@@ -60,7 +60,12 @@ pub struct FitResult {
 }
 
 impl<'a> Problem<'a> {
-    pub fn new(eval: &'a Evaluator<'a>, effects: &'a [Effect], obs: &'a [Observation], mask: &'a [bool]) -> Problem<'a> {
+    pub fn new(
+        eval: &'a Evaluator<'a>,
+        effects: &'a [Effect],
+        obs: &'a [Observation],
+        mask: &'a [bool],
+    ) -> Problem<'a> {
         let needed = eval.needed(mask);
         Problem { eval, effects, obs, mask, needed }
     }
@@ -72,7 +77,14 @@ impl<'a> Problem<'a> {
     /// Evaluates a state.
     pub fn evaluate(&self, state: &State) -> Result<Evaluation> {
         let model = self.eval.evaluate(state, &self.needed)?;
-        let r: Vec<f64> = self.obs.iter().zip(&model).zip(self.mask).filter(|(_, m)| **m).map(|((o, v), _)| residual::weighted(o, *v)).collect();
+        let r: Vec<f64> = self
+            .obs
+            .iter()
+            .zip(&model)
+            .zip(self.mask)
+            .filter(|(_, m)| **m)
+            .map(|((o, v), _)| residual::weighted(o, *v))
+            .collect();
         if r.iter().any(|x| !x.is_finite()) {
             return Err(Error::Numerical("non-finite residual".into()));
         }
@@ -102,10 +114,13 @@ impl<'a> Problem<'a> {
     }
 
     fn prior(&self, free: &[Free], x: &[f64]) -> Vec<f64> {
-        free.iter().zip(x).map(|(f, xi)| {
-            let p = &self.effects[f.effect].params[f.param];
-            (xi - p.internal_nominal()) / p.prior_sigma
-        }).collect()
+        free.iter()
+            .zip(x)
+            .map(|(f, xi)| {
+                let p = &self.effects[f.effect].params[f.param];
+                (xi - p.internal_nominal()) / p.prior_sigma
+            })
+            .collect()
     }
 
     /// One-sided finite-difference Jacobian of the calibration residuals at `x` (columns in
@@ -115,7 +130,13 @@ impl<'a> Problem<'a> {
     }
 
     /// [`Problem::jacobian`] and the evaluated points (x + h e_j, evaluation).
-    fn jacobian_points(&self, base: &State, free: &[Free], x: &[f64], at: &Evaluation) -> Result<(DMatrix<f64>, Vec<Point>)> {
+    fn jacobian_points(
+        &self,
+        base: &State,
+        free: &[Free],
+        x: &[f64],
+        at: &Evaluation,
+    ) -> Result<(DMatrix<f64>, Vec<Point>)> {
         let cols: Vec<Result<(Vec<f64>, Point)>> = (0..free.len())
             .into_par_iter()
             .map(|j| {
@@ -157,8 +178,16 @@ impl<'a> Problem<'a> {
     /// after a failed step following Broyden rank-one updates, and at the optimum (for the
     /// covariance, if `final_jacobian`; otherwise the last, possibly Broyden-updated, one is
     /// returned); a finite-difference point better than the current one is taken as a step.
-    pub fn fit(&self, base: &State, free: &[Free], x0: &[f64], max_iterations: usize, final_jacobian: bool) -> Result<FitResult> {
-        let bounds: Vec<(f64, f64)> = free.iter().map(|f| self.effects[f.effect].params[f.param].internal_bounds()).collect();
+    pub fn fit(
+        &self,
+        base: &State,
+        free: &[Free],
+        x0: &[f64],
+        max_iterations: usize,
+        final_jacobian: bool,
+    ) -> Result<FitResult> {
+        let bounds: Vec<(f64, f64)> =
+            free.iter().map(|f| self.effects[f.effect].params[f.param].internal_bounds()).collect();
         let sig: Vec<f64> = free.iter().map(|f| self.effects[f.effect].params[f.param].prior_sigma).collect();
         let steps: Vec<f64> = free.iter().map(|f| self.effects[f.effect].params[f.param].step.abs()).collect();
         let k = free.len();
@@ -168,7 +197,8 @@ impl<'a> Problem<'a> {
         let (mut jac, pts) = self.jacobian_points(base, free, &x, &ev)?;
         let mut fresh = true;
         let mut jac_at = x.clone();
-        let best = pts.into_iter().map(|(xp, ep)| (self.cost(free, &ep, &xp), xp, ep)).min_by(|a, b| a.0.total_cmp(&b.0));
+        let best =
+            pts.into_iter().map(|(xp, ep)| (self.cost(free, &ep, &xp), xp, ep)).min_by(|a, b| a.0.total_cmp(&b.0));
         if let Some((cp, xp, ep)) = best.filter(|b| b.0 < c) {
             c = cp;
             x = xp;
@@ -188,11 +218,15 @@ impl<'a> Problem<'a> {
                 g[i] += pr[i] / sig[i];
             }
             // Active set: a parameter at a bound whose descent direction points outside is held.
-            let active: Vec<bool> = (0..k).map(|i| !((x[i] <= bounds[i].0 && g[i] > 0.0) || (x[i] >= bounds[i].1 && g[i] < 0.0))).collect();
+            let active: Vec<bool> =
+                (0..k).map(|i| !((x[i] <= bounds[i].0 && g[i] > 0.0) || (x[i] >= bounds[i].1 && g[i] < 0.0))).collect();
             let mut step: Option<(Vec<f64>, Evaluation, f64)> = None;
             let mut tiny = false;
             while lambda < 1e8 {
-                let Some(delta) = damped_step(&a, &g, &active, lambda) else { lambda *= 10.0; continue };
+                let Some(delta) = damped_step(&a, &g, &active, lambda) else {
+                    lambda *= 10.0;
+                    continue;
+                };
                 let xn: Vec<f64> = (0..k).map(|i| (x[i] + delta[i]).clamp(bounds[i].0, bounds[i].1)).collect();
                 if (0..k).all(|i| (xn[i] - x[i]).abs() < 0.02 * steps[i]) {
                     tiny = true;
@@ -258,7 +292,9 @@ fn damped_step(a: &DMatrix<f64>, g: &DVector<f64>, active: &[bool], lambda: f64)
     if idx.is_empty() {
         return Some(out);
     }
-    let m = DMatrix::from_fn(idx.len(), idx.len(), |i, j| a[(idx[i], idx[j])] + if i == j { lambda * a[(idx[i], idx[i])].max(1e-12) } else { 0.0 });
+    let m = DMatrix::from_fn(idx.len(), idx.len(), |i, j| {
+        a[(idx[i], idx[j])] + if i == j { lambda * a[(idx[i], idx[i])].max(1e-12) } else { 0.0 }
+    });
     let rhs = DVector::from_iterator(idx.len(), idx.iter().map(|&i| -g[i]));
     let d = m.cholesky()?.solve(&rhs);
     for (k, &i) in idx.iter().enumerate() {
@@ -279,7 +315,13 @@ pub fn covariance(jac: &DMatrix<f64>, effects: &[Effect], free: &[Free]) -> Opti
 
 /// Linearised best reduction of Σr² from columns `j` (n × k) with the prior σ, bounded: the
 /// predicted Δχ² and step δ (internal units) from x at `x0`.
-pub fn linear_prediction(r: &[f64], j: &DMatrix<f64>, sigma: &[f64], x: &[f64], bounds: &[(f64, f64)]) -> (f64, Vec<f64>) {
+pub fn linear_prediction(
+    r: &[f64],
+    j: &DMatrix<f64>,
+    sigma: &[f64],
+    x: &[f64],
+    bounds: &[(f64, f64)],
+) -> (f64, Vec<f64>) {
     let k = j.ncols();
     let rv = DVector::from_column_slice(r);
     let mut a = j.transpose() * j;

@@ -148,7 +148,8 @@ pub fn expected_unit(kind: Kind, q: Option<Quantity>) -> String {
 }
 
 /// Column order written by [`to_csv`].
-pub const HEADER: [&str; 10] = ["kind", "case", "response", "position", "label", "direction_deg", "period_s", "value", "uncertainty", "unit"];
+pub const HEADER: [&str; 10] =
+    ["kind", "case", "response", "position", "label", "direction_deg", "period_s", "value", "uncertainty", "unit"];
 
 /// Reads a measured-data CSV. Every error names the file and the line.
 pub fn read(path: &Path) -> Result<Vec<Observation>> {
@@ -159,15 +160,15 @@ pub fn read(path: &Path) -> Result<Vec<Observation>> {
 /// Parses measured-data CSV text; `file` is used in messages.
 pub fn parse(text: &str, file: &str) -> Result<Vec<Observation>> {
     let perr = |line: usize, message: String| Error::Parse { file: file.to_string(), line, message };
-    let mut rdr = csv::ReaderBuilder::new().comment(Some(b'#')).trim(csv::Trim::All).flexible(true).from_reader(text.as_bytes());
+    let mut rdr =
+        csv::ReaderBuilder::new().comment(Some(b'#')).trim(csv::Trim::All).flexible(true).from_reader(text.as_bytes());
     let header = rdr.headers().map_err(|e| perr(1, format!("cannot read the header: {e}")))?.clone();
     let header_line = header.position().map_or(1, |p| p.line() as usize);
     let mut col = [0usize; 10];
     for (k, name) in HEADER.iter().enumerate() {
-        col[k] = header
-            .iter()
-            .position(|h| h == *name)
-            .ok_or_else(|| perr(header_line, format!("missing column `{name}` (header must contain {})", HEADER.join(","))))?;
+        col[k] = header.iter().position(|h| h == *name).ok_or_else(|| {
+            perr(header_line, format!("missing column `{name}` (header must contain {})", HEADER.join(",")))
+        })?;
     }
     if let Some(extra) = header.iter().find(|h| !HEADER.contains(h)) {
         return Err(perr(header_line, format!("unknown column `{extra}`")));
@@ -201,9 +202,14 @@ fn number(cell: &str, name: &str) -> std::result::Result<Option<f64>, String> {
 
 fn parse_row(cell: &dyn Fn(usize) -> String, file: &str, line: usize) -> std::result::Result<Observation, String> {
     let kind_s = cell(0);
-    let kind = Kind::parse(&kind_s).ok_or_else(|| format!("unknown kind `{kind_s}` (expected period, std, rao or static)"))?;
+    let kind =
+        Kind::parse(&kind_s).ok_or_else(|| format!("unknown kind `{kind_s}` (expected period, std, rao or static)"))?;
     let resp_s = cell(2);
-    let response = if resp_s.is_empty() { None } else { Some(Quantity::parse(&resp_s).ok_or_else(|| format!("unknown response `{resp_s}`"))?) };
+    let response = if resp_s.is_empty() {
+        None
+    } else {
+        Some(Quantity::parse(&resp_s).ok_or_else(|| format!("unknown response `{resp_s}`"))?)
+    };
     let value = number(&cell(7), "value")?.ok_or("`value` is required")?;
     let uncertainty = number(&cell(8), "uncertainty")?.ok_or("`uncertainty` is required")?;
     if uncertainty <= 0.0 {
@@ -249,7 +255,10 @@ fn check_row(o: &Observation) -> std::result::Result<(), String> {
         Kind::Static => {
             need(!o.case.is_empty(), "the load spec in `case`, e.g. Pos3:FZ=-6396")?;
             crate::structure::statics::parse_load(&o.case).map_err(|e| e.to_string())?;
-            need(o.response.is_some_and(|q| !q.is_force()) && !o.position.is_empty(), "a displacement or rotation `response` and `position`")?;
+            need(
+                o.response.is_some_and(|q| !q.is_force()) && !o.position.is_empty(),
+                "a displacement or rotation `response` and `position`",
+            )?;
         }
     }
     if o.kind.log_scale() && o.value <= 0.0 {
@@ -257,7 +266,12 @@ fn check_row(o: &Observation) -> std::result::Result<(), String> {
     }
     let unit = expected_unit(o.kind, o.response);
     if o.unit != unit {
-        return Err(format!("unit `{}` does not match kind `{}`{}: expected `{unit}`", o.unit, o.kind.name(), o.response.map_or(String::new(), |q| format!(" of {}", q.name()))));
+        return Err(format!(
+            "unit `{}` does not match kind `{}`{}: expected `{unit}`",
+            o.unit,
+            o.kind.name(),
+            o.response.map_or(String::new(), |q| format!(" of {}", q.name()))
+        ));
     }
     Ok(())
 }
@@ -313,7 +327,11 @@ pub struct Filter {
 
 impl Filter {
     pub fn parse(spec: &str) -> Result<Filter> {
-        let bad = |m: &str| Error::Usage(format!("--holdout `{spec}`: {m} (expected KEY=V1|V2 or KEY~TEXT, KEY in kind, case, response, position, label, unit)"));
+        let bad = |m: &str| {
+            Error::Usage(format!(
+                "--holdout `{spec}`: {m} (expected KEY=V1|V2 or KEY~TEXT, KEY in kind, case, response, position, label, unit)"
+            ))
+        };
         let (key, rest, contains) = match (spec.split_once('='), spec.split_once('~')) {
             (Some((k, v)), _) => (k, v, false),
             (None, Some((k, v))) => (k, v, true),
@@ -382,7 +400,10 @@ mod tests {
         assert_eq!(obs[1].source, "t.csv:4");
         let back = parse(&to_csv(&obs, &["x".into()]), "u.csv").unwrap();
         for (a, b) in obs.iter().zip(&back) {
-            assert_eq!((a.kind, &a.case, a.value, a.uncertainty, &a.unit), (b.kind, &b.case, b.value, b.uncertainty, &b.unit));
+            assert_eq!(
+                (a.kind, &a.case, a.value, a.uncertainty, &a.unit),
+                (b.kind, &b.case, b.value, b.uncertainty, &b.unit)
+            );
         }
     }
 
@@ -407,7 +428,9 @@ mod tests {
 
     #[test]
     fn filters_and_default_split() {
-        let text = format!("{HEAD}std,530,YG,Pos1,,-90,,0.06,0.004,m\nstd,533,YG,Pos1,,-90,,0.06,0.004,m\nperiod,,,,Y2,,,9.96,0.1,s\n");
+        let text = format!(
+            "{HEAD}std,530,YG,Pos1,,-90,,0.06,0.004,m\nstd,533,YG,Pos1,,-90,,0.06,0.004,m\nperiod,,,,Y2,,,9.96,0.1,s\n"
+        );
         let obs = parse(&text, "f.csv").unwrap();
         let f = Filter::parse("case=533|999").unwrap();
         assert_eq!(obs.iter().map(|o| f.matches(o)).collect::<Vec<_>>(), [false, true, false]);

@@ -23,9 +23,9 @@ pub use report::Report;
 pub use select::SelectOptions;
 
 use crate::error::{Error, Result};
-use crate::structure::Bridge;
-use crate::statistics::sea_response::DragOptions;
 use crate::hydro::PontoonHydro;
+use crate::statistics::sea_response::DragOptions;
+use crate::structure::Bridge;
 use effects::Effect;
 use evaluate::Evaluator;
 use fit::Problem;
@@ -57,7 +57,10 @@ impl Input {
     /// fit on `n_omega` frequencies with drag tolerance 2e-2 (stds within 1e-4 of the converged ones), report on the model's own grid.
     pub fn new(setup: Setup, observations: Vec<Observation>, fit_n_omega: Option<usize>) -> Input {
         let fit_drag = DragOptions { tol: 2e-2, ..Default::default() };
-        let fit_grid = Grid { overrides: fit_n_omega.map(|n| vec![format!("analysis.n_omega={n}")]).unwrap_or_default(), drag: fit_drag };
+        let fit_grid = Grid {
+            overrides: fit_n_omega.map(|n| vec![format!("analysis.n_omega={n}")]).unwrap_or_default(),
+            drag: fit_drag,
+        };
         Input {
             setup,
             observations,
@@ -83,8 +86,13 @@ fn coupled_range(setup: &Setup) -> Option<(f64, f64)> {
 /// The candidate effects of a run.
 pub fn candidates(input: &Input) -> Result<Vec<Effect>> {
     let file = input.setup.load(&[])?;
-    let lib = effects::library(&file, file.model.hydrodynamics.coupled.as_ref().and_then(|_| coupled_range(&input.setup)));
-    let names: Vec<String> = if input.effects.is_empty() { effects::DEFAULT_EFFECTS.iter().map(|s| s.to_string()).collect() } else { input.effects.clone() };
+    let lib =
+        effects::library(&file, file.model.hydrodynamics.coupled.as_ref().and_then(|_| coupled_range(&input.setup)));
+    let names: Vec<String> = if input.effects.is_empty() {
+        effects::DEFAULT_EFFECTS.iter().map(|s| s.to_string()).collect()
+    } else {
+        input.effects.clone()
+    };
     effects::choose(&lib, &names)
 }
 

@@ -1,11 +1,11 @@
 //! The calibration report: `report.json` (schema of isslet p: Vec<String> = e.parameters.iter().map(|(k, v)| format!("{k} = {}{}", fmt_value(v), e.uncertainty.get(k).map_or(if e.at_bound.contains(k) { " (at its bound)".to_string() } else { String::new() }, |u| format!(" ± {}", sig(*u))))).collect();e 7 plus extra keys), `report.md`,
 //! `errors.svg` and `calibrated.toml` (the input model with the chosen effects written in).
 
+use super::Input;
 use super::effects::Effect;
 use super::measured::Observation;
-use super::residual::{self, chi2_upper_tail, ErrorSummary};
+use super::residual::{self, ErrorSummary, chi2_upper_tail};
 use super::select::Selection;
-use super::Input;
 use crate::error::{Error, Result};
 use crate::report::output::write_text_atomic;
 use crate::report::plot::{Figure, Legend, Panel, Series};
@@ -237,7 +237,11 @@ pub fn build(c: &Context) -> Result<Report> {
                 name: e.name.clone(),
                 best_fit_improvement: r.delta_chi2,
                 weighted_error_reduction: r.delta_chi2 / chi2_nom,
-                parameters: if r.params.is_empty() && !e.is_switch() { BTreeMap::new() } else { param_map(e, &r.params) },
+                parameters: if r.params.is_empty() && !e.is_switch() {
+                    BTreeMap::new()
+                } else {
+                    param_map(e, &r.params)
+                },
                 method: r.method.into(),
                 reason: r.reason.clone(),
             }
@@ -274,7 +278,12 @@ pub fn build(c: &Context) -> Result<Report> {
     let verdict = verdict(c, &error_after, p_value, residual_remains, dof);
     let mut correlations = Vec::new();
     if let Some(cov) = &sel.covariance {
-        let name = |i: usize| format!("{}.{}", c.effects[sel.free[i].effect].name, c.effects[sel.free[i].effect].params[sel.free[i].param].name);
+        let name = |i: usize| {
+            format!(
+                "{}.{}",
+                c.effects[sel.free[i].effect].name, c.effects[sel.free[i].effect].params[sel.free[i].param].name
+            )
+        };
         for i in 0..sel.free.len() {
             for j in i + 1..sel.free.len() {
                 let rho = cov[(i, j)] / (cov[(i, i)] * cov[(j, j)]).sqrt();
@@ -294,13 +303,20 @@ pub fn build(c: &Context) -> Result<Report> {
         .map(|s| {
             let e = &c.effects[s.effect];
             let explain = if s.param.is_none() {
-                r0.iter().map(|a| a * a).sum::<f64>() - r0.iter().zip(&s.column).map(|(a, d)| (a + d).powi(2)).sum::<f64>()
+                r0.iter().map(|a| a * a).sum::<f64>()
+                    - r0.iter().zip(&s.column).map(|(a, d)| (a + d).powi(2)).sum::<f64>()
             } else {
                 let num: f64 = r0.iter().zip(&s.column).map(|(a, d)| a * d).sum();
-                let den: f64 = s.column.iter().map(|d| d * d).sum::<f64>() + s.param.map_or(0.0, |p| 1.0 / e.params[p].prior_sigma.powi(2));
+                let den: f64 = s.column.iter().map(|d| d * d).sum::<f64>()
+                    + s.param.map_or(0.0, |p| 1.0 / e.params[p].prior_sigma.powi(2));
                 if den > 0.0 { num * num / den } else { 0.0 }
             };
-            SensitivityReport { effect: e.name.clone(), parameter: param_name(e, s.param), explainable_delta_chi2: explain, per_prior_sigma: s.per_prior_sigma.clone() }
+            SensitivityReport {
+                effect: e.name.clone(),
+                parameter: param_name(e, s.param),
+                explainable_delta_chi2: explain,
+                per_prior_sigma: s.per_prior_sigma.clone(),
+            }
         })
         .collect();
     let rounds = sel
@@ -316,7 +332,11 @@ pub fn build(c: &Context) -> Result<Report> {
                     predicted_delta_chi2: en.predicted,
                     evaluated_delta_chi2: en.evaluated,
                     fitted_delta_chi2: en.fitted,
-                    parameters: if en.params.is_empty() && !c.effects[en.effect].is_switch() { BTreeMap::new() } else { param_map(&c.effects[en.effect], &en.params) },
+                    parameters: if en.params.is_empty() && !c.effects[en.effect].is_switch() {
+                        BTreeMap::new()
+                    } else {
+                        param_map(&c.effects[en.effect], &en.params)
+                    },
                 })
                 .collect(),
             winner: r.winner.map(|w| c.effects[w.0].name.clone()),
@@ -327,18 +347,31 @@ pub fn build(c: &Context) -> Result<Report> {
     let comparisons = c
         .comparisons
         .iter()
-        .map(|(name, ov, vals)| ComparisonReport { name: name.clone(), overrides: ov.clone(), calibration: ErrorSummary::of(obs, vals, &cal), holdout: ErrorSummary::of(obs, vals, c.holdout), values: vals.clone() })
+        .map(|(name, ov, vals)| ComparisonReport {
+            name: name.clone(),
+            overrides: ov.clone(),
+            calibration: ErrorSummary::of(obs, vals, &cal),
+            holdout: ErrorSummary::of(obs, vals, c.holdout),
+            values: vals.clone(),
+        })
         .collect();
     let references = c
         .input
         .references
         .iter()
         .map(|(name, refs)| {
-            let vals: Vec<f64> = obs.iter().map(|o| refs.iter().find(|r| same_observable(o, r)).map_or(f64::NAN, |r| r.value)).collect();
+            let vals: Vec<f64> =
+                obs.iter().map(|o| refs.iter().find(|r| same_observable(o, r)).map_or(f64::NAN, |r| r.value)).collect();
             let have: Vec<bool> = vals.iter().map(|v| v.is_finite()).collect();
             let m_cal: Vec<bool> = cal.iter().zip(&have).map(|(a, b)| *a && *b).collect();
             let m_hold: Vec<bool> = c.holdout.iter().zip(&have).map(|(a, b)| *a && *b).collect();
-            ComparisonReport { name: name.clone(), overrides: Vec::new(), calibration: ErrorSummary::of(obs, &vals, &m_cal), holdout: ErrorSummary::of(obs, &vals, &m_hold), values: vals }
+            ComparisonReport {
+                name: name.clone(),
+                overrides: Vec::new(),
+                calibration: ErrorSummary::of(obs, &vals, &m_cal),
+                holdout: ErrorSummary::of(obs, &vals, &m_hold),
+                values: vals,
+            }
         })
         .collect();
     let calibrated_overrides = effects.iter().flat_map(|e| e.overrides.clone()).collect();
@@ -383,19 +416,39 @@ pub fn build(c: &Context) -> Result<Report> {
 
 /// Two observations of the same quantity (for reference values).
 fn same_observable(a: &Observation, b: &Observation) -> bool {
-    a.kind == b.kind && a.case == b.case && a.response == b.response && a.position == b.position && a.label == b.label && a.period_s == b.period_s
+    a.kind == b.kind
+        && a.case == b.case
+        && a.response == b.response
+        && a.position == b.position
+        && a.label == b.label
+        && a.period_s == b.period_s
 }
 
 fn verdict(c: &Context, after: &ErrorSummary, p: f64, remains: bool, dof: usize) -> String {
     if !remains {
-        return format!("The calibration observations are explained within their uncertainties after calibration (χ² = {:.1} for {} degrees of freedom, p = {:.2}).", after.chi2, dof, p);
+        return format!(
+            "The calibration observations are explained within their uncertainties after calibration (χ² = {:.1} for {} degrees of freedom, p = {:.2}).",
+            after.chi2, dof, p
+        );
     }
-    let mut worst: Vec<(f64, usize)> = c.input.observations.iter().enumerate().filter(|(i, _)| !c.holdout[*i]).map(|(i, o)| (residual::weighted(o, c.after[i]), i)).collect();
+    let mut worst: Vec<(f64, usize)> = c
+        .input
+        .observations
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| !c.holdout[*i])
+        .map(|(i, o)| (residual::weighted(o, c.after[i]), i))
+        .collect();
     worst.sort_by(|a, b| b.0.abs().total_cmp(&a.0.abs()));
-    let list: Vec<String> = worst.iter().take(5).map(|(r, i)| format!("{} (r = {:+.1})", c.input.observations[*i].id(), r)).collect();
+    let list: Vec<String> =
+        worst.iter().take(5).map(|(r, i)| format!("{} (r = {:+.1})", c.input.observations[*i].id(), r)).collect();
     format!(
         "The residual remains: after calibration χ² = {:.1} for {} degrees of freedom (p = {:.1e}); the effects of the library do not explain the data within their stated uncertainties, so the parameter uncertainties are inflated by the Birge factor {:.2} and the fitted values are effective, not proven. Largest remaining residuals: {}.",
-        after.chi2, dof, p, c.selection.birge, list.join(", ")
+        after.chi2,
+        dof,
+        p,
+        c.selection.birge,
+        list.join(", ")
     )
 }
 
@@ -403,7 +456,8 @@ impl Report {
     /// Writes report.json, report.md, errors.svg and calibrated.toml into `dir`.
     pub fn write(&self, dir: &Path, input: &Input) -> Result<()> {
         std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
-        let json = serde_json::to_string_pretty(self).map_err(|e| Error::Numerical(format!("serialising the report: {e}")))?;
+        let json =
+            serde_json::to_string_pretty(self).map_err(|e| Error::Numerical(format!("serialising the report: {e}")))?;
         write_text_atomic(&dir.join("report.json"), &json)?;
         write_text_atomic(&dir.join("report.md"), &self.markdown("Calibration report"))?;
         self.errors_figure().write_svg(&dir.join("errors.svg"))?;
@@ -412,10 +466,22 @@ impl Report {
     }
 
     fn toml_header(&self) -> String {
-        let mut h = String::from("# Calibrated model written by `floatbridge calibrate`: the input model with the chosen effects\n");
-        let _ = writeln!(h, "# written in (and hydrodynamic database paths re-based to this directory). Input: {}", self.run.model);
+        let mut h = String::from(
+            "# Calibrated model written by `floatbridge calibrate`: the input model with the chosen effects\n",
+        );
+        let _ = writeln!(
+            h,
+            "# written in (and hydrodynamic database paths re-based to this directory). Input: {}",
+            self.run.model
+        );
         for e in &self.effects {
-            let p: Vec<String> = e.parameters.iter().map(|(k, v)| format!("{k} = {v}{}", e.uncertainty.get(k).map_or(String::new(), |u| format!(" ± {}", sig(*u))))).collect();
+            let p: Vec<String> = e
+                .parameters
+                .iter()
+                .map(|(k, v)| {
+                    format!("{k} = {v}{}", e.uncertainty.get(k).map_or(String::new(), |u| format!(" ± {}", sig(*u))))
+                })
+                .collect();
             let _ = writeln!(h, "# effect {}: {} -> {}", e.name, p.join(", "), e.overrides.join("; "));
         }
         if self.effects.is_empty() {
@@ -435,8 +501,11 @@ impl Report {
             let cats: Vec<String> = sel.iter().map(|o| short_id(o)).collect();
             let b: Vec<f64> = sel.iter().map(|o| o.e_before).collect();
             let a: Vec<f64> = sel.iter().map(|o| o.e_after).collect();
-            let title = if hold { format!("held out ({})", self.holdout) } else { "calibration observations".to_string() };
-            fig.panels[row] = Panel::bars(title, cats, "ln(model/measured)").with_series(Series::bars("before", &b).with_color(0)).with_series(Series::bars("after", &a).with_color(1));
+            let title =
+                if hold { format!("held out ({})", self.holdout) } else { "calibration observations".to_string() };
+            fig.panels[row] = Panel::bars(title, cats, "ln(model/measured)")
+                .with_series(Series::bars("before", &b).with_color(0))
+                .with_series(Series::bars("after", &a).with_color(1));
         }
         fig
     }
@@ -445,8 +514,26 @@ impl Report {
     pub fn markdown(&self, title: &str) -> String {
         let mut s = String::new();
         let _ = writeln!(s, "# {title}\n");
-        let _ = writeln!(s, "Model `{}`{}; measured data: {}.", self.run.model, if self.run.model_overrides.is_empty() { String::new() } else { format!(" with {}", self.run.model_overrides.join(", ")) }, self.run.measured.join(", "));
-        let _ = writeln!(s, "Held out: {}. Criterion: {}. Fit grid overrides: {}. {} analyses while fitting, {:.0} s.\n", self.holdout, self.criterion, if self.run.fit_grid.is_empty() { "none".into() } else { self.run.fit_grid.join(", ") }, self.run.analyses_run_while_fitting, self.run.seconds);
+        let _ = writeln!(
+            s,
+            "Model `{}`{}; measured data: {}.",
+            self.run.model,
+            if self.run.model_overrides.is_empty() {
+                String::new()
+            } else {
+                format!(" with {}", self.run.model_overrides.join(", "))
+            },
+            self.run.measured.join(", ")
+        );
+        let _ = writeln!(
+            s,
+            "Held out: {}. Criterion: {}. Fit grid overrides: {}. {} analyses while fitting, {:.0} s.\n",
+            self.holdout,
+            self.criterion,
+            if self.run.fit_grid.is_empty() { "none".into() } else { self.run.fit_grid.join(", ") },
+            self.run.analyses_run_while_fitting,
+            self.run.seconds
+        );
         self.md_summary(&mut s);
         let _ = writeln!(s, "**Verdict.** {}\n", self.verdict);
         self.md_effects(&mut s);
@@ -467,12 +554,23 @@ impl Report {
 
     fn md_summary(&self, s: &mut String) {
         let _ = writeln!(s, "## Error before and after\n");
-        let _ = writeln!(s, "Log error e = ln(model/measured) (with the instrument floor for shear and rotation, see the residual definition); χ² = Σ r², r = e/(σ/measured).\n");
+        let _ = writeln!(
+            s,
+            "Log error e = ln(model/measured) (with the instrument floor for shear and rotation, see the residual definition); χ² = Σ r², r = e/(σ/measured).\n"
+        );
         let _ = writeln!(s, "| model | observations | n | rms e | median abs e | within 10 % | χ²/n |");
         let _ = writeln!(s, "|---|---|---|---|---|---|---|");
         let row = |s: &mut String, name: &str, set: &str, e: &ErrorSummary| {
             if e.n > 0 {
-                let _ = writeln!(s, "| {name} | {set} | {} | {:.3} | {:.3} | {:.0} % | {:.2} |", e.n, e.rms_log, e.median_abs_log, 100.0 * e.within_10pct, e.chi2 / e.n as f64);
+                let _ = writeln!(
+                    s,
+                    "| {name} | {set} | {} | {:.3} | {:.3} | {:.0} % | {:.2} |",
+                    e.n,
+                    e.rms_log,
+                    e.median_abs_log,
+                    100.0 * e.within_10pct,
+                    e.chi2 / e.n as f64
+                );
             }
         };
         row(s, "nominal (before)", "calibration", &self.error_before);
@@ -498,13 +596,44 @@ impl Report {
         let _ = writeln!(s, "| effect | parameters (± 1σ) | Δχ² | share of nominal χ² | ΔEBIC | overrides |");
         let _ = writeln!(s, "|---|---|---|---|---|---|");
         for e in &self.effects {
-            let p: Vec<String> = e.parameters.iter().map(|(k, v)| format!("{k} = {}{}", fmt_value(v), e.uncertainty.get(k).map_or(String::new(), |u| format!(" ± {}", sig(*u))))).collect();
-            let _ = writeln!(s, "| {} | {} | {:.1} | {:.1} % | {:.1} | `{}` |", e.name, p.join(", "), e.delta_chi2, 100.0 * e.weighted_error_reduction, e.delta_ebic, e.overrides.join("; "));
+            let p: Vec<String> = e
+                .parameters
+                .iter()
+                .map(|(k, v)| {
+                    format!(
+                        "{k} = {}{}",
+                        fmt_value(v),
+                        e.uncertainty.get(k).map_or(String::new(), |u| format!(" ± {}", sig(*u)))
+                    )
+                })
+                .collect();
+            let _ = writeln!(
+                s,
+                "| {} | {} | {:.1} | {:.1} % | {:.1} | `{}` |",
+                e.name,
+                p.join(", "),
+                e.delta_chi2,
+                100.0 * e.weighted_error_reduction,
+                e.delta_ebic,
+                e.overrides.join("; ")
+            );
         }
-        let _ = writeln!(s, "\nUncertainties: posterior (J^T W J + prior)^-1 at the optimum, times the Birge factor {:.2}.", self.birge_factor);
+        let _ = writeln!(
+            s,
+            "\nUncertainties: posterior (J^T W J + prior)^-1 at the optimum, times the Birge factor {:.2}.",
+            self.birge_factor
+        );
         let strong: Vec<&Correlation> = self.correlations.iter().filter(|c| c.rho.abs() > 0.5).collect();
         if !self.correlations.is_empty() {
-            let _ = writeln!(s, "Parameter correlations: {}.", self.correlations.iter().map(|c| format!("{} / {}: {:+.2}", c.a, c.b, c.rho)).collect::<Vec<_>>().join(", "));
+            let _ = writeln!(
+                s,
+                "Parameter correlations: {}.",
+                self.correlations
+                    .iter()
+                    .map(|c| format!("{} / {}: {:+.2}", c.a, c.b, c.rho))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            );
         }
         if !strong.is_empty() {
             let _ = writeln!(s, "Strongly correlated (|ρ| > 0.5): the data separate these effects poorly.");
@@ -518,11 +647,33 @@ impl Report {
         let _ = writeln!(s, "|---|---|---|---|---|---|");
         for r in &self.rejected {
             let p: Vec<String> = r.parameters.iter().map(|(k, v)| format!("{k} = {}", fmt_value(v))).collect();
-            let _ = writeln!(s, "| {} | {:.2} | {:.1} % | {} | {} | {} |", r.name, r.best_fit_improvement, 100.0 * r.weighted_error_reduction, p.join(", "), r.method, r.reason);
+            let _ = writeln!(
+                s,
+                "| {} | {:.2} | {:.1} % | {} | {} | {} |",
+                r.name,
+                r.best_fit_improvement,
+                100.0 * r.weighted_error_reduction,
+                p.join(", "),
+                r.method,
+                r.reason
+            );
         }
         if !self.aliases.is_empty() {
-            let more = if self.aliases.len() > 8 { format!(" and {} more pairs (report.json)", self.aliases.len() - 8) } else { String::new() };
-            let _ = writeln!(s, "\nEffects the data cannot tell apart at the nominal model (|cos| of their residual patterns ≥ 0.9): {}{more}.", self.aliases.iter().take(8).map(|a| format!("{} ~ {} ({:+.3})", a.a, a.b, a.rho)).collect::<Vec<_>>().join(", "));
+            let more = if self.aliases.len() > 8 {
+                format!(" and {} more pairs (report.json)", self.aliases.len() - 8)
+            } else {
+                String::new()
+            };
+            let _ = writeln!(
+                s,
+                "\nEffects the data cannot tell apart at the nominal model (|cos| of their residual patterns ≥ 0.9): {}{more}.",
+                self.aliases
+                    .iter()
+                    .take(8)
+                    .map(|a| format!("{} ~ {} ({:+.3})", a.a, a.b, a.rho))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            );
         }
         s.push('\n');
     }
@@ -538,19 +689,47 @@ impl Report {
             let _ = writeln!(s, "|---|---|{}---|---|", "---|".repeat(cols.len()));
             for o in periods {
                 let i = self.index_of(o);
-                let extra: Vec<String> = self.comparisons.iter().chain(&self.references).map(|c| fmt3(c.values[i])).collect();
-                let _ = writeln!(s, "| {}{} | {} | {} ± {} | {} | {} | {}{} {:+.1} | {:+.1} |", o.label, hold_mark(o), if o.case.is_empty() { "decay".into() } else { format!("peak, test {}", o.case) }, fmt3(o.measured), sig(o.uncertainty), fmt3(o.before), fmt3(o.after), extra.join(" | "), if extra.is_empty() { "" } else { " |" }, o.r_before, o.r_after);
+                let extra: Vec<String> =
+                    self.comparisons.iter().chain(&self.references).map(|c| fmt3(c.values[i])).collect();
+                let _ = writeln!(
+                    s,
+                    "| {}{} | {} | {} ± {} | {} | {} | {}{} {:+.1} | {:+.1} |",
+                    o.label,
+                    hold_mark(o),
+                    if o.case.is_empty() { "decay".into() } else { format!("peak, test {}", o.case) },
+                    fmt3(o.measured),
+                    sig(o.uncertainty),
+                    fmt3(o.before),
+                    fmt3(o.after),
+                    extra.join(" | "),
+                    if extra.is_empty() { "" } else { " |" },
+                    o.r_before,
+                    o.r_after
+                );
             }
             s.push('\n');
         }
         self.md_factor_table(s);
-        let other: Vec<&ObservationReport> = self.observations.iter().filter(|o| o.kind == "rao" || o.kind == "static").collect();
+        let other: Vec<&ObservationReport> =
+            self.observations.iter().filter(|o| o.kind == "rao" || o.kind == "static").collect();
         if !other.is_empty() {
             let _ = writeln!(s, "RAO and static observations.\n");
             let _ = writeln!(s, "| observation | measured | before | after | r before | r after |");
             let _ = writeln!(s, "|---|---|---|---|---|---|");
             for o in other {
-                let _ = writeln!(s, "| {}{} | {} ± {} {} | {} | {} | {:+.1} | {:+.1} |", short_id(o), hold_mark(o), sig(o.measured), sig(o.uncertainty), o.unit, sig(o.before), sig(o.after), o.r_before, o.r_after);
+                let _ = writeln!(
+                    s,
+                    "| {}{} | {} ± {} {} | {} | {} | {:+.1} | {:+.1} |",
+                    short_id(o),
+                    hold_mark(o),
+                    sig(o.measured),
+                    sig(o.uncertainty),
+                    o.unit,
+                    sig(o.before),
+                    sig(o.after),
+                    o.r_before,
+                    o.r_after
+                );
             }
             s.push('\n');
         }
@@ -576,8 +755,15 @@ impl Report {
                 rows.push(k);
             }
         }
-        let _ = writeln!(s, "Standard deviations: factor model/measured, before → after (\\* held out). Average |r| per response type below.\n");
-        let _ = writeln!(s, "| response | position | {} |", cases.iter().map(|c| format!("test {c}")).collect::<Vec<_>>().join(" | "));
+        let _ = writeln!(
+            s,
+            "Standard deviations: factor model/measured, before → after (\\* held out). Average |r| per response type below.\n"
+        );
+        let _ = writeln!(
+            s,
+            "| response | position | {} |",
+            cases.iter().map(|c| format!("test {c}")).collect::<Vec<_>>().join(" | ")
+        );
         let _ = writeln!(s, "|---|---|{}", "---|".repeat(cases.len()));
         for (q, p) in &rows {
             let cells: Vec<String> = cases
@@ -592,20 +778,32 @@ impl Report {
         let mut types: Vec<String> = stds.iter().map(|o| o.response.clone()).collect();
         types.sort();
         types.dedup();
-        let _ = writeln!(s, "\n| response type | n | mean factor before | mean factor after | mean abs r before | mean abs r after |");
+        let _ = writeln!(
+            s,
+            "\n| response type | n | mean factor before | mean factor after | mean abs r before | mean abs r after |"
+        );
         let _ = writeln!(s, "|---|---|---|---|---|---|");
         for t in types {
             let v: Vec<&&ObservationReport> = stds.iter().filter(|o| o.response == t).collect();
             let n = v.len() as f64;
             let mean = |f: &dyn Fn(&ObservationReport) -> f64| v.iter().map(|o| f(o)).sum::<f64>() / n;
-            let _ = writeln!(s, "| {t} | {} | {:.2} | {:.2} | {:.1} | {:.1} |", v.len(), mean(&|o| o.before / o.measured), mean(&|o| o.after / o.measured), mean(&|o| o.r_before.abs()), mean(&|o| o.r_after.abs()));
+            let _ = writeln!(
+                s,
+                "| {t} | {} | {:.2} | {:.2} | {:.1} | {:.1} |",
+                v.len(),
+                mean(&|o| o.before / o.measured),
+                mean(&|o| o.after / o.measured),
+                mean(&|o| o.r_before.abs()),
+                mean(&|o| o.r_after.abs())
+            );
         }
         s.push('\n');
     }
 
     /// The largest residuals of the nominal model and what each candidate does to them.
     fn md_trace(&self, s: &mut String) {
-        let cal: Vec<(usize, &ObservationReport)> = self.observations.iter().filter(|o| !o.holdout).enumerate().collect();
+        let cal: Vec<(usize, &ObservationReport)> =
+            self.observations.iter().filter(|o| !o.holdout).enumerate().collect();
         let mut worst: Vec<(usize, &ObservationReport)> = cal.clone();
         worst.sort_by(|a, b| b.1.r_before.abs().total_cmp(&a.1.r_before.abs()));
         worst.truncate(6);
@@ -613,8 +811,19 @@ impl Report {
             return;
         }
         let _ = writeln!(s, "## Trace of the largest residuals\n");
-        let _ = writeln!(s, "Weighted residual r of the nominal model, and its change for one prior σ of each candidate (switch: toggled), from the finite-difference sensitivities; a candidate explains a residual when its change has the opposite sign and a comparable size.\n");
-        let _ = writeln!(s, "| candidate | {} |", worst.iter().map(|(_, o)| format!("{} (r = {:+.1})", short_id(o), o.r_before)).collect::<Vec<_>>().join(" | "));
+        let _ = writeln!(
+            s,
+            "Weighted residual r of the nominal model, and its change for one prior σ of each candidate (switch: toggled), from the finite-difference sensitivities; a candidate explains a residual when its change has the opposite sign and a comparable size.\n"
+        );
+        let _ = writeln!(
+            s,
+            "| candidate | {} |",
+            worst
+                .iter()
+                .map(|(_, o)| format!("{} (r = {:+.1})", short_id(o), o.r_before))
+                .collect::<Vec<_>>()
+                .join(" | ")
+        );
         let _ = writeln!(s, "|---|{}", "---|".repeat(worst.len()));
         for v in &self.sensitivity {
             let cells: Vec<String> = worst.iter().map(|(k, _)| format!("{:+.2}", v.per_prior_sigma[*k])).collect();
@@ -632,7 +841,8 @@ impl Report {
                 k + 1,
                 r.chi2_before,
                 match (&r.winner, r.delta_ebic) {
-                    (Some(w), Some(d)) => format!("best `{w}`, ΔEBIC = {d:+.1}, {}", if r.accepted { "accepted" } else { "rejected" }),
+                    (Some(w), Some(d)) =>
+                        format!("best `{w}`, ΔEBIC = {d:+.1}, {}", if r.accepted { "accepted" } else { "rejected" }),
                     _ => "no candidate improves".into(),
                 }
             );
@@ -640,7 +850,15 @@ impl Report {
             let _ = writeln!(s, "|---|---|---|---|---|");
             for c in &r.candidates {
                 let p: Vec<String> = c.parameters.iter().map(|(k, v)| format!("{k} = {}", fmt_value(v))).collect();
-                let _ = writeln!(s, "| {} | {:.2} | {} | {} | {} |", c.effect, c.predicted_delta_chi2, c.evaluated_delta_chi2.map_or("–".into(), |f| format!("{f:.2}")), c.fitted_delta_chi2.map_or("–".into(), |f| format!("{f:.2}")), p.join(", "));
+                let _ = writeln!(
+                    s,
+                    "| {} | {:.2} | {} | {} | {} |",
+                    c.effect,
+                    c.predicted_delta_chi2,
+                    c.evaluated_delta_chi2.map_or("–".into(), |f| format!("{f:.2}")),
+                    c.fitted_delta_chi2.map_or("–".into(), |f| format!("{f:.2}")),
+                    p.join(", ")
+                );
             }
             s.push('\n');
         }
@@ -649,14 +867,29 @@ impl Report {
     fn md_sensitivity(&self, s: &mut String) {
         let cal: Vec<&ObservationReport> = self.observations.iter().filter(|o| !o.holdout).collect();
         let _ = writeln!(s, "## Sensitivity at the nominal model\n");
-        let _ = writeln!(s, "Change of the weighted residual for one prior σ of each parameter (switch: toggled); the three most affected calibration observations.\n");
+        let _ = writeln!(
+            s,
+            "Change of the weighted residual for one prior σ of each parameter (switch: toggled); the three most affected calibration observations.\n"
+        );
         let _ = writeln!(s, "| effect | parameter | explainable Δχ² (linear) | most affected |");
         let _ = writeln!(s, "|---|---|---|---|");
         for v in &self.sensitivity {
             let mut idx: Vec<usize> = (0..v.per_prior_sigma.len()).collect();
             idx.sort_by(|a, b| v.per_prior_sigma[*b].abs().total_cmp(&v.per_prior_sigma[*a].abs()));
-            let top: Vec<String> = idx.iter().take(3).filter(|&&i| v.per_prior_sigma[i].abs() > 1e-6).map(|&i| format!("{} {:+.2}", short_id(cal[i]), v.per_prior_sigma[i])).collect();
-            let _ = writeln!(s, "| {} | {} | {:.2} | {} |", v.effect, v.parameter, v.explainable_delta_chi2, if top.is_empty() { "none".into() } else { top.join(", ") });
+            let top: Vec<String> = idx
+                .iter()
+                .take(3)
+                .filter(|&&i| v.per_prior_sigma[i].abs() > 1e-6)
+                .map(|&i| format!("{} {:+.2}", short_id(cal[i]), v.per_prior_sigma[i]))
+                .collect();
+            let _ = writeln!(
+                s,
+                "| {} | {} | {:.2} | {} |",
+                v.effect,
+                v.parameter,
+                v.explainable_delta_chi2,
+                if top.is_empty() { "none".into() } else { top.join(", ") }
+            );
         }
         s.push('\n');
     }
@@ -687,11 +920,7 @@ fn sig(v: f64) -> String {
         return format!("{v}");
     }
     let e = v.abs().log10().floor() as i32;
-    if (-3..5).contains(&e) {
-        format!("{:.*}", (3 - e).max(0) as usize, v)
-    } else {
-        format!("{v:.3e}")
-    }
+    if (-3..5).contains(&e) { format!("{:.*}", (3 - e).max(0) as usize, v) } else { format!("{v:.3e}") }
 }
 
 fn fmt3(v: f64) -> String {
@@ -704,7 +933,8 @@ pub fn calibrated_model(input: &Input, overrides: &[String], out_dir: &Path, hea
     let path = &input.setup.model_path;
     let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
     let file = path.display().to_string();
-    let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| Error::input(&file, "(syntax)", e.to_string()))?;
+    let mut table: toml::Table =
+        text.parse().map_err(|e: toml::de::Error| Error::input(&file, "(syntax)", e.to_string()))?;
     for ov in input.setup.overrides.iter().chain(overrides) {
         crate::model::apply_override(&mut table, ov).map_err(|m| Error::input(&file, ov, m))?;
     }
@@ -728,7 +958,8 @@ pub fn calibrated_model(input: &Input, overrides: &[String], out_dir: &Path, hea
             }
         }
     }
-    let body = toml::to_string_pretty(&table).map_err(|e| Error::Numerical(format!("serialising the calibrated model: {e}")))?;
+    let body = toml::to_string_pretty(&table)
+        .map_err(|e| Error::Numerical(format!("serialising the calibrated model: {e}")))?;
     Ok(format!("{header}\n{body}"))
 }
 

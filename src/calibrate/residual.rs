@@ -57,7 +57,8 @@ pub struct ErrorSummary {
 impl ErrorSummary {
     /// Summary over the observations where `mask` is true.
     pub fn of(obs: &[Observation], model: &[f64], mask: &[bool]) -> ErrorSummary {
-        let pairs: Vec<(&Observation, f64)> = obs.iter().zip(model).zip(mask).filter(|(_, m)| **m).map(|((o, v), _)| (o, *v)).collect();
+        let pairs: Vec<(&Observation, f64)> =
+            obs.iter().zip(model).zip(mask).filter(|(_, m)| **m).map(|((o, v), _)| (o, *v)).collect();
         let n = pairs.len();
         if n == 0 {
             return ErrorSummary { rms_log: 0.0, median_abs_log: 0.0, within_10pct: 0.0, n: 0, chi2: 0.0 };

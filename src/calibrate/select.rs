@@ -21,7 +21,7 @@
 
 use super::effects::Effect;
 use super::evaluate::State;
-use super::fit::{covariance, linear_prediction, Evaluation, FitResult, Free, Problem};
+use super::fit::{Evaluation, FitResult, Free, Problem, covariance, linear_prediction};
 use crate::error::Result;
 use nalgebra::DMatrix;
 use rayon::prelude::*;
@@ -149,7 +149,14 @@ pub fn ebic(chi2: f64, k: usize, n: usize, m: usize, p: usize) -> f64 {
 /// by ĉ = max(1, χ²_new/(n − k_new)), the residual scatter of the larger model in units of the
 /// stated uncertainties (the quasi-likelihood correction of Burnham & Anderson): when the data
 /// scatter more than their uncertainties say, an effect must explain more than that scatter.
-pub fn criterion_change(cur: (f64, usize), new: (f64, usize), m_cur: usize, n: usize, p: usize, overdispersion: bool) -> f64 {
+pub fn criterion_change(
+    cur: (f64, usize),
+    new: (f64, usize),
+    m_cur: usize,
+    n: usize,
+    p: usize,
+    overdispersion: bool,
+) -> f64 {
     let ((chi2_cur, k_cur), (chi2_new, k_new)) = (cur, new);
     let c_hat = if overdispersion && n > k_new { (chi2_new / (n - k_new) as f64).max(1.0) } else { 1.0 };
     let penalty = ebic(0.0, k_new, n, m_cur + 1, p) - ebic(0.0, k_cur, n, m_cur, p);
@@ -204,13 +211,17 @@ impl Ctx<'_, '_> {
                 }
             }
         };
-        let res: Vec<(usize, Option<usize>, Result<Vec<f64>>)> = jobs.into_par_iter().map(|(e, p)| (e, p, one(e, p))).collect();
+        let res: Vec<(usize, Option<usize>, Result<Vec<f64>>)> =
+            jobs.into_par_iter().map(|(e, p)| (e, p, one(e, p))).collect();
         let mut notes = Vec::new();
         let out = res
             .into_iter()
             .map(|(e, p, r)| {
                 let column = r.unwrap_or_else(|err| {
-                    notes.push(format!("sensitivity of {} could not be evaluated ({err}); taken as zero", self.effects[e].name));
+                    notes.push(format!(
+                        "sensitivity of {} could not be evaluated ({err}); taken as zero",
+                        self.effects[e].name
+                    ));
                     vec![0.0; nominal.r.len()]
                 });
                 let s = p.map_or(1.0, |p| self.effects[e].params[p].prior_sigma);
@@ -249,7 +260,9 @@ impl Ctx<'_, '_> {
                 RoundEntry { effect: e, predicted: d, evaluated: None, fitted: None, params }
             })
             .collect();
-        let mut by_pred: Vec<usize> = (0..entries.len()).filter(|&i| !self.effects[entries[i].effect].is_switch() && entries[i].predicted > 1e-9).collect();
+        let mut by_pred: Vec<usize> = (0..entries.len())
+            .filter(|&i| !self.effects[entries[i].effect].is_switch() && entries[i].predicted > 1e-9)
+            .collect();
         by_pred.sort_by(|&a, &b| entries[b].predicted.total_cmp(&entries[a].predicted));
         by_pred.truncate(6);
         let mut jobs: Vec<(usize, Vec<f64>)> = Vec::new();
@@ -273,9 +286,17 @@ impl Ctx<'_, '_> {
             .map(|&i| {
                 let en = &entries[i];
                 let eff = &self.effects[en.effect];
-                let cur: Vec<f64> = state[en.effect].clone().unwrap_or_else(|| eff.params.iter().map(|p| p.nominal).collect());
+                let cur: Vec<f64> =
+                    state[en.effect].clone().unwrap_or_else(|| eff.params.iter().map(|p| p.nominal).collect());
                 let (_, target) = self.predict(sens, en.effect, &eval.r);
-                let half = eff.params.iter().zip(cur.iter().zip(&target)).map(|(p, (a, b))| p.transform.to_physical(0.5 * (p.transform.to_internal(*a) + p.transform.to_internal(*b)))).collect();
+                let half = eff
+                    .params
+                    .iter()
+                    .zip(cur.iter().zip(&target))
+                    .map(|(p, (a, b))| {
+                        p.transform.to_physical(0.5 * (p.transform.to_internal(*a) + p.transform.to_internal(*b)))
+                    })
+                    .collect();
                 (i, half)
             })
             .collect();
@@ -330,7 +351,12 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
     let off: State = vec![None; effects.len()];
     let nominal = prob.evaluate(&off)?;
     let (sensitivity, mut notes) = ctx.sensitivities(&nominal);
-    ctx.say(&format!("nominal χ² = {:.1} over {n} calibration observations; sensitivities of {} candidates done ({} analyses)", nominal.chi2(), effects.len(), prob.eval.runs()));
+    ctx.say(&format!(
+        "nominal χ² = {:.1} over {n} calibration observations; sensitivities of {} candidates done ({} analyses)",
+        nominal.chi2(),
+        effects.len(),
+        prob.eval.runs()
+    ));
     let mut state = off.clone();
     let mut eval = nominal.clone();
     let mut chosen: Vec<Chosen> = Vec::new();
@@ -342,7 +368,10 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
         let mut entries = ctx.rank(&state, &eval, &sensitivity, &ids);
         let mut round = Round { chi2_before: eval.chi2(), entries: Vec::new(), winner: None };
         let mut accepted = false;
-        let order: Vec<usize> = (0..entries.len()).filter(|&i| effects[entries[i].effect].writable && entries[i].best() > 1e-9).take(ctx.opts.fits_per_round).collect();
+        let order: Vec<usize> = (0..entries.len())
+            .filter(|&i| effects[entries[i].effect].writable && entries[i].best() > 1e-9)
+            .take(ctx.opts.fits_per_round)
+            .collect();
         // Fit the best few jointly with the effects already chosen (in parallel), keep the best.
         let fits: Vec<(usize, Result<Trial>)> = order
             .par_iter()
@@ -367,7 +396,13 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
                 Ok((f, s, ev)) => {
                     entries[i].fitted = Some(eval.chi2() - ev.chi2());
                     entries[i].params = s[b].clone().unwrap_or_default();
-                    ctx.say(&format!("round {}: {} fitted: χ² {:.1} → {:.1}", rounds.len() + 1, effects[b].name, eval.chi2(), ev.chi2()));
+                    ctx.say(&format!(
+                        "round {}: {} fitted: χ² {:.1} → {:.1}",
+                        rounds.len() + 1,
+                        effects[b].name,
+                        eval.chi2(),
+                        ev.chi2()
+                    ));
                     if best.as_ref().is_none_or(|x| ev.chi2() < x.3.chi2()) {
                         best = Some((i, f, s, ev));
                     }
@@ -379,9 +414,23 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
             let b = entries[i].effect;
             let mut tids = ids.clone();
             tids.push(b);
-            let d_ebic = criterion_change((eval.chi2(), k_of(effects, &ids)), (teval.chi2(), k_of(effects, &tids)), ids.len(), n, p, ctx.opts.overdispersion);
+            let d_ebic = criterion_change(
+                (eval.chi2(), k_of(effects, &ids)),
+                (teval.chi2(), k_of(effects, &tids)),
+                ids.len(),
+                n,
+                p,
+                ctx.opts.overdispersion,
+            );
             let accept = d_ebic < 0.0;
-            ctx.say(&format!("round {}: best {}, ΔEBIC {:+.1}: {} ({} analyses so far)", rounds.len() + 1, effects[b].name, d_ebic, if accept { "accepted" } else { "rejected" }, prob.eval.runs()));
+            ctx.say(&format!(
+                "round {}: best {}, ΔEBIC {:+.1}: {} ({} analyses so far)",
+                rounds.len() + 1,
+                effects[b].name,
+                d_ebic,
+                if accept { "accepted" } else { "rejected" },
+                prob.eval.runs()
+            ));
             round.winner = Some((b, d_ebic, accept));
             if accept {
                 chosen.push(Chosen { effect: b, delta_chi2: eval.chi2() - teval.chi2(), delta_ebic: d_ebic });
@@ -404,7 +453,9 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
         _ => ctx.rank(&state, &eval, &sensitivity, &chosen_ids),
     };
     let k = k_of(effects, &chosen_ids);
-    let crit = |delta: f64, dof: usize| criterion_change((eval.chi2(), k), (eval.chi2() - delta, k + dof), chosen_ids.len(), n, p, opts.overdispersion);
+    let crit = |delta: f64, dof: usize| {
+        criterion_change((eval.chi2(), k), (eval.chi2() - delta, k + dof), chosen_ids.len(), n, p, opts.overdispersion)
+    };
     let rejected = rejections(effects, &last, &sensitivity, &crit);
     let birge = if n > k { (eval.chi2() / (n - k) as f64).sqrt().max(1.0) } else { 1.0 };
     let covariance = if free.is_empty() {
@@ -415,10 +466,28 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
         covariance(&j, effects, &free).map(|c| c * (birge * birge))
     };
     let aliases = alias_pairs(&sensitivity, opts.alias_threshold);
-    Ok(Selection { state, eval, nominal, chosen, rejected, sensitivity, rounds, free, covariance, birge, aliases, notes })
+    Ok(Selection {
+        state,
+        eval,
+        nominal,
+        chosen,
+        rejected,
+        sensitivity,
+        rounds,
+        free,
+        covariance,
+        birge,
+        aliases,
+        notes,
+    })
 }
 
-fn rejections(effects: &[Effect], last: &[RoundEntry], sens: &[Sensitivity], crit: &dyn Fn(f64, usize) -> f64) -> Vec<Rejection> {
+fn rejections(
+    effects: &[Effect],
+    last: &[RoundEntry],
+    sens: &[Sensitivity],
+    crit: &dyn Fn(f64, usize) -> f64,
+) -> Vec<Rejection> {
     let mut out: Vec<Rejection> = Vec::new();
     for x in last {
         let e = x.effect;
@@ -443,7 +512,10 @@ fn rejections(effects: &[Effect], last: &[RoundEntry], sens: &[Sensitivity], cri
         } else if delta <= 0.0 {
             "explains nothing: no improvement of χ²".into()
         } else {
-            format!("improvement too small for the criterion (adding it would change EBIC by {:+.1})", crit(delta, eff.dof()))
+            format!(
+                "improvement too small for the criterion (adding it would change EBIC by {:+.1})",
+                crit(delta, eff.dof())
+            )
         };
         out.push(Rejection { effect: e, delta_chi2: delta, params, method, reason });
     }
@@ -451,10 +523,15 @@ fn rejections(effects: &[Effect], last: &[RoundEntry], sens: &[Sensitivity], cri
     out
 }
 
-
 fn influence_text(e: &Effect) -> &'static str {
     let i = e.influence;
-    if i.std_current && !i.std_still { "tests with current" } else if i.modal && !i.std_still && !i.rao { "periods" } else { "the observations it acts on" }
+    if i.std_current && !i.std_still {
+        "tests with current"
+    } else if i.modal && !i.std_still && !i.rao {
+        "periods"
+    } else {
+        "the observations it acts on"
+    }
 }
 
 fn alias_pairs(sens: &[Sensitivity], threshold: f64) -> Vec<(usize, usize, f64)> {

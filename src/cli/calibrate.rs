@@ -1,9 +1,9 @@
 //! `floatbridge calibrate`: trace residuals against measured data to missing effects, refit,
 //! and report before/after.
 
-use super::stats::default_seastates;
 use super::ModelArgs;
-use floatbridge::calibrate::{self, convert, measured, Filter, Input, Setup};
+use super::stats::default_seastates;
+use floatbridge::calibrate::{self, Filter, Input, Setup, convert, measured};
 use floatbridge::report::output::write_text_atomic;
 use floatbridge::waves::SeaStates;
 use floatbridge::{Error, Result};
@@ -75,7 +75,9 @@ fn setup(args: &Args) -> Result<Setup> {
 }
 
 fn parse_compare(spec: &str) -> Result<(String, Vec<String>)> {
-    let (name, rest) = spec.split_once(':').ok_or_else(|| Error::Usage(format!("--compare `{spec}`: expected NAME:KEY=VALUE;KEY=VALUE")))?;
+    let (name, rest) = spec
+        .split_once(':')
+        .ok_or_else(|| Error::Usage(format!("--compare `{spec}`: expected NAME:KEY=VALUE;KEY=VALUE")))?;
     let ov: Vec<String> = rest.split(';').map(|s| s.trim().to_string()).filter(|s| !s.is_empty()).collect();
     if ov.is_empty() || ov.iter().any(|o| !o.contains('=')) {
         return Err(Error::Usage(format!("--compare `{spec}`: every override needs KEY=VALUE")));
@@ -113,7 +115,8 @@ pub fn run(args: &Args) -> Result<()> {
     input.select.overdispersion = !args.plain_ebic;
     input.comparisons = args.compare.iter().map(|c| parse_compare(c)).collect::<Result<_>>()?;
     for r in &args.reference {
-        let (name, file) = r.split_once('=').ok_or_else(|| Error::Usage(format!("--reference `{r}`: expected NAME=FILE.csv")))?;
+        let (name, file) =
+            r.split_once('=').ok_or_else(|| Error::Usage(format!("--reference `{r}`: expected NAME=FILE.csv")))?;
         input.references.push((name.trim().to_string(), measured::read(std::path::Path::new(file.trim()))?));
     }
     input.select.progress = true;
@@ -128,16 +131,27 @@ pub fn run(args: &Args) -> Result<()> {
         write_text_atomic(&args.out.join("report.md"), &report.markdown(&args.title))?;
     }
     let (b, a, hb, ha) = (&report.error_before, &report.error_after, &report.holdout_before, &report.holdout_after);
-    println!("calibration: rms log error {:.3} -> {:.3} (n = {}), held out: {:.3} -> {:.3} (n = {})", b.rms_log, a.rms_log, b.n, hb.rms_log, ha.rms_log, hb.n);
+    println!(
+        "calibration: rms log error {:.3} -> {:.3} (n = {}), held out: {:.3} -> {:.3} (n = {})",
+        b.rms_log, a.rms_log, b.n, hb.rms_log, ha.rms_log, hb.n
+    );
     for e in &report.effects {
-        let p: Vec<String> = e.parameters.iter().map(|(k, v)| format!("{k} = {v}{}", e.uncertainty.get(k).map_or(String::new(), |u| format!(" ± {u:.3}")))).collect();
+        let p: Vec<String> = e
+            .parameters
+            .iter()
+            .map(|(k, v)| format!("{k} = {v}{}", e.uncertainty.get(k).map_or(String::new(), |u| format!(" ± {u:.3}"))))
+            .collect();
         println!("  effect {}: {}", e.name, p.join(", "));
     }
     if report.effects.is_empty() {
         println!("  no effect added");
     }
     println!("{}", report.verdict);
-    println!("wrote {}/report.json, report.md, errors.svg, calibrated.toml ({:.0} s)", args.out.display(), report.run.seconds);
+    println!(
+        "wrote {}/report.json, report.md, errors.svg, calibrated.toml ({:.0} s)",
+        args.out.display(),
+        report.run.seconds
+    );
     Ok(())
 }
 
@@ -155,11 +169,18 @@ pub fn summary(runs: &[(String, serde_json::Value)]) -> String {
             .map(|a| {
                 a.iter()
                     .map(|e| {
-                        let p: Vec<String> = e["parameters"].as_object().map(|m| m.iter().map(|(k, v)| match (v.as_f64(), e["uncertainty"][k].as_f64()) {
-                            (Some(x), Some(u)) => format!("{k} = {x:.3} ± {u:.3}"),
-                            (Some(x), None) => format!("{k} = {x:.3}"),
-                            _ => format!("{k} = {v}"),
-                        }).collect()).unwrap_or_default();
+                        let p: Vec<String> = e["parameters"]
+                            .as_object()
+                            .map(|m| {
+                                m.iter()
+                                    .map(|(k, v)| match (v.as_f64(), e["uncertainty"][k].as_f64()) {
+                                        (Some(x), Some(u)) => format!("{k} = {x:.3} ± {u:.3}"),
+                                        (Some(x), None) => format!("{k} = {x:.3}"),
+                                        _ => format!("{k} = {v}"),
+                                    })
+                                    .collect()
+                            })
+                            .unwrap_or_default();
                         format!("{} ({})", e["name"].as_str().unwrap_or(""), p.join(", "))
                     })
                     .collect()
@@ -170,8 +191,14 @@ pub fn summary(runs: &[(String, serde_json::Value)]) -> String {
             "| {name} | {} | {} | {:.3} → {:.3} | {:.1} → {:.1} | {:.3} → {:.3} | {:.1} → {:.1} | {} |",
             j["holdout"].as_str().unwrap_or(""),
             if effects.is_empty() { "none".into() } else { effects.join("; ") },
-            f(&j["error_before"]["rms_log"]), f(&j["error_after"]["rms_log"]), ratio(&j["error_before"]), ratio(&j["error_after"]),
-            f(&j["holdout_before"]["rms_log"]), f(&j["holdout_after"]["rms_log"]), ratio(&j["holdout_before"]), ratio(&j["holdout_after"]),
+            f(&j["error_before"]["rms_log"]),
+            f(&j["error_after"]["rms_log"]),
+            ratio(&j["error_before"]),
+            ratio(&j["error_after"]),
+            f(&j["holdout_before"]["rms_log"]),
+            f(&j["holdout_after"]["rms_log"]),
+            ratio(&j["holdout_before"]),
+            ratio(&j["holdout_after"]),
             j["residual_remains"].as_bool().map_or("?", |b| if b { "yes" } else { "no" }),
         );
     }
@@ -191,9 +218,12 @@ pub fn summary(runs: &[(String, serde_json::Value)]) -> String {
     }
     let _ = writeln!(s, "\n|---|---|---|{}", "---|".repeat(runs.len() + extra.len()));
     for (i, o) in obs.iter().enumerate().filter(|(_, o)| o["kind"] == "period") {
-        let _ = write!(s, "| {} | {:.2} | {:.2} |", o["label"].as_str().unwrap_or(""), f(&o["measured"]), f(&o["before"]));
+        let _ =
+            write!(s, "| {} | {:.2} | {:.2} |", o["label"].as_str().unwrap_or(""), f(&o["measured"]), f(&o["before"]));
         for (_, j) in runs {
-            let a = j["observations"].as_array().and_then(|v| v.iter().find(|x| x["kind"] == "period" && x["label"] == o["label"]).map(|x| f(&x["after"])));
+            let a = j["observations"].as_array().and_then(|v| {
+                v.iter().find(|x| x["kind"] == "period" && x["label"] == o["label"]).map(|x| f(&x["after"]))
+            });
             let _ = write!(s, " {} |", a.map_or("–".into(), |v| format!("{v:.2}")));
         }
         for (_, vals) in &extra {
@@ -209,9 +239,15 @@ pub fn summary(runs: &[(String, serde_json::Value)]) -> String {
 fn run_summary(args: &Args) -> Result<()> {
     let mut runs = Vec::new();
     for spec in &args.summarize {
-        let (name, file) = spec.split_once('=').ok_or_else(|| Error::Usage(format!("--summarize `{spec}`: expected NAME=DIR/report.json")))?;
+        let (name, file) = spec
+            .split_once('=')
+            .ok_or_else(|| Error::Usage(format!("--summarize `{spec}`: expected NAME=DIR/report.json")))?;
         let text = std::fs::read_to_string(file.trim()).map_err(|e| Error::io(file.trim(), e))?;
-        let j: serde_json::Value = serde_json::from_str(&text).map_err(|e| Error::Parse { file: file.trim().into(), line: e.line(), message: e.to_string() })?;
+        let j: serde_json::Value = serde_json::from_str(&text).map_err(|e| Error::Parse {
+            file: file.trim().into(),
+            line: e.line(),
+            message: e.to_string(),
+        })?;
         runs.push((name.trim().to_string(), j));
     }
     let md = summary(&runs);

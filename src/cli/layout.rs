@@ -1,8 +1,8 @@
 //! `floatbridge layout`: checks the pontoon layout against the mass balance.
 
 use super::ModelArgs;
-use floatbridge::structure::layout;
 use floatbridge::Result;
+use floatbridge::structure::layout;
 
 /// Superstructure weight carried by every pontoon and end on level rigid supports, against the
 /// mass balance (displacement − own mass − own ballast).

@@ -2,11 +2,11 @@
 //! check our numbers.
 
 use super::ModelArgs;
-use floatbridge::numeric::blocktri::BlockTridiag;
-use floatbridge::report::output::{fmt_f64, write_text_atomic, CsvTable};
 use floatbridge::frequency::solve::{self, DirectionalExcitation, IncidentExcitation};
-use floatbridge::hydro::{PontoonHydro};
-use floatbridge::{Result, C64};
+use floatbridge::hydro::PontoonHydro;
+use floatbridge::numeric::blocktri::BlockTridiag;
+use floatbridge::report::output::{CsvTable, fmt_f64, write_text_atomic};
+use floatbridge::{C64, Result};
 use nalgebra::DMatrix;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -31,7 +31,8 @@ pub struct Args {
 
 fn mm_real(a: &DMatrix<f64>, comment: &str) -> String {
     let nnz = a.iter().filter(|v| **v != 0.0).count();
-    let mut s = format!("%%MatrixMarket matrix coordinate real general\n% {comment}\n{} {} {nnz}\n", a.nrows(), a.ncols());
+    let mut s =
+        format!("%%MatrixMarket matrix coordinate real general\n% {comment}\n{} {} {nnz}\n", a.nrows(), a.ncols());
     for j in 0..a.ncols() {
         for i in 0..a.nrows() {
             if a[(i, j)] != 0.0 {
@@ -60,13 +61,25 @@ pub fn run(args: &Args) -> Result<()> {
     let bridge = args.model.bridge()?;
     let m = &bridge.matrices;
     let out = &args.out;
-    write_text_atomic(&out.join("M.mtx"), &mm_real(&dense(&m.mass), "structural mass [t, t·m, t·m²], girder-frame node DOFs"))?;
+    write_text_atomic(
+        &out.join("M.mtx"),
+        &mm_real(&dense(&m.mass), "structural mass [t, t·m, t·m²], girder-frame node DOFs"),
+    )?;
     write_text_atomic(&out.join("C.mtx"), &mm_real(&dense(&m.damping), "Rayleigh damping [kN·s/m ...]"))?;
-    write_text_atomic(&out.join("K.mtx"), &mm_real(&dense(&m.stiffness()), "stiffness: elastic + water-plane + dead-load restoring [kN/m ...]"))?;
+    write_text_atomic(
+        &out.join("K.mtx"),
+        &mm_real(&dense(&m.stiffness()), "stiffness: elastic + water-plane + dead-load restoring [kN/m ...]"),
+    )?;
     let mut dofs = CsvTable::new(["dof", "node", "s_m", "component", "constrained"]);
     let comp = ["ux", "uy", "uz", "rx", "ry", "rz"];
     for d in 0..bridge.n_dof() {
-        dofs.push_row([d.to_string(), (d / 6).to_string(), fmt_f64(bridge.nodes[d / 6].s), comp[d % 6].to_string(), bridge.fixed.contains(&d).to_string()]);
+        dofs.push_row([
+            d.to_string(),
+            (d / 6).to_string(),
+            fmt_f64(bridge.nodes[d / 6].s),
+            comp[d % 6].to_string(),
+            bridge.fixed.contains(&d).to_string(),
+        ]);
     }
     dofs.write(&out.join("dofs.csv"))?;
     let hydro = PontoonHydro::load(&bridge)?;
@@ -81,10 +94,16 @@ pub fn run(args: &Args) -> Result<()> {
         let tag = format!("w{}", fmt_f64(w));
         let note = format!("at ω = {w} rad/s over pontoon node DOFs {}", pdofs.join(" "));
         write_text_atomic(&out.join(format!("A_{tag}.mtx")), &mm_real(&r.added_mass, &format!("added mass {note}")))?;
-        write_text_atomic(&out.join(format!("B_{tag}.mtx")), &mm_real(&r.damping, &format!("radiation damping {note}")))?;
+        write_text_atomic(
+            &out.join(format!("B_{tag}.mtx")),
+            &mm_real(&r.damping, &format!("radiation damping {note}")),
+        )?;
         let mut f = DMatrix::zeros(pdofs.len(), dirs.len());
         exc.fill(w, &mut f)?;
-        write_text_atomic(&out.join(format!("F_{tag}.mtx")), &mm_complex(&f, &format!("excitation per m wave amplitude, e^(+iωt), {note}, directions {dirs:?} deg")))?;
+        write_text_atomic(
+            &out.join(format!("F_{tag}.mtx")),
+            &mm_complex(&f, &format!("excitation per m wave amplitude, e^(+iωt), {note}, directions {dirs:?} deg")),
+        )?;
     }
     println!("wrote {} (n_dof = {}, {} frequencies)", out.display(), bridge.n_dof(), args.omegas.len());
     Ok(())

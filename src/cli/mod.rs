@@ -8,13 +8,13 @@ pub mod matrices;
 pub mod modes;
 pub mod rao;
 pub mod reproduce;
-pub mod stats;
 pub mod statics;
+pub mod stats;
 pub mod time;
 
-use floatbridge::structure::Bridge;
-use floatbridge::model::ModelFile;
 use floatbridge::Result;
+use floatbridge::model::ModelFile;
+use floatbridge::structure::Bridge;
 use std::path::PathBuf;
 
 /// Default model file: the paper's bridge, shipped with the crate.

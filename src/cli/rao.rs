@@ -1,10 +1,10 @@
 //! `floatbridge rao`: regular-wave response amplitude operators.
 
 use super::ModelArgs;
-use floatbridge::report::output::{fmt_f64, CsvTable};
-use floatbridge::report::figures::RaoPoint;
 use floatbridge::frequency::response::{self, Quantity, Response};
 use floatbridge::frequency::solve::{self, DirectionalTransfer};
+use floatbridge::report::figures::RaoPoint;
+use floatbridge::report::output::{CsvTable, fmt_f64};
 use floatbridge::{Error, Result};
 use std::path::PathBuf;
 
@@ -48,14 +48,29 @@ pub fn parse_range(spec: &str, what: &str) -> Result<Vec<f64>> {
 
 /// rao.csv rows.
 pub fn table(responses: &[Response], rao: &DirectionalTransfer) -> CsvTable {
-    let mut t = CsvTable::new(["response", "position", "direction_deg", "period_s", "omega_rad_s", "amplitude", "phase_deg", "unit"]);
+    let mut t = CsvTable::new([
+        "response",
+        "position",
+        "direction_deg",
+        "period_s",
+        "omega_rad_s",
+        "amplitude",
+        "phase_deg",
+        "unit",
+    ]);
     for (r, resp) in responses.iter().enumerate() {
         for (j, th) in rao.directions.iter().enumerate() {
             for (w, vals) in rao.omegas.iter().zip(&rao.values).rev() {
                 let h = vals[(r, j)];
                 t.push_row([
-                    resp.quantity.name().to_string(), resp.position.clone(), fmt_f64(th.to_degrees()), fmt_f64(2.0 * std::f64::consts::PI / w),
-                    fmt_f64(*w), fmt_f64(h.norm()), fmt_f64(h.arg().to_degrees()), resp.unit().to_string(),
+                    resp.quantity.name().to_string(),
+                    resp.position.clone(),
+                    fmt_f64(th.to_degrees()),
+                    fmt_f64(2.0 * std::f64::consts::PI / w),
+                    fmt_f64(*w),
+                    fmt_f64(h.norm()),
+                    fmt_f64(h.arg().to_degrees()),
+                    resp.unit().to_string(),
                 ]);
             }
         }
@@ -76,7 +91,13 @@ pub fn run(args: &Args) -> Result<()> {
     let rao = solve::raos(&bridge, &responses, &periods, &args.dirs)?;
     let path = args.out.join("rao.csv");
     table(&responses, &rao).write(&path)?;
-    println!("wrote {} ({} responses × {} directions × {} periods)", path.display(), responses.len(), args.dirs.len(), periods.len());
+    println!(
+        "wrote {} ({} responses × {} directions × {} periods)",
+        path.display(),
+        responses.len(),
+        args.dirs.len(),
+        periods.len()
+    );
     match args.dofs.as_deref() {
         None => {}
         Some("all") => {
@@ -104,18 +125,32 @@ pub fn read_measured(path: &std::path::Path) -> Result<Vec<RaoPoint>> {
     let file = path.display().to_string();
     let mut rdr = csv::Reader::from_path(path).map_err(|e| Error::input(&file, "(file)", e.to_string()))?;
     let headers = rdr.headers().map_err(|e| Error::input(&file, "(header)", e.to_string()))?.clone();
-    let col = |name: &str| headers.iter().position(|h| h == name).ok_or_else(|| Error::input(&file, name, "missing column"));
-    let (cq, cp, cd, ct, ca) = (col("response")?, col("position")?, col("direction_deg")?, col("period_s")?, col("amplitude")?);
+    let col =
+        |name: &str| headers.iter().position(|h| h == name).ok_or_else(|| Error::input(&file, name, "missing column"));
+    let (cq, cp, cd, ct, ca) =
+        (col("response")?, col("position")?, col("direction_deg")?, col("period_s")?, col("amplitude")?);
     let mut out = Vec::new();
     for (i, rec) in rdr.records().enumerate() {
         let line = i + 2;
         let rec = rec.map_err(|e| Error::Parse { file: file.clone(), line, message: e.to_string() })?;
         let num = |c: usize, what: &str| -> Result<f64> {
-            rec.get(c).and_then(|v| v.trim().parse::<f64>().ok()).filter(|v| v.is_finite()).ok_or_else(|| Error::Parse { file: file.clone(), line, message: format!("{what} is not a finite number") })
+            rec.get(c).and_then(|v| v.trim().parse::<f64>().ok()).filter(|v| v.is_finite()).ok_or_else(|| {
+                Error::Parse { file: file.clone(), line, message: format!("{what} is not a finite number") }
+            })
         };
         let q = rec.get(cq).unwrap_or("");
-        let quantity = Quantity::parse(q).ok_or_else(|| Error::Parse { file: file.clone(), line, message: format!("unknown response `{q}`") })?;
-        out.push(RaoPoint { quantity, position: rec.get(cp).unwrap_or("").to_string(), direction_deg: num(cd, "direction_deg")?, period_s: num(ct, "period_s")?, amplitude: num(ca, "amplitude")? });
+        let quantity = Quantity::parse(q).ok_or_else(|| Error::Parse {
+            file: file.clone(),
+            line,
+            message: format!("unknown response `{q}`"),
+        })?;
+        out.push(RaoPoint {
+            quantity,
+            position: rec.get(cp).unwrap_or("").to_string(),
+            direction_deg: num(cd, "direction_deg")?,
+            period_s: num(ct, "period_s")?,
+            amplitude: num(ca, "amplitude")?,
+        });
     }
     Ok(out)
 }

@@ -1,9 +1,9 @@
 //! `floatbridge static`: the paper's static load tests.
 
 use super::ModelArgs;
-use floatbridge::report::output::{fmt_f64, CsvTable};
-use floatbridge::structure::statics::{self, StaticLoad};
 use floatbridge::Result;
+use floatbridge::report::output::{CsvTable, fmt_f64};
+use floatbridge::structure::statics::{self, StaticLoad};
 use std::path::PathBuf;
 
 /// Static point loads in girder axes; prints and writes the displacements at every position.
@@ -30,8 +30,25 @@ pub fn run(args: &Args) -> Result<()> {
     for p in &bridge.positions {
         let u = |k: usize| sol.displacement[6 * p.node + k];
         let s = bridge.nodes[p.node].s;
-        println!("{:>6} {:>9.1} {:>10.4} {:>10.4} {:>10.4} {:>10.4}", p.name, s, u(1), u(2), u(3).to_degrees(), u(5).to_degrees());
-        t.push_row([p.name.clone(), fmt_f64(s), fmt_f64(u(0)), fmt_f64(u(1)), fmt_f64(u(2)), fmt_f64(u(3).to_degrees()), fmt_f64(u(4).to_degrees()), fmt_f64(u(5).to_degrees())]);
+        println!(
+            "{:>6} {:>9.1} {:>10.4} {:>10.4} {:>10.4} {:>10.4}",
+            p.name,
+            s,
+            u(1),
+            u(2),
+            u(3).to_degrees(),
+            u(5).to_degrees()
+        );
+        t.push_row([
+            p.name.clone(),
+            fmt_f64(s),
+            fmt_f64(u(0)),
+            fmt_f64(u(1)),
+            fmt_f64(u(2)),
+            fmt_f64(u(3).to_degrees()),
+            fmt_f64(u(4).to_degrees()),
+            fmt_f64(u(5).to_degrees()),
+        ]);
     }
     let path = args.out.join("static.csv");
     t.write(&path)?;

@@ -1,13 +1,13 @@
 //! `floatbridge stats` and `floatbridge sweep`: irregular-sea response statistics.
 
 use super::ModelArgs;
-use floatbridge::structure::Bridge;
-use floatbridge::statistics::sea_response::{self, DragOptions, SeaResponse};
-use floatbridge::report::output::{fmt_f64, CsvTable};
+use floatbridge::Result;
 use floatbridge::frequency::response::{self, Quantity};
 use floatbridge::hydro::PontoonHydro;
+use floatbridge::report::output::{CsvTable, fmt_f64};
+use floatbridge::statistics::sea_response::{self, DragOptions, SeaResponse};
+use floatbridge::structure::Bridge;
 use floatbridge::waves::SeaStates;
-use floatbridge::Result;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -60,7 +60,14 @@ pub struct Args {
 }
 
 /// Runs one case.
-pub fn analyse_case(bridge: &Bridge, hydro: &PontoonHydro, seas: &SeaStates, case: &str, offset: f64, drag: &DragOptions) -> Result<SeaResponse> {
+pub fn analyse_case(
+    bridge: &Bridge,
+    hydro: &PontoonHydro,
+    seas: &SeaStates,
+    case: &str,
+    offset: f64,
+    drag: &DragOptions,
+) -> Result<SeaResponse> {
     let sea = seas.case(case)?;
     let responses = response::standard_set(bridge);
     sea_response::analyse(bridge, hydro, &responses, sea, &sea_response::omega_grid(bridge), offset, drag)
@@ -68,14 +75,26 @@ pub fn analyse_case(bridge: &Bridge, hydro: &PontoonHydro, seas: &SeaStates, cas
 
 /// The responses of the paper's Fig. 7 (horizontal response types and torsion where they are
 /// most influenced by the wave direction).
-pub const FIG7_RESPONSES: [(Quantity, &str); 6] =
-    [(Quantity::YG, "Pos1"), (Quantity::YG, "Pos3"), (Quantity::MZG, "Pos1"), (Quantity::QYG, "End1"), (Quantity::RXG, "Pos3"), (Quantity::ZG, "Pos3")];
+pub const FIG7_RESPONSES: [(Quantity, &str); 6] = [
+    (Quantity::YG, "Pos1"),
+    (Quantity::YG, "Pos3"),
+    (Quantity::MZG, "Pos1"),
+    (Quantity::QYG, "End1"),
+    (Quantity::RXG, "Pos3"),
+    (Quantity::ZG, "Pos3"),
+];
 
 pub fn stats_rows(t: &mut CsvTable, r: &SeaResponse) {
     for ((resp, st), mean) in r.responses.iter().zip(&r.stats).zip(&r.mean) {
         t.push_row([
-            r.case.clone(), resp.quantity.name().to_string(), resp.position.clone(), resp.unit().to_string(),
-            fmt_f64(st.std), fmt_f64(st.tz_s), fmt_f64(st.expected_max), fmt_f64(*mean),
+            r.case.clone(),
+            resp.quantity.name().to_string(),
+            resp.position.clone(),
+            resp.unit().to_string(),
+            fmt_f64(st.std),
+            fmt_f64(st.tz_s),
+            fmt_f64(st.expected_max),
+            fmt_f64(*mean),
         ]);
     }
 }
@@ -94,23 +113,41 @@ pub fn run(args: &Args) -> Result<()> {
         let r = analyse_case(&bridge, &hydro, &seas, case, args.dir_offset, &args.sea.drag())?;
         println!(
             "case {case}: {} directions, drag linearisation {} iterations (converged: {}, last change {:.1e}), {:.2} s",
-            r.directions.len(), r.drag.iterations, r.drag.converged, r.drag.last_change, t0.elapsed().as_secs_f64()
+            r.directions.len(),
+            r.drag.iterations,
+            r.drag.converged,
+            r.drag.last_change,
+            t0.elapsed().as_secs_f64()
         );
         stats_rows(&mut stats, &r);
         for (resp, s) in r.responses.iter().zip(&r.spectra) {
             for (w, d) in r.omegas.iter().zip(s) {
-                spectra.push_row([case.clone(), resp.quantity.name().to_string(), resp.position.clone(), fmt_f64(*w), fmt_f64(*d)]);
+                spectra.push_row([
+                    case.clone(),
+                    resp.quantity.name().to_string(),
+                    resp.position.clone(),
+                    fmt_f64(*w),
+                    fmt_f64(*d),
+                ]);
             }
         }
         for (resp, st) in r.responses.iter().zip(&r.stats) {
-            println!("  {:>4} {:>5} std {:>11.4e} {:<3} Tz {:6.2} s", resp.quantity.name(), resp.position, st.std, resp.unit(), st.tz_s);
+            println!(
+                "  {:>4} {:>5} std {:>11.4e} {:<3} Tz {:6.2} s",
+                resp.quantity.name(),
+                resp.position,
+                st.std,
+                resp.unit(),
+                st.tz_s
+            );
         }
         runs.push(r);
     }
     stats.write(&args.out.join("stats.csv"))?;
     spectra.write(&args.out.join("spectra.csv"))?;
     let labelled: Vec<(String, &SeaResponse)> = runs.iter().map(|r| (format!("test {}", r.case), r)).collect();
-    floatbridge::report::figures::spectra_figure("Response spectra", &labelled, &FIG7_RESPONSES).write_svg(&args.out.join("spectra.svg"))?;
+    floatbridge::report::figures::spectra_figure("Response spectra", &labelled, &FIG7_RESPONSES)
+        .write_svg(&args.out.join("spectra.svg"))?;
     println!("wrote {}/stats.csv and spectra.csv", args.out.display());
     Ok(())
 }
@@ -145,14 +182,31 @@ pub fn run_sweep(args: &SweepArgs) -> Result<()> {
     let mut t = CsvTable::new(["case", "direction_deg", "response", "position", "unit", "std"]);
     for (d, row) in dirs.iter().zip(&stds) {
         for (resp, s) in base.responses.iter().zip(row) {
-            t.push_row([args.case.clone(), fmt_f64(*d), resp.quantity.name().to_string(), resp.position.clone(), resp.unit().to_string(), fmt_f64(*s)]);
+            t.push_row([
+                args.case.clone(),
+                fmt_f64(*d),
+                resp.quantity.name().to_string(),
+                resp.position.clone(),
+                resp.unit().to_string(),
+                fmt_f64(*s),
+            ]);
         }
     }
     t.write(&args.out.join("sweep.csv"))?;
-    floatbridge::report::figures::sweep_figure(&format!("Test {}: std against wave direction", args.case), &base.responses, &dirs, &stds).write_svg(&args.out.join("sweep.svg"))?;
+    floatbridge::report::figures::sweep_figure(
+        &format!("Test {}: std against wave direction", args.case),
+        &base.responses,
+        &dirs,
+        &stds,
+    )
+    .write_svg(&args.out.join("sweep.svg"))?;
     println!(
         "case {}: base analysis {:.3} s, sweep of {} directions {:.3} s; wrote {}/sweep.csv",
-        args.case, (t1 - t0).as_secs_f64(), dirs.len(), (t2 - t1).as_secs_f64(), args.out.display()
+        args.case,
+        (t1 - t0).as_secs_f64(),
+        dirs.len(),
+        (t2 - t1).as_secs_f64(),
+        args.out.display()
     );
     Ok(())
 }

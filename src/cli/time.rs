@@ -4,21 +4,21 @@
 
 use super::ModelArgs;
 use super::stats::{default_seastates, stats_table};
-use floatbridge::structure::Bridge;
-use floatbridge::statistics::sea_response::{self, DragOptions};
 use floatbridge::frequency::modal;
-use floatbridge::report::output::{CsvTable, fmt_f64};
-use floatbridge::report::plot::{Figure, Panel, Series};
 use floatbridge::frequency::response::{self, Quantity, Response};
 use floatbridge::frequency::solve::{self};
-use floatbridge::hydro::{PontoonHydro};
+use floatbridge::hydro::PontoonHydro;
+use floatbridge::report::output::{CsvTable, fmt_f64};
+use floatbridge::report::plot::{Figure, Panel, Series};
 use floatbridge::statistics::relative_std_sampling_error;
+use floatbridge::statistics::sea_response::{self, DragOptions};
+use floatbridge::structure::Bridge;
+use floatbridge::timedomain::bridge::fitdata::{AInfSource, FitDataOptions};
 use floatbridge::timedomain::bridge::reduced::{
     self as td, BridgeLoads, DragModel, ReducedBridge, ReductionOptions, RunConfig, Simulation,
 };
-use floatbridge::timedomain::bridge::fitdata::{AInfSource, FitDataOptions};
-use floatbridge::timedomain::core::signal::{SeriesStats, harmonic_fit, series_stats, welch};
 use floatbridge::timedomain::bridge::synthesis::{Amplitudes, SynthesisOptions, WaveRecord};
+use floatbridge::timedomain::core::signal::{SeriesStats, harmonic_fit, series_stats, welch};
 use floatbridge::timedomain::{FitOptions, MatrixFitOptions, NewmarkParams};
 use floatbridge::waves::{SeaState, SeaStates};
 use floatbridge::{C64, Error, Result};
@@ -346,8 +346,15 @@ fn run_irregular(
     let both: Vec<Response> = k_only.iter().chain(&full).cloned().collect();
     let t = Instant::now();
     let drag_opts = DragOptions { enabled: drag_arg != DragArg::None, ..Default::default() };
-    let fd =
-        sea_response::analyse(bridge, hydro, &both, sea, &sea_response::omega_grid(bridge), args.dir_offset, &drag_opts)?;
+    let fd = sea_response::analyse(
+        bridge,
+        hydro,
+        &both,
+        sea,
+        &sea_response::omega_grid(bridge),
+        args.dir_offset,
+        &drag_opts,
+    )?;
     let fd_seconds = t.elapsed().as_secs_f64();
     println!(
         "frequency domain (case {case}, drag {}): {:.2} s",

@@ -135,9 +135,8 @@ impl FreeSystem {
 
     /// Adds a 6P×6P pontoon matrix into a free-DOF matrix.
     fn add_pontoon(&self, dst: &mut DMatrix<f64>, nodes: &[usize], x: &DMatrix<f64>) {
-        let pos: Vec<Option<usize>> = (0..6 * nodes.len())
-            .map(|r| self.free.binary_search(&(6 * nodes[r / 6] + r % 6)).ok())
-            .collect();
+        let pos: Vec<Option<usize>> =
+            (0..6 * nodes.len()).map(|r| self.free.binary_search(&(6 * nodes[r / 6] + r % 6)).ok()).collect();
         for (r, pr) in pos.iter().enumerate() {
             for (c, pc) in pos.iter().enumerate() {
                 if let (Some(i), Some(j)) = (pr, pc) {
@@ -214,7 +213,11 @@ pub fn analyse(bridge: &Bridge, hydro: &HydroAttachment, opts: &ModalOptions) ->
         } else {
             (omega0, DVector::from_fn(nb, |i, _| if i == n { 1.0 } else { 0.0 }), 0)
         };
-        let rad_n = if opts.frequency_dependent { (hydro.radiation)(omega) } else { (hydro.radiation)(omega0).map(|r| (start.clone(), r.1)) };
+        let rad_n = if opts.frequency_dependent {
+            (hydro.radiation)(omega)
+        } else {
+            (hydro.radiation)(omega0).map(|r| (start.clone(), r.1))
+        };
         let (a_n, b_n) = match rad_n {
             Ok(r) => r,
             Err(Error::OutOfRange { .. }) if !modes.is_empty() => break,
@@ -233,7 +236,15 @@ pub fn analyse(bridge: &Bridge, hydro: &HydroAttachment, opts: &ModalOptions) ->
         let shape = sys.expand(&(phi_free / mm.sqrt()), bridge.n_dof());
         let (dominant, energy) = classify(&shape, &m_full, &sys);
         let half_waves = count_half_waves(bridge, &shape, dominant);
-        let (damped_period, damping_ratio) = damped_pole(omega, &(basis.transpose() * &m_full * &shape_free(&sys, &shape)), &k_r, &m_r, &c_r, &project, hydro)?;
+        let (damped_period, damping_ratio) = damped_pole(
+            omega,
+            &(basis.transpose() * &m_full * &shape_free(&sys, &shape)),
+            &k_r,
+            &m_r,
+            &c_r,
+            &project,
+            hydro,
+        )?;
         modes.push(Mode {
             omega,
             period: 2.0 * PI / omega,
@@ -304,7 +315,10 @@ fn iterate_mode(
         steps += 1;
     }
     if g_lo * g_hi > 0.0 {
-        return Err(Error::Numerical(format!("added-mass iteration found no fixed point for the mode starting at T = {:.3} s", 2.0 * PI / omega0)));
+        return Err(Error::Numerical(format!(
+            "added-mass iteration found no fixed point for the mode starting at T = {:.3} s",
+            2.0 * PI / omega0
+        )));
     }
     for it in 0..200 {
         let mid = 0.5 * (lo + hi);
@@ -326,7 +340,13 @@ fn iterate_mode(
 
 /// Confirms the Ritz result with one full-size eigen solve at the converged added mass and
 /// returns (ω, φ) of the full-size mode that best matches the Ritz vector.
-fn refine_full(sys: &FreeSystem, m_full: &DMatrix<f64>, ritz: &DVector<f64>, omega: f64, enabled: bool) -> Result<(f64, DVector<f64>)> {
+fn refine_full(
+    sys: &FreeSystem,
+    m_full: &DMatrix<f64>,
+    ritz: &DVector<f64>,
+    omega: f64,
+    enabled: bool,
+) -> Result<(f64, DVector<f64>)> {
     if !enabled {
         return Ok((omega, ritz.clone()));
     }

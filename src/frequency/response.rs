@@ -9,8 +9,8 @@
 //! at larger s exerts on the part at smaller s, in the girder axes of the node (axial force FXG
 //! positive in tension). At End 1 and End 2 it is the force in the girder next to the support.
 
-use crate::structure::Bridge;
 use crate::C64;
+use crate::structure::Bridge;
 use std::f64::consts::PI;
 
 /// A response type in girder axes.
@@ -125,7 +125,12 @@ impl Response {
 /// Displacement response of component `q` at `node`.
 pub fn displacement(q: Quantity, position: &str, node: usize) -> Response {
     let scale = if (3..6).contains(&q.component()) { 180.0 / PI } else { 1.0 };
-    Response { quantity: q, position: position.into(), node, terms: vec![Term { dof: 6 * node + q.component(), k: scale, m: 0.0, c: 0.0 }] }
+    Response {
+        quantity: q,
+        position: position.into(),
+        node,
+        terms: vec![Term { dof: 6 * node + q.component(), k: scale, m: 0.0, c: 0.0 }],
+    }
 }
 
 /// Section force of component `q` at `node` (see the module doc for the convention).

@@ -9,13 +9,13 @@
 //! (n_resp × 6P), so that any number of wave directions costs one small matrix product:
 //! H(ω, θ) = Z(ω) F(ω, θ). Frequencies are solved in parallel (rayon).
 
+use crate::C64;
 use crate::error::{Error, Result};
+use crate::frequency::response::Response;
+use crate::hydro::pontoons::{DirectionPlan, PontoonHydro, Radiation};
 use crate::numeric::blocktri::{BlockLu, BlockTridiag, PlanarRhs};
 use crate::structure::Bridge;
-use crate::frequency::response::Response;
-use crate::C64;
 use nalgebra::{DMatrix, DVector, Matrix6};
-use crate::hydro::pontoons::{DirectionPlan, PontoonHydro, Radiation};
 use rayon::prelude::*;
 
 /// Everything a frequency-domain solve needs.
@@ -73,7 +73,12 @@ impl System<'_> {
     fn assemble(&self, omega: f64, rad: &Radiation) -> (BlockTridiag<C64>, Option<DMatrix<C64>>) {
         let m = &self.bridge.matrices;
         let one = C64::new(1.0, 0.0);
-        let mut s = BlockTridiag::<C64>::combine(&[(&m.elastic, one), (&m.restoring, one), (&m.damping, C64::new(0.0, omega)), (&m.mass, C64::new(-omega * omega, 0.0))]);
+        let mut s = BlockTridiag::<C64>::combine(&[
+            (&m.elastic, one),
+            (&m.restoring, one),
+            (&m.damping, C64::new(0.0, omega)),
+            (&m.mass, C64::new(-omega * omega, 0.0)),
+        ]);
         let np = self.hydro.n_pontoons();
         let h = DMatrix::from_fn(6 * np, 6 * np, |r, c| {
             let b = rad.damping[(r, c)] + self.extra_damping.map_or(0.0, |d| d[(r, c)]);
@@ -150,7 +155,10 @@ impl System<'_> {
         let (e, w) = match off {
             Some(h) => {
                 let lhs = DMatrix::<C64>::identity(np6, np6) + &gp * &h;
-                let w = lhs.lu().solve(&gp).ok_or_else(|| Error::Numerical(format!("singular interaction system at ω = {omega}")))?;
+                let w = lhs
+                    .lu()
+                    .solve(&gp)
+                    .ok_or_else(|| Error::Numerical(format!("singular interaction system at ω = {omega}")))?;
                 (Some(DMatrix::<C64>::identity(np6, np6) - h * &w), w)
             }
             None => (None, gp),
@@ -194,7 +202,10 @@ impl System<'_> {
         let gp = DMatrix::from_fn(dofs.len(), dofs.len(), |r, c| g[(dofs[r], c)]);
         let u0p = DVector::from_iterator(dofs.len(), dofs.iter().map(|&d| u0[d]));
         let lhs = DMatrix::<C64>::identity(dofs.len(), dofs.len()) + &h * &gp;
-        let y = lhs.lu().solve(&(&h * u0p)).ok_or_else(|| Error::Numerical(format!("singular interaction system at ω = {omega}")))?;
+        let y = lhs
+            .lu()
+            .solve(&(&h * u0p))
+            .ok_or_else(|| Error::Numerical(format!("singular interaction system at ω = {omega}")))?;
         Ok(u0 - g * y)
     }
 
@@ -240,14 +251,17 @@ impl TransferFunctions {
     /// [`Self::for_directions`] into an existing result, reusing its storage when the shape is
     /// unchanged: repeated direction sweeps (interactive exploration) then write into memory
     /// that is already mapped instead of allocating n_ω × n_resp × n_dir values anew.
-    pub fn for_directions_into<E: DirectionalExcitation>(&self, excitation: &E, out: &mut DirectionalTransfer) -> Result<()> {
+    pub fn for_directions_into<E: DirectionalExcitation>(
+        &self,
+        excitation: &E,
+        out: &mut DirectionalTransfer,
+    ) -> Result<()> {
         let directions = excitation.directions();
         let nd = directions.len();
         out.values.resize_with(self.frequencies.len(), || DMatrix::zeros(0, 0));
-        out.values
-            .par_iter_mut()
-            .zip(self.frequencies.par_iter())
-            .try_for_each_init(|| DMatrix::<C64>::zeros(0, 0), |f, (h, fs)| {
+        out.values.par_iter_mut().zip(self.frequencies.par_iter()).try_for_each_init(
+            || DMatrix::<C64>::zeros(0, 0),
+            |f, (h, fs)| {
                 let (nr, np6) = (fs.z.nrows(), fs.z.ncols());
                 if f.shape() != (np6, nd) {
                     *f = DMatrix::zeros(np6, nd);
@@ -261,7 +275,8 @@ impl TransferFunctions {
                 let hm = faer::MatMut::from_column_major_slice_mut(h.as_mut_slice(), nr, nd);
                 faer::linalg::matmul::matmul(hm, faer::Accum::Replace, z, fm, C64::new(1.0, 0.0), faer::Par::Seq);
                 Ok(())
-            })?;
+            },
+        )?;
         out.omegas = self.omegas();
         out.directions = directions.to_vec();
         Ok(())
@@ -314,7 +329,10 @@ pub fn check_frequencies(hydro: &PontoonHydro, omegas: &[f64]) -> Result<()> {
     match omegas.iter().find(|&&w| w < lo - tol || w > hi + tol) {
         Some(w) => Err(Error::OutOfRange {
             file: "hydrodynamic database".into(),
-            message: format!("frequency {w:.4} rad/s (period {:.3} s) lies outside the database range {lo:.4}..{hi:.4} rad/s", 2.0 * std::f64::consts::PI / w),
+            message: format!(
+                "frequency {w:.4} rad/s (period {:.3} s) lies outside the database range {lo:.4}..{hi:.4} rad/s",
+                2.0 * std::f64::consts::PI / w
+            ),
         }),
         None => Ok(()),
     }
@@ -356,9 +374,13 @@ impl System<'_> {
         let grid: Vec<f64> = (0..n).map(|i| a + (b - a) * i as f64 / (n - 1) as f64).collect();
         let amp: Vec<f64> = grid
             .par_iter()
-            .map(|&w| self.solve_vector(w, &f).map(|u| u.iter().zip(mphi.iter()).map(|(x, m)| x * *m).sum::<C64>().norm()))
+            .map(|&w| {
+                self.solve_vector(w, &f).map(|u| u.iter().zip(mphi.iter()).map(|(x, m)| x * *m).sum::<C64>().norm())
+            })
             .collect::<Result<_>>()?;
-        let k = (1..n - 1).filter(|&i| amp[i] >= amp[i - 1] && amp[i] >= amp[i + 1]).max_by(|&i, &j| amp[i].total_cmp(&amp[j]));
+        let k = (1..n - 1)
+            .filter(|&i| amp[i] >= amp[i - 1] && amp[i] >= amp[i + 1])
+            .max_by(|&i, &j| amp[i].total_cmp(&amp[j]));
         Ok(k.map(|k| {
             let (y0, y1, y2) = (amp[k - 1], amp[k], amp[k + 1]);
             let h = grid[1] - grid[0];

@@ -75,38 +75,21 @@ fn sorted_order(keys: &[f64], tol: f64, field: &str) -> Result<Vec<usize>> {
 impl ExcitationTable {
     /// Builds a table from frequencies ω > 0 [rad/s], headings [rad, any value, wrapped into
     /// [0, 2π)] and values laid out `[iω][iβ][mode]` in the order given. Both axes are sorted.
-    pub fn new(
-        omegas: Vec<f64>,
-        headings: Vec<f64>,
-        n_modes: usize,
-        values: Vec<C64>,
-    ) -> Result<Self> {
+    pub fn new(omegas: Vec<f64>, headings: Vec<f64>, n_modes: usize, values: Vec<C64>) -> Result<Self> {
         let (nw, nb) = (omegas.len(), headings.len());
         if nw == 0 || nb == 0 || n_modes == 0 {
-            return Err(bad(
-                "excitation",
-                "needs at least one frequency, heading and mode".into(),
-            ));
+            return Err(bad("excitation", "needs at least one frequency, heading and mode".into()));
         }
         if values.len() != nw * nb * n_modes {
             return Err(bad(
                 "excitation",
-                format!(
-                    "{} values for {nw} frequencies x {nb} headings x {n_modes} modes",
-                    values.len()
-                ),
+                format!("{} values for {nw} frequencies x {nb} headings x {n_modes} modes", values.len()),
             ));
         }
         if omegas.iter().any(|&w| !w.is_finite() || w <= 0.0) {
-            return Err(bad(
-                "excitation.omegas",
-                "frequencies must be finite and > 0".into(),
-            ));
+            return Err(bad("excitation.omegas", "frequencies must be finite and > 0".into()));
         }
-        if values
-            .iter()
-            .any(|v| !(v.re.is_finite() && v.im.is_finite()))
-        {
+        if values.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
             return Err(bad("excitation", "non-finite value".into()));
         }
         let wrapped: Vec<f64> = headings.iter().map(|&b| wrap_angle(b)).collect();
@@ -157,10 +140,7 @@ impl ExcitationTable {
     /// [`Self::headings`]).
     pub fn value(&self, i_omega: usize, i_heading: usize) -> &[C64] {
         let nb = self.headings.knots().len();
-        assert!(
-            i_omega < self.omegas.len() && i_heading < nb,
-            "excitation index out of bounds"
-        );
+        assert!(i_omega < self.omegas.len() && i_heading < nb, "excitation index out of bounds");
         let start = (i_omega * nb + i_heading) * self.n_modes;
         &self.values[start..start + self.n_modes]
     }
@@ -196,10 +176,7 @@ pub struct HydroDatabase {
 
 fn check_matrix(m: &DMatrix<f64>, n: usize, field: &str) -> Result<()> {
     if m.nrows() != n || m.ncols() != n {
-        return Err(bad(
-            field,
-            format!("is {}x{}, expected {n}x{n}", m.nrows(), m.ncols()),
-        ));
+        return Err(bad(field, format!("is {}x{}, expected {n}x{n}", m.nrows(), m.ncols())));
     }
     if m.iter().any(|v| !v.is_finite()) {
         return Err(bad(field, "contains a non-finite value".into()));
@@ -227,20 +204,14 @@ impl HydroDatabase {
         }
         for p in &data.radiation {
             if !(p.omega.is_finite() && p.omega > 0.0) {
-                return Err(bad(
-                    "radiation.omega",
-                    format!("{} is not a finite frequency > 0", p.omega),
-                ));
+                return Err(bad("radiation.omega", format!("{} is not a finite frequency > 0", p.omega)));
             }
             check_matrix(&p.added_mass, n, "radiation.added_mass")?;
             check_matrix(&p.damping, n, "radiation.damping")?;
         }
         data.radiation.sort_by(|a, b| a.omega.total_cmp(&b.omega));
         if let Some(w) = data.radiation.windows(2).find(|w| w[0].omega == w[1].omega) {
-            return Err(bad(
-                "radiation.omega",
-                format!("duplicate frequency {}", w[0].omega),
-            ));
+            return Err(bad("radiation.omega", format!("duplicate frequency {}", w[0].omega)));
         }
         for (m, field) in [
             (&data.added_mass_zero, "added_mass_zero"),
@@ -252,11 +223,7 @@ impl HydroDatabase {
             }
         }
         let zero = data.added_mass_zero.is_some();
-        let radiation_knots = zero
-            .then_some(0.0)
-            .into_iter()
-            .chain(data.radiation.iter().map(|p| p.omega))
-            .collect();
+        let radiation_knots = zero.then_some(0.0).into_iter().chain(data.radiation.iter().map(|p| p.omega)).collect();
         let excitation_zero = data.hydrostatics.as_ref().map(zero_frequency_excitation);
         let excitation_knots = excitation_zero
             .is_some()
@@ -264,14 +231,7 @@ impl HydroDatabase {
             .into_iter()
             .chain(data.excitation.omegas().iter().copied())
             .collect();
-        Ok(HydroDatabase {
-            source,
-            n_modes: n,
-            data,
-            radiation_knots,
-            excitation_knots,
-            excitation_zero,
-        })
+        Ok(HydroDatabase { source, n_modes: n, data, radiation_knots, excitation_knots, excitation_zero })
     }
 
     /// Name of the source (file stem for WAMIT files).
@@ -350,20 +310,10 @@ impl HydroDatabase {
         if omega == f64::INFINITY
             && let Some(a) = self.a_inf()
         {
-            return Ok(RadiationPoint {
-                omega,
-                added_mass: a.clone(),
-                damping: DMatrix::zeros(n, n),
-            });
+            return Ok(RadiationPoint { omega, added_mass: a.clone(), damping: DMatrix::zeros(n, n) });
         }
         let hint = "; the file has no zero-frequency (PER < 0) row";
-        let s = stencil(
-            &self.radiation_knots,
-            omega,
-            &self.radiation_file(),
-            "added mass and damping",
-            hint,
-        )?;
+        let s = stencil(&self.radiation_knots, omega, &self.radiation_file(), "added mass and damping", hint)?;
         let zero = self.data.added_mass_zero.as_ref();
         // Knot k: (A, Some(B)) at a finite frequency, (A(0), None) for the zero-frequency knot.
         let knot = |k: usize| match zero {
@@ -375,14 +325,8 @@ impl HydroDatabase {
         };
         let knots = s.idx.map(knot);
         let added_mass = DMatrix::from_fn(n, n, |r, c| s.eval(knots.map(|(a, _)| a[(r, c)])));
-        let damping = DMatrix::from_fn(n, n, |r, c| {
-            s.eval(knots.map(|(_, b)| b.map_or(0.0, |b| b[(r, c)])))
-        });
-        Ok(RadiationPoint {
-            omega,
-            added_mass,
-            damping,
-        })
+        let damping = DMatrix::from_fn(n, n, |r, c| s.eval(knots.map(|(_, b)| b.map_or(0.0, |b| b[(r, c)]))));
+        Ok(RadiationPoint { omega, added_mass, damping })
     }
 
     /// Added mass A(ω) [t, t·m, t·m²].
@@ -428,10 +372,7 @@ impl HydroDatabase {
 }
 
 fn knot_range(knots: &[f64]) -> (f64, f64) {
-    (
-        knots.first().copied().unwrap_or(f64::NAN),
-        knots.last().copied().unwrap_or(f64::NAN),
-    )
+    (knots.first().copied().unwrap_or(f64::NAN), knots.last().copied().unwrap_or(f64::NAN))
 }
 
 /// Frequency stencil or an out-of-range error naming `file` and the available range.
@@ -441,11 +382,7 @@ fn stencil(knots: &[f64], omega: f64, file: &str, what: &str, below_hint: &str) 
         file: file.to_string(),
         message: format!(
             "{what}: frequency {omega:.6} rad/s is {side} the data (available {lo:.6} to {hi:.6} rad/s){}",
-            if side == "below" && lo > 0.0 {
-                below_hint
-            } else {
-                ""
-            }
+            if side == "below" && lo > 0.0 { below_hint } else { "" }
         ),
     };
     if omega.is_nan() {
@@ -492,7 +429,8 @@ impl HydroDatabase {
             }
         };
         let sb = table.headings.locate(beta).ok_or_else(outside)?;
-        let w = sb.weights().ok_or_else(|| Error::Numerical("heading interpolation is not linear in the data".into()))?;
+        let w =
+            sb.weights().ok_or_else(|| Error::Numerical("heading interpolation is not linear in the data".into()))?;
         Ok(HeadingWeights { idx: sb.idx, w })
     }
 }

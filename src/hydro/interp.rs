@@ -177,15 +177,7 @@ pub(crate) fn locate(xs: &[f64], x: f64) -> Locate {
     let idx = [j.saturating_sub(1), j, j + 1, (j + 2).min(n - 1)];
     let xv = [get(idx[0]), get(idx[1]), get(idx[2]), get(idx[3])];
     let t = (x - xv[1]) / (xv[2] - xv[1]);
-    Locate::Inside(Stencil {
-        idx,
-        x: xv,
-        has_prev,
-        has_next,
-        t,
-        single: false,
-        slopes: Slopes::Monotone,
-    })
+    Locate::Inside(Stencil { idx, x: xv, has_prev, has_next, t, single: false, slopes: Slopes::Monotone })
 }
 
 /// Wrap an angle into [0, 2π).
@@ -214,11 +206,7 @@ impl CircularAxis {
     pub fn new(knots: Vec<f64>) -> Self {
         let n = knots.len();
         let gap = |i: usize| {
-            if i + 1 < n {
-                knots[i + 1] - knots[i]
-            } else {
-                knots[0] + TAU - knots[n - 1]
-            }
+            if i + 1 < n { knots[i + 1] - knots[i] } else { knots[0] + TAU - knots[n - 1] }
         };
         let mut gaps: Vec<(f64, usize)> = (0..n).map(|i| (gap(i), i)).collect();
         gaps.sort_by(|a, b| b.0.total_cmp(&a.0));
@@ -232,11 +220,7 @@ impl CircularAxis {
                 }
             }
         };
-        CircularAxis {
-            knots,
-            periodic,
-            start,
-        }
+        CircularAxis { knots, periodic, start }
     }
 
     pub fn knots(&self) -> &[f64] {
@@ -255,11 +239,7 @@ impl CircularAxis {
         }
         let from = self.knots[self.start];
         let last = (self.start + n - 1) % n;
-        let to = if last < self.start {
-            self.knots[last] + TAU
-        } else {
-            self.knots[last]
-        };
+        let to = if last < self.start { self.knots[last] + TAU } else { self.knots[last] };
         (from, to)
     }
 
@@ -340,7 +320,8 @@ mod tests {
     #[test]
     fn heading_weights_reproduce_the_interpolant() {
         // Non-uniform periodic headings; data = smooth periodic function.
-        let knots: Vec<f64> = (0..24).map(|i| (i as f64 * 15.0 + if i % 3 == 0 { 2.0 } else { 0.0 }).to_radians()).collect();
+        let knots: Vec<f64> =
+            (0..24).map(|i| (i as f64 * 15.0 + if i % 3 == 0 { 2.0 } else { 0.0 }).to_radians()).collect();
         let ax = CircularAxis::new(knots.clone());
         let y: Vec<f64> = knots.iter().map(|b| (2.0 * b).sin() + 0.3 * b.cos()).collect();
         for deg in [-170.0, -89.5, 0.0, 3.3, 181.0, 359.9] {

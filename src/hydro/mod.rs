@@ -26,8 +26,8 @@
 //!   X [kN/m, kN·m/m]; angles in radians in the code, degrees in the files.
 
 pub mod database;
-pub mod pontoons;
 mod interp;
+pub mod pontoons;
 pub mod props;
 pub mod transform;
 pub mod wamit;

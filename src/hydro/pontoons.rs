@@ -3,14 +3,14 @@
 //! the waterline centre, or global axes for the coupled multi-body database) to the girder node
 //! DOFs through each pontoon's rigid link.
 
+use crate::C64;
 use crate::error::{Error, Result};
 use crate::frames::body_rotation;
-use crate::structure::Bridge;
+use crate::hydro::{HeadingWeights, HydroDatabase, WamitConvention};
 #[cfg(target_arch = "x86_64")]
 use crate::numeric::blocktri::has_avx2_fma;
-use crate::hydro::{HeadingWeights, HydroDatabase, WamitConvention};
+use crate::structure::Bridge;
 use crate::waves::phase::cis;
-use crate::C64;
 use nalgebra::{DMatrix, DVector, Matrix6};
 use std::collections::HashMap;
 use std::path::Path;
@@ -73,21 +73,40 @@ impl PontoonHydro {
                 None => {
                     let db = Arc::new(read(&p.hydro, &conv)?);
                     if db.n_modes() != 6 {
-                        return Err(Error::input(p.hydro.display().to_string(), "modes", format!("a single-pontoon database needs 6 modes, found {}", db.n_modes())));
+                        return Err(Error::input(
+                            p.hydro.display().to_string(),
+                            "modes",
+                            format!("a single-pontoon database needs 6 modes, found {}", db.n_modes()),
+                        ));
                     }
                     cache.insert(p.hydro.clone(), db.clone());
                     db
                 }
             };
             let link_global = body_rotation(p.heading) * p.link;
-            pontoons.push(Attached { db, link: p.link, link_global, heading: p.heading, x: p.reference.x, y: p.reference.y });
+            pontoons.push(Attached {
+                db,
+                link: p.link,
+                link_global,
+                heading: p.heading,
+                x: p.reference.x,
+                y: p.reference.y,
+            });
         }
         let h = &bridge.model().hydrodynamics;
         let coupled = match (&h.interaction, &h.coupled) {
             (true, Some(stem)) => {
                 let db = read(&bridge.file.resolve(stem), &conv)?;
                 if db.n_modes() != 6 * pontoons.len() {
-                    return Err(Error::input(stem.clone(), "modes", format!("the coupled database has {} modes, the model has {} pontoons", db.n_modes(), pontoons.len())));
+                    return Err(Error::input(
+                        stem.clone(),
+                        "modes",
+                        format!(
+                            "the coupled database has {} modes, the model has {} pontoons",
+                            db.n_modes(),
+                            pontoons.len()
+                        ),
+                    ));
                 }
                 Some(Arc::new(db))
             }
@@ -147,7 +166,8 @@ impl PontoonHydro {
                 for (i, p) in self.pontoons.iter().enumerate() {
                     let (al, bl) = (symmetric(p.db.added_mass(omega)?), symmetric(p.db.damping(omega)?));
                     let bl = Matrix6::from_fn(|r, c| bl[(r, c)]);
-                    a.view_mut((6 * i, 6 * i), (6, 6)).copy_from(&(p.link.transpose() * self.scaled(&al, 0, 0) * p.link));
+                    a.view_mut((6 * i, 6 * i), (6, 6))
+                        .copy_from(&(p.link.transpose() * self.scaled(&al, 0, 0) * p.link));
                     b.view_mut((6 * i, 6 * i), (6, 6)).copy_from(&(p.link.transpose() * bl * p.link));
                 }
             }
@@ -164,14 +184,16 @@ impl PontoonHydro {
                 let ac = &symmetric(db.a_inf()?.clone());
                 for (i, pi) in self.pontoons.iter().enumerate() {
                     for (j, pj) in self.pontoons.iter().enumerate() {
-                        a.view_mut((6 * i, 6 * j), (6, 6)).copy_from(&(pi.link_global.transpose() * self.scaled(ac, i, j) * pj.link_global));
+                        a.view_mut((6 * i, 6 * j), (6, 6))
+                            .copy_from(&(pi.link_global.transpose() * self.scaled(ac, i, j) * pj.link_global));
                     }
                 }
             }
             None => {
                 for (i, p) in self.pontoons.iter().enumerate() {
                     let al = &symmetric(p.db.a_inf()?.clone());
-                    a.view_mut((6 * i, 6 * i), (6, 6)).copy_from(&(p.link.transpose() * self.scaled(al, 0, 0) * p.link));
+                    a.view_mut((6 * i, 6 * i), (6, 6))
+                        .copy_from(&(p.link.transpose() * self.scaled(al, 0, 0) * p.link));
                 }
             }
         }
@@ -222,7 +244,10 @@ impl PontoonHydro {
             for p in &self.pontoons {
                 let e = match &self.coupled {
                     Some(db) => (db.heading_weights(theta.rem_euclid(std::f64::consts::TAU))?, 0.0),
-                    None => (p.db.heading_weights((theta - p.heading).rem_euclid(std::f64::consts::TAU))?, p.x * theta.cos() + p.y * theta.sin()),
+                    None => (
+                        p.db.heading_weights((theta - p.heading).rem_euclid(std::f64::consts::TAU))?,
+                        p.x * theta.cos() + p.y * theta.sin(),
+                    ),
                 };
                 entries.push(e);
             }
@@ -313,7 +338,12 @@ impl PontoonExcitation<'_> {
     fn fill_kernel(&self, plan: &DirectionPlan, k: &[f64], out: &mut DMatrix<C64>) {
         let np = self.node_knots.len();
         // The phases first, in one independent pass (cis(0) = 1 exactly for the coupled database).
-        let phases: Vec<C64> = plan.entries.iter().enumerate().map(|(e, (_, arm))| cis(-k[if k.len() == 1 { 0 } else { e / np }] * arm)).collect();
+        let phases: Vec<C64> = plan
+            .entries
+            .iter()
+            .enumerate()
+            .map(|(e, (_, arm))| cis(-k[if k.len() == 1 { 0 } else { e / np }] * arm))
+            .collect();
         let data = out.as_mut_slice();
         for (j, col) in data.chunks_exact_mut(6 * np).enumerate().take(plan.directions.len()) {
             let entries = plan.entries[j * np..(j + 1) * np].iter().zip(&phases[j * np..(j + 1) * np]);

@@ -46,8 +46,7 @@ impl PontoonProps {
     pub fn read(path: &Path) -> Result<Self> {
         let file = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-        let p: PontoonProps =
-            toml::from_str(&text).map_err(|e| Error::input(&file, "(file)", e.to_string()))?;
+        let p: PontoonProps = toml::from_str(&text).map_err(|e| Error::input(&file, "(file)", e.to_string()))?;
         let positive = [
             (p.draft_m, "draft_m"),
             (p.volume_m3, "volume_m3"),
@@ -60,19 +59,11 @@ impl PontoonProps {
         ];
         for (v, name) in positive {
             if !(v.is_finite() && v > 0.0) {
-                return Err(Error::input(
-                    &file,
-                    name,
-                    format!("{v} must be finite and > 0"),
-                ));
+                return Err(Error::input(&file, name, format!("{v} must be finite and > 0")));
             }
         }
         if !(p.z_cob_m.is_finite() && p.z_cob_m <= 0.0) {
-            return Err(Error::input(
-                &file,
-                "z_cob_m",
-                format!("{} must be <= 0 (below the water line)", p.z_cob_m),
-            ));
+            return Err(Error::input(&file, "z_cob_m", format!("{} must be <= 0 (below the water line)", p.z_cob_m)));
         }
         Ok(p)
     }

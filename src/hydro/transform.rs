@@ -10,16 +10,14 @@ use nalgebra::{DMatrix, DVector, Matrix6, Vector3};
 use super::database::HydroDatabase;
 use super::interp::wrap_angle;
 use crate::C64;
-use crate::frames::{body_rotation, rigid_offset};
 use crate::error::{Error, Result};
+use crate::frames::{body_rotation, rigid_offset};
 use crate::waves::{Depth, wave_number};
 
 /// Checks that an `n`-mode quantity has 6 modes for each of `per_body` bodies.
 fn check_bodies(n: usize, per_body: usize, what: &str) -> Result<()> {
     if n != 6 * per_body {
-        return Err(Error::Numerical(format!(
-            "{what}: {n} modes but {per_body} bodies given (need 6 modes per body)"
-        )));
+        return Err(Error::Numerical(format!("{what}: {n} modes but {per_body} bodies given (need 6 modes per body)")));
     }
     Ok(())
 }
@@ -30,8 +28,7 @@ fn sandwich(m: &DMatrix<f64>, t: &[Matrix6<f64>], u: &[Matrix6<f64>]) -> DMatrix
     for (a, ta) in t.iter().enumerate() {
         for (b, ub) in u.iter().enumerate() {
             let block: Matrix6<f64> = m.fixed_view::<6, 6>(6 * a, 6 * b).into_owned();
-            out.fixed_view_mut::<6, 6>(6 * a, 6 * b)
-                .copy_from(&(ta * block * ub.transpose()));
+            out.fixed_view_mut::<6, 6>(6 * a, 6 * b).copy_from(&(ta * block * ub.transpose()));
         }
     }
     out
@@ -86,10 +83,7 @@ pub fn relative_heading(theta: f64, psi: f64) -> f64 {
 /// global origin, k from the dispersion relation at `depth`.
 pub fn wave_phase(omega: f64, theta: f64, x: f64, y: f64, depth: Depth, g: f64) -> Result<C64> {
     let k = wave_number(omega, depth, g)?;
-    Ok(C64::from_polar(
-        1.0,
-        -k * (x * theta.cos() + y * theta.sin()),
-    ))
+    Ok(C64::from_polar(1.0, -k * (x * theta.cos() + y * theta.sin())))
 }
 
 /// Position and heading of a body (or of the frame of a multi-body database) in global axes.

@@ -69,37 +69,24 @@ pub struct WamitConvention {
 impl WamitConvention {
     /// WAMIT's own convention: non-dimensional values, period in the first column.
     pub fn nondimensional(rho: f64, g: f64, ulen: f64) -> Self {
-        WamitConvention {
-            scaling: Scaling::NonDimensional { rho, g, ulen },
-            first_column: FirstColumn::Period,
-        }
+        WamitConvention { scaling: Scaling::NonDimensional { rho, g, ulen }, first_column: FirstColumn::Period }
     }
 
     /// Dimensional values (t, kN, m, s), period in the first column.
     pub fn dimensional() -> Self {
-        WamitConvention {
-            scaling: Scaling::Dimensional,
-            first_column: FirstColumn::Period,
-        }
+        WamitConvention { scaling: Scaling::Dimensional, first_column: FirstColumn::Period }
     }
 
     /// The same convention with another first column.
     pub fn with_first_column(self, first_column: FirstColumn) -> Self {
-        WamitConvention {
-            first_column,
-            ..self
-        }
+        WamitConvention { first_column, ..self }
     }
 
     fn validate(&self) -> Result<()> {
         if let Scaling::NonDimensional { rho, g, ulen } = self.scaling {
             for (v, name) in [(rho, "rho"), (g, "g"), (ulen, "ulen")] {
                 if !(v.is_finite() && v > 0.0) {
-                    return Err(Error::input(
-                        "WAMIT convention",
-                        name,
-                        format!("{v} must be finite and > 0"),
-                    ));
+                    return Err(Error::input("WAMIT convention", name, format!("{v} must be finite and > 0")));
                 }
             }
         }
@@ -199,11 +186,7 @@ fn data_lines(text: &str) -> impl Iterator<Item = (usize, Vec<&str>)> {
 }
 
 fn parse_error(file: &str, line: usize, message: String) -> Error {
-    Error::Parse {
-        file: file.to_string(),
-        line,
-        message,
-    }
+    Error::Parse { file: file.to_string(), line, message }
 }
 
 fn number(file: &str, line: usize, tok: &str, what: &str) -> Result<f64> {
@@ -212,11 +195,7 @@ fn number(file: &str, line: usize, tok: &str, what: &str) -> Result<f64> {
         .parse()
         .map_err(|_| parse_error(file, line, format!("{what}: `{tok}` is not a number")))?;
     if !v.is_finite() {
-        return Err(parse_error(
-            file,
-            line,
-            format!("{what}: `{tok}` is not finite"),
-        ));
+        return Err(parse_error(file, line, format!("{what}: `{tok}` is not finite")));
     }
     Ok(v)
 }
@@ -224,29 +203,15 @@ fn number(file: &str, line: usize, tok: &str, what: &str) -> Result<f64> {
 fn mode(file: &str, line: usize, tok: &str, what: &str) -> Result<usize> {
     match tok.parse::<usize>() {
         Ok(m) if m >= 1 => Ok(m - 1),
-        _ => Err(parse_error(
-            file,
-            line,
-            format!("{what}: `{tok}` is not a mode index >= 1"),
-        )),
+        _ => Err(parse_error(file, line, format!("{what}: `{tok}` is not a mode index >= 1"))),
     }
 }
 
-fn expect_columns(
-    file: &str,
-    line: usize,
-    toks: &[&str],
-    allowed: &[usize],
-    layout: &str,
-) -> Result<()> {
+fn expect_columns(file: &str, line: usize, toks: &[&str], allowed: &[usize], layout: &str) -> Result<()> {
     if allowed.contains(&toks.len()) {
         Ok(())
     } else {
-        Err(parse_error(
-            file,
-            line,
-            format!("expected `{layout}`, found {} columns", toks.len()),
-        ))
+        Err(parse_error(file, line, format!("expected `{layout}`, found {} columns", toks.len())))
     }
 }
 
@@ -286,33 +251,20 @@ fn parse_1(text: &str, file: &str, conv: &WamitConvention) -> Result<(Vec<Group1
         let b = match (freq, toks.get(4)) {
             (Freq::Finite(_), Some(t)) => number(file, line, t, "damping")?,
             (Freq::Finite(_), None) => {
-                return Err(parse_error(
-                    file,
-                    line,
-                    "missing damping column (PER I J A B)".into(),
-                ));
+                return Err(parse_error(file, line, "missing damping column (PER I J A B)".into()));
             }
             _ => 0.0,
         };
         let k = freq_key(freq, first);
         let g = *index.entry(k).or_insert_with(|| {
-            groups.push(Group1 {
-                freq,
-                first_line: line,
-                terms: HashMap::new(),
-            });
+            groups.push(Group1 { freq, first_line: line, terms: HashMap::new() });
             groups.len() - 1
         });
         if groups[g].terms.insert((i, j), (a, b)).is_some() {
             return Err(parse_error(
                 file,
                 line,
-                format!(
-                    "term ({},{}) given twice for {}",
-                    i + 1,
-                    j + 1,
-                    freq.describe()
-                ),
+                format!("term ({},{}) given twice for {}", i + 1, j + 1, freq.describe()),
             ));
         }
         max_mode = max_mode.max(i + 1).max(j + 1);
@@ -321,10 +273,7 @@ fn parse_1(text: &str, file: &str, conv: &WamitConvention) -> Result<(Vec<Group1
         return Err(parse_error(file, 1, "no data lines".into()));
     }
     // Every frequency must carry the same set of terms.
-    let all: BTreeSet<(usize, usize)> = groups
-        .iter()
-        .flat_map(|g| g.terms.keys().copied())
-        .collect();
+    let all: BTreeSet<(usize, usize)> = groups.iter().flat_map(|g| g.terms.keys().copied()).collect();
     for g in &groups {
         if let Some((i, j)) = all.iter().find(|t| !g.terms.contains_key(t)) {
             return Err(parse_error(
@@ -362,45 +311,26 @@ fn parse_3(text: &str, file: &str, conv: &WamitConvention) -> Result<(Vec<Group3
         for (t, what) in [(toks[3], "modulus"), (toks[4], "phase")] {
             number(file, line, t, what)?;
         }
-        let x = C64::new(
-            number(file, line, toks[5], "real part")?,
-            number(file, line, toks[6], "imaginary part")?,
-        );
+        let x = C64::new(number(file, line, toks[5], "real part")?, number(file, line, toks[6], "imaginary part")?);
         max_mode = max_mode.max(i + 1);
         let Freq::Finite(omega) = conv.decode(first) else {
             continue;
         };
         let g = *index.entry(key(first)).or_insert_with(|| {
-            groups.push(Group3 {
-                omega,
-                first_line: line,
-                headings: HashMap::new(),
-            });
+            groups.push(Group3 { omega, first_line: line, headings: HashMap::new() });
             groups.len() - 1
         });
-        let modes = &mut groups[g]
-            .headings
-            .entry(key(beta))
-            .or_insert_with(|| (beta, HashMap::new()))
-            .1;
+        let modes = &mut groups[g].headings.entry(key(beta)).or_insert_with(|| (beta, HashMap::new())).1;
         if modes.insert(i, x).is_some() {
             return Err(parse_error(
                 file,
                 line,
-                format!(
-                    "mode {} at heading {beta}° given twice for {}",
-                    i + 1,
-                    Freq::Finite(omega).describe()
-                ),
+                format!("mode {} at heading {beta}° given twice for {}", i + 1, Freq::Finite(omega).describe()),
             ));
         }
     }
     if groups.is_empty() {
-        return Err(parse_error(
-            file,
-            1,
-            "no finite-frequency data lines".into(),
-        ));
+        return Err(parse_error(file, 1, "no finite-frequency data lines".into()));
     }
     check_complete_3(&groups, file)?;
     Ok((groups, max_mode))
@@ -408,24 +338,16 @@ fn parse_3(text: &str, file: &str, conv: &WamitConvention) -> Result<(Vec<Group3
 
 /// Every period must have every heading, and every heading every mode.
 fn check_complete_3(groups: &[Group3], file: &str) -> Result<()> {
-    let headings: BTreeSet<u64> = groups
-        .iter()
-        .flat_map(|g| g.headings.keys().copied())
-        .collect();
-    let modes: BTreeSet<usize> = groups
-        .iter()
-        .flat_map(|g| g.headings.values().flat_map(|h| h.1.keys().copied()))
-        .collect();
+    let headings: BTreeSet<u64> = groups.iter().flat_map(|g| g.headings.keys().copied()).collect();
+    let modes: BTreeSet<usize> =
+        groups.iter().flat_map(|g| g.headings.values().flat_map(|h| h.1.keys().copied())).collect();
     for g in groups {
         let describe = Freq::Finite(g.omega).describe();
         if let Some(h) = headings.iter().find(|h| !g.headings.contains_key(h)) {
             return Err(parse_error(
                 file,
                 g.first_line,
-                format!(
-                    "heading {}° is missing for {describe} (present for other periods)",
-                    f64::from_bits(*h)
-                ),
+                format!("heading {}° is missing for {describe} (present for other periods)", f64::from_bits(*h)),
             ));
         }
         for (beta, m) in g.headings.values() {
@@ -433,10 +355,7 @@ fn check_complete_3(groups: &[Group3], file: &str) -> Result<()> {
                 return Err(parse_error(
                     file,
                     g.first_line,
-                    format!(
-                        "mode {} is missing at heading {beta}° for {describe}",
-                        i + 1
-                    ),
+                    format!("mode {} is missing at heading {beta}° for {describe}", i + 1),
                 ));
             }
         }
@@ -456,11 +375,7 @@ fn parse_hst(text: &str, file: &str) -> Result<(HstTerms, usize)> {
         let j = mode(file, line, toks[1], "J")?;
         let c = number(file, line, toks[2], "restoring coefficient")?;
         if terms.insert((i, j), c).is_some() {
-            return Err(parse_error(
-                file,
-                line,
-                format!("term ({},{}) given twice", i + 1, j + 1),
-            ));
+            return Err(parse_error(file, line, format!("term ({},{}) given twice", i + 1, j + 1)));
         }
         max_mode = max_mode.max(i + 1).max(j + 1);
     }
@@ -474,20 +389,14 @@ fn parse_hst(text: &str, file: &str) -> Result<(HstTerms, usize)> {
 // Assembly into dimensional data
 // ---------------------------------------------------------------------------------------------
 
-type Radiation = (
-    Vec<RadiationPoint>,
-    Option<DMatrix<f64>>,
-    Option<DMatrix<f64>>,
-);
+type Radiation = (Vec<RadiationPoint>, Option<DMatrix<f64>>, Option<DMatrix<f64>>);
 
 fn assemble_1(groups: Vec<Group1>, n: usize, conv: &WamitConvention) -> Radiation {
     let mut points = Vec::new();
     let (mut zero, mut inf) = (None, None);
     for g in groups {
         let value = |f: &dyn Fn(&(f64, f64)) -> f64, scale: &dyn Fn(usize, usize) -> f64| {
-            DMatrix::from_fn(n, n, |i, j| {
-                g.terms.get(&(i, j)).map_or(0.0, |t| f(t) * scale(i, j))
-            })
+            DMatrix::from_fn(n, n, |i, j| g.terms.get(&(i, j)).map_or(0.0, |t| f(t) * scale(i, j)))
         };
         let added_mass = value(&|t| t.0, &|i, j| conv.radiation_scale(i, j));
         match g.freq {
@@ -496,11 +405,7 @@ fn assemble_1(groups: Vec<Group1>, n: usize, conv: &WamitConvention) -> Radiatio
             Freq::Finite(omega) => {
                 let wf = conv.damping_omega_factor(omega);
                 let damping = value(&|t| t.1, &|i, j| conv.radiation_scale(i, j) * wf);
-                points.push(RadiationPoint {
-                    omega,
-                    added_mass,
-                    damping,
-                });
+                points.push(RadiationPoint { omega, added_mass, damping });
             }
         }
     }
@@ -509,17 +414,11 @@ fn assemble_1(groups: Vec<Group1>, n: usize, conv: &WamitConvention) -> Radiatio
 
 /// Excitation table from the `.3` groups. Headings equal modulo 360° (e.g. 0° and 360°) are
 /// merged after checking that their values agree.
-fn assemble_3(
-    groups: &[Group3],
-    n: usize,
-    conv: &WamitConvention,
-    file: &str,
-) -> Result<ExcitationTable> {
+fn assemble_3(groups: &[Group3], n: usize, conv: &WamitConvention, file: &str) -> Result<ExcitationTable> {
     let mut headings: Vec<(u64, f64)> = groups[0].headings.iter().map(|(k, v)| (*k, v.0)).collect();
     headings.sort_by(|a, b| a.1.total_cmp(&b.1));
-    let get = |g: &Group3, h: u64, m: usize| {
-        g.headings[&h].1.get(&m).copied().unwrap_or_default() * conv.excitation_scale(m)
-    };
+    let get =
+        |g: &Group3, h: u64, m: usize| g.headings[&h].1.get(&m).copied().unwrap_or_default() * conv.excitation_scale(m);
     // Keep the first of headings that coincide on the circle.
     let wrapped = |deg: f64| super::interp::wrap_angle(deg.to_radians());
     let mut kept: Vec<(u64, f64)> = Vec::new();
@@ -531,10 +430,7 @@ fn assemble_3(
         match same {
             None => kept.push((h, deg)),
             Some(&(k, d)) => {
-                let scale = groups
-                    .iter()
-                    .flat_map(|g| (0..n).map(move |m| get(g, k, m).norm()))
-                    .fold(0.0, f64::max);
+                let scale = groups.iter().flat_map(|g| (0..n).map(move |m| get(g, k, m).norm())).fold(0.0, f64::max);
                 let worst = groups
                     .iter()
                     .flat_map(|g| (0..n).map(move |m| (get(g, k, m) - get(g, h, m)).norm()))
@@ -543,9 +439,7 @@ fn assemble_3(
                     return Err(Error::input(
                         file,
                         "heading",
-                        format!(
-                            "headings {d}° and {deg}° are the same direction but their excitation differs"
-                        ),
+                        format!("headings {d}° and {deg}° are the same direction but their excitation differs"),
                     ));
                 }
             }
@@ -563,21 +457,13 @@ fn assemble_3(
 }
 
 fn assemble_hst(terms: &HstTerms, n: usize, conv: &WamitConvention) -> DMatrix<f64> {
-    DMatrix::from_fn(n, n, |i, j| {
-        terms
-            .get(&(i, j))
-            .map_or(0.0, |c| c * conv.hydrostatic_scale(i, j))
-    })
+    DMatrix::from_fn(n, n, |i, j| terms.get(&(i, j)).map_or(0.0, |c| c * conv.hydrostatic_scale(i, j)))
 }
 
 /// Puts the file name on an in-memory data error.
 fn relabel(e: Error, file: &str) -> Error {
     match e {
-        Error::Input { field, message, .. } => Error::Input {
-            file: file.to_string(),
-            field,
-            message,
-        },
+        Error::Input { field, message, .. } => Error::Input { file: file.to_string(), field, message },
         other => other,
     }
 }
@@ -598,35 +484,17 @@ impl HydroDatabase {
     /// Reads `stem.1`, `stem.3` and, if it exists, `stem.hst`, interpreted with `conv`.
     pub fn read_wamit(stem: &Path, conv: &WamitConvention) -> Result<Self> {
         conv.validate()?;
-        let (p1, p3, ph) = (
-            with_suffix(stem, "1"),
-            with_suffix(stem, "3"),
-            with_suffix(stem, "hst"),
-        );
-        let (f1, f3, fh) = (
-            p1.display().to_string(),
-            p3.display().to_string(),
-            ph.display().to_string(),
-        );
+        let (p1, p3, ph) = (with_suffix(stem, "1"), with_suffix(stem, "3"), with_suffix(stem, "hst"));
+        let (f1, f3, fh) = (p1.display().to_string(), p3.display().to_string(), ph.display().to_string());
         let (g1, m1) = parse_1(&read_text(&p1)?, &f1, conv)?;
         let (g3, m3) = parse_3(&read_text(&p3)?, &f3, conv)?;
-        let hst = if ph.exists() {
-            Some(parse_hst(&read_text(&ph)?, &fh)?)
-        } else {
-            None
-        };
+        let hst = if ph.exists() { Some(parse_hst(&read_text(&ph)?, &fh)?) } else { None };
         let max_mode = m1.max(m3).max(hst.as_ref().map_or(0, |h| h.1));
         let n = 6 * max_mode.div_ceil(6);
         let (radiation, added_mass_zero, added_mass_inf) = assemble_1(g1, n, conv);
         let excitation = assemble_3(&g3, n, conv, &f3)?;
         let hydrostatics = hst.map(|(t, _)| assemble_hst(&t, n, conv));
-        let data = HydroData {
-            radiation,
-            added_mass_zero,
-            added_mass_inf,
-            excitation,
-            hydrostatics,
-        };
+        let data = HydroData { radiation, added_mass_zero, added_mass_inf, excitation, hydrostatics };
         HydroDatabase::new(stem.display().to_string(), data).map_err(|e| relabel(e, &f1))
     }
 
@@ -654,14 +522,7 @@ impl HydroDatabase {
         for (freq, a) in limits.iter().filter_map(|(f, a)| a.map(|a| (*f, a))) {
             for (i, j) in square(n) {
                 let a = a[(i, j)] / conv.radiation_scale(i, j);
-                let _ = writeln!(
-                    s,
-                    "{} {:5} {:5} {}",
-                    e(conv.encode(freq)),
-                    i + 1,
-                    j + 1,
-                    e(a)
-                );
+                let _ = writeln!(s, "{} {:5} {:5} {}", e(conv.encode(freq)), i + 1, j + 1, e(a));
             }
         }
         for p in self.radiation_points() {
@@ -669,10 +530,7 @@ impl HydroDatabase {
             let wf = conv.damping_omega_factor(p.omega);
             for (i, j) in square(n) {
                 let scale = conv.radiation_scale(i, j);
-                let (a, b) = (
-                    p.added_mass[(i, j)] / scale,
-                    p.damping[(i, j)] / (scale * wf),
-                );
+                let (a, b) = (p.added_mass[(i, j)] / scale, p.damping[(i, j)] / (scale * wf));
                 let _ = writeln!(s, "{first} {:5} {:5} {} {}", i + 1, j + 1, e(a), e(b));
             }
         }
@@ -708,13 +566,7 @@ impl HydroDatabase {
 fn format_hst(c: &DMatrix<f64>, conv: &WamitConvention) -> String {
     let mut s = String::new();
     for (i, j) in square(c.nrows()) {
-        let _ = writeln!(
-            s,
-            "{:5} {:5} {}",
-            i + 1,
-            j + 1,
-            e(c[(i, j)] / conv.hydrostatic_scale(i, j))
-        );
+        let _ = writeln!(s, "{:5} {:5} {}", i + 1, j + 1, e(c[(i, j)] / conv.hydrostatic_scale(i, j)));
     }
     s
 }

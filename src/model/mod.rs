@@ -253,7 +253,14 @@ pub struct Hydrodynamics {
 
 impl Default for Hydrodynamics {
     fn default() -> Self {
-        Hydrodynamics { interaction: false, coupled: None, added_mass_scale: [1.0; 6], heave_stiffness_scale: 1.0, ulen: 1.0, dimensional: false }
+        Hydrodynamics {
+            interaction: false,
+            coupled: None,
+            added_mass_scale: [1.0; 6],
+            heave_stiffness_scale: 1.0,
+            ulen: 1.0,
+            dimensional: false,
+        }
     }
 }
 
@@ -322,9 +329,8 @@ impl ModelFile {
     pub fn load(path: &Path, overrides: &[String]) -> Result<ModelFile> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
         let file = path.display().to_string();
-        let mut table: toml::Table = text
-            .parse()
-            .map_err(|e: toml::de::Error| Error::input(&file, "(syntax)", e.to_string()))?;
+        let mut table: toml::Table =
+            text.parse().map_err(|e: toml::de::Error| Error::input(&file, "(syntax)", e.to_string()))?;
         for ov in overrides {
             apply_override(&mut table, ov).map_err(|m| Error::input(&file, ov, m))?;
         }
@@ -338,11 +344,7 @@ impl ModelFile {
     /// Resolves a path written in the model file relative to the file's directory.
     pub fn resolve(&self, rel: &str) -> PathBuf {
         let p = Path::new(rel);
-        if p.is_absolute() {
-            p.to_path_buf()
-        } else {
-            self.path.parent().unwrap_or(Path::new(".")).join(p)
-        }
+        if p.is_absolute() { p.to_path_buf() } else { self.path.parent().unwrap_or(Path::new(".")).join(p) }
     }
 
     /// Writes the model (e.g. a calibrated one) as TOML.
@@ -357,9 +359,8 @@ pub fn apply_override(table: &mut toml::Table, assignment: &str) -> std::result:
     let (key, raw) = assignment.split_once('=').ok_or("expected KEY=VALUE")?;
     let value = parse_literal(raw.trim());
     let parts: Vec<&str> = key.trim().split('.').collect();
-    let mut cur: &mut toml::Value = table
-        .entry(parts[0].to_string())
-        .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    let mut cur: &mut toml::Value =
+        table.entry(parts[0].to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
     for part in &parts[1..] {
         cur = match cur {
             toml::Value::Table(t) => t.entry(part.to_string()).or_insert(toml::Value::Boolean(false)),
@@ -416,7 +417,12 @@ impl BridgeModel {
         positive(gd.element_length, file, "girder.element_length")?;
         positive(gd.f_ei, file, "girder.f_ei")?;
         positive(gd.f_gj, file, "girder.f_gj")?;
-        check(gd.arc_length / gd.radius < std::f64::consts::PI, file, "girder.arc_length", "arc must subtend less than 180 degrees")?;
+        check(
+            gd.arc_length / gd.radius < std::f64::consts::PI,
+            file,
+            "girder.arc_length",
+            "arc must subtend less than 180 degrees",
+        )?;
         self.validate_sections(file)?;
         let ends = &self.ends;
         non_negative(ends.spring_y, file, "ends.spring_y")?;
@@ -450,10 +456,23 @@ impl BridgeModel {
             check(s.s_to > s.s_from, file, f("s_to"), "must exceed s_from")?;
         }
         for s in sec {
-            check((s.s_from - reach).abs() < 1e-6, file, "girder.sections", &format!("sections must cover the arc from {:.3} to {:.3} m without gaps or overlaps (gap/overlap at s = {:.3})", -h, h, reach))?;
+            check(
+                (s.s_from - reach).abs() < 1e-6,
+                file,
+                "girder.sections",
+                &format!(
+                    "sections must cover the arc from {:.3} to {:.3} m without gaps or overlaps (gap/overlap at s = {:.3})",
+                    -h, h, reach
+                ),
+            )?;
             reach = s.s_to;
         }
-        check((reach - h).abs() < 1e-6, file, "girder.sections", &format!("sections end at {reach:.3} m, the arc ends at {h:.3} m"))
+        check(
+            (reach - h).abs() < 1e-6,
+            file,
+            "girder.sections",
+            &format!("sections end at {reach:.3} m, the arc ends at {h:.3} m"),
+        )
     }
 
     fn validate_pontoons(&self, file: &str) -> Result<()> {
@@ -475,14 +494,29 @@ impl BridgeModel {
         }
         for (i, p) in self.pontoons.iter().enumerate() {
             let f = |n: &str| format!("pontoons.{i}.{n}");
-            check(self.on_arc(p.s), file, f("s"), &format!("pontoon `{}` at s = {} m lies outside the arc (±{:.3} m)", p.name, p.s, self.half_length()))?;
+            check(
+                self.on_arc(p.s),
+                file,
+                f("s"),
+                &format!("pontoon `{}` at s = {} m lies outside the arc (±{:.3} m)", p.name, p.s, self.half_length()),
+            )?;
             check(p.heading_offset.is_finite(), file, f("heading_offset"), "must be finite")?;
-            if let Some(m) = p.mass { positive(m, file, &f("mass"))?; }
-            if let Some(i3) = p.inertia {
-                for (k, v) in i3.iter().enumerate() { positive(*v, file, &format!("pontoons.{i}.inertia.{k}"))?; }
+            if let Some(m) = p.mass {
+                positive(m, file, &f("mass"))?;
             }
-            for (n, v) in [("heave_stiffness", p.heave_stiffness), ("roll_stiffness", p.roll_stiffness), ("pitch_stiffness", p.pitch_stiffness)] {
-                if let Some(v) = v { positive(v, file, &f(n))?; }
+            if let Some(i3) = p.inertia {
+                for (k, v) in i3.iter().enumerate() {
+                    positive(*v, file, &format!("pontoons.{i}.inertia.{k}"))?;
+                }
+            }
+            for (n, v) in [
+                ("heave_stiffness", p.heave_stiffness),
+                ("roll_stiffness", p.roll_stiffness),
+                ("pitch_stiffness", p.pitch_stiffness),
+            ] {
+                if let Some(v) = v {
+                    positive(v, file, &f(n))?;
+                }
             }
         }
         let h = &self.hydrodynamics;
@@ -491,7 +525,12 @@ impl BridgeModel {
         }
         positive(h.heave_stiffness_scale, file, "hydrodynamics.heave_stiffness_scale")?;
         positive(h.ulen, file, "hydrodynamics.ulen")?;
-        check(!h.interaction || h.coupled.is_some(), file, "hydrodynamics.coupled", "interaction = true needs the coupled database stem")
+        check(
+            !h.interaction || h.coupled.is_some(),
+            file,
+            "hydrodynamics.coupled",
+            "interaction = true needs the coupled database stem",
+        )
     }
 
     fn validate_masses(&self, file: &str) -> Result<()> {
@@ -500,20 +539,44 @@ impl BridgeModel {
             check(self.on_arc(m.s), file, f("s"), &format!("`{}` at s = {} m lies outside the arc", m.name, m.s))?;
             positive(m.mass, file, &f("mass"))?;
             check(m.z.is_finite(), file, f("z"), "must be finite")?;
-            for (k, v) in m.inertia.iter().enumerate() { non_negative(*v, file, &format!("point_masses.{i}.inertia.{k}"))?; }
-            check(!m.on_pontoon || self.pontoons.iter().any(|p| (p.s - m.s).abs() < 0.05), file, f("on_pontoon"), &format!("`{}` is marked on_pontoon but no pontoon is at s = {} m", m.name, m.s))?;
+            for (k, v) in m.inertia.iter().enumerate() {
+                non_negative(*v, file, &format!("point_masses.{i}.inertia.{k}"))?;
+            }
+            check(
+                !m.on_pontoon || self.pontoons.iter().any(|p| (p.s - m.s).abs() < 0.05),
+                file,
+                f("on_pontoon"),
+                &format!("`{}` is marked on_pontoon but no pontoon is at s = {} m", m.name, m.s),
+            )?;
         }
         for (i, g) in self.gauges.iter().enumerate() {
             let f = |n: &str| format!("gauges.{i}.{n}");
-            check(self.on_arc(g.s - 0.5 * g.size[0]) && self.on_arc(g.s + 0.5 * g.size[0]), file, f("s"), &format!("gauge `{}` does not fit on the arc", g.name))?;
+            check(
+                self.on_arc(g.s - 0.5 * g.size[0]) && self.on_arc(g.s + 0.5 * g.size[0]),
+                file,
+                f("s"),
+                &format!("gauge `{}` does not fit on the arc", g.name),
+            )?;
             positive(g.mass, file, &f("mass"))?;
             positive(g.stiffness_factor, file, &f("stiffness_factor"))?;
-            for (k, v) in g.size.iter().enumerate() { positive(*v, file, &format!("gauges.{i}.size.{k}"))?; }
+            for (k, v) in g.size.iter().enumerate() {
+                positive(*v, file, &format!("gauges.{i}.size.{k}"))?;
+            }
         }
         for (i, p) in self.positions.iter().enumerate() {
-            check(self.on_arc(p.s), file, format!("positions.{i}.s"), &format!("position `{}` lies outside the arc", p.name))?;
+            check(
+                self.on_arc(p.s),
+                file,
+                format!("positions.{i}.s"),
+                &format!("position `{}` lies outside the arc", p.name),
+            )?;
             if let Some(fs) = p.force_s {
-                check(self.on_arc(fs), file, format!("positions.{i}.force_s"), &format!("position `{}` force gauge lies outside the arc", p.name))?;
+                check(
+                    self.on_arc(fs),
+                    file,
+                    format!("positions.{i}.force_s"),
+                    &format!("position `{}` force gauge lies outside the arc", p.name),
+                )?;
             }
         }
         Ok(())
@@ -521,10 +584,17 @@ impl BridgeModel {
 
     fn validate_analysis(&self, file: &str) -> Result<()> {
         let a = &self.analysis;
-        check(a.omega_range[0] > 0.0 && a.omega_range[1] > a.omega_range[0] && a.omega_range[1].is_finite(), file, "analysis.omega_range", "must be [low, high] with 0 < low < high")?;
+        check(
+            a.omega_range[0] > 0.0 && a.omega_range[1] > a.omega_range[0] && a.omega_range[1].is_finite(),
+            file,
+            "analysis.omega_range",
+            "must be [low, high] with 0 < low < high",
+        )?;
         check(a.n_omega >= 2, file, "analysis.n_omega", "must be at least 2")?;
         check(a.direction_offset.is_finite(), file, "analysis.direction_offset", "must be finite")?;
-        if let Some(s) = a.residual_spreading { positive(s, file, "analysis.residual_spreading")?; }
+        if let Some(s) = a.residual_spreading {
+            positive(s, file, "analysis.residual_spreading")?;
+        }
         non_negative(a.drag_scale, file, "analysis.drag_scale")
     }
 }

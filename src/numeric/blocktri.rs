@@ -7,8 +7,8 @@
 //! Schur complement inherits, so no pivot block becomes singular; each 6×6 pivot block is
 //! inverted with partial pivoting.
 
-use crate::error::{Error, Result};
 use crate::C64;
+use crate::error::{Error, Result};
 use nalgebra::{ComplexField, DMatrix, DVector, Matrix6};
 
 /// True when the CPU runs the AVX2 + FMA builds of the kernels here and in the excitation
@@ -35,7 +35,11 @@ impl<T: ComplexField + Copy> BlockTridiag<T> {
     /// All-zero matrix of `n_nodes` nodes.
     pub fn zeros(n_nodes: usize) -> Self {
         let n1 = n_nodes.saturating_sub(1);
-        BlockTridiag { diag: vec![Matrix6::zeros(); n_nodes], lower: vec![Matrix6::zeros(); n1], upper: vec![Matrix6::zeros(); n1] }
+        BlockTridiag {
+            diag: vec![Matrix6::zeros(); n_nodes],
+            lower: vec![Matrix6::zeros(); n1],
+            upper: vec![Matrix6::zeros(); n1],
+        }
     }
 
     pub fn n_nodes(&self) -> usize {
@@ -206,8 +210,11 @@ impl<T: ComplexField + Copy> BlockLu<T> {
         let BlockTridiag { diag: mut dinv, lower, upper: mut phi } = a;
         let n = dinv.len();
         for i in 0..n {
-            let inv = inverse6(&dinv[i])
-                .ok_or_else(|| Error::Numerical(format!("singular pivot block at node {i}: the system matrix is singular (mechanism or missing support?)")))?;
+            let inv = inverse6(&dinv[i]).ok_or_else(|| {
+                Error::Numerical(format!(
+                    "singular pivot block at node {i}: the system matrix is singular (mechanism or missing support?)"
+                ))
+            })?;
             dinv[i] = inv;
             if i + 1 < n {
                 phi[i] = mul6(&inv, &phi[i]);
@@ -281,7 +288,8 @@ fn inverse6<T: ComplexField + Copy>(m: &Matrix6<T>) -> Option<Matrix6<T>> {
         row[6 + r] = T::one();
     }
     for col in 0..6 {
-        let p = (col..6).max_by(|&x, &y| w[x][col].norm1().partial_cmp(&w[y][col].norm1()).unwrap_or(std::cmp::Ordering::Equal))?;
+        let p = (col..6)
+            .max_by(|&x, &y| w[x][col].norm1().partial_cmp(&w[y][col].norm1()).unwrap_or(std::cmp::Ordering::Equal))?;
         if w[p][col] == T::zero() || !w[p][col].is_finite() {
             return None;
         }
@@ -336,7 +344,9 @@ mod tests {
         assert!(res.norm() < 1e-10 * b.norm());
         let xv = lu.solve(&DVector::from_column_slice(b.column(1).as_slice()));
         assert!((xv - x.column(1)).norm() < 1e-12 * x.norm());
-        assert!((a.mul_vec(&DVector::from_column_slice(x.column(0).as_slice())) - b.column(0)).norm() < 1e-9 * b.norm());
+        assert!(
+            (a.mul_vec(&DVector::from_column_slice(x.column(0).as_slice())) - b.column(0)).norm() < 1e-9 * b.norm()
+        );
     }
 
     #[test]
@@ -397,7 +407,16 @@ impl PlanarRhs {
 /// columns the six rows of x are loaded once and each row of y is accumulated over all six
 /// columns of A before it is stored.
 #[inline(always)]
-fn planar_gemm<const LANES: usize>(a: &Matrix6<C64>, alpha: f64, xr: &[f64], xi: &[f64], yr: &mut [f64], yi: &mut [f64], k: usize, active: usize) {
+fn planar_gemm<const LANES: usize>(
+    a: &Matrix6<C64>,
+    alpha: f64,
+    xr: &[f64],
+    xi: &[f64],
+    yr: &mut [f64],
+    yi: &mut [f64],
+    k: usize,
+    active: usize,
+) {
     let lr: [[f64; 6]; 6] = std::array::from_fn(|r| std::array::from_fn(|c| alpha * a[(r, c)].re));
     let li: [[f64; 6]; 6] = std::array::from_fn(|r| std::array::from_fn(|c| alpha * a[(r, c)].im));
     let (xr, xi) = (&xr[..6 * k], &xi[..6 * k]);
@@ -502,14 +521,32 @@ impl BlockLu<C64> {
             if i + 1 < n {
                 let (lo_r, hi_r) = b.re.split_at_mut((i + 1) * blk);
                 let (lo_i, hi_i) = b.im.split_at_mut((i + 1) * blk);
-                planar_gemm::<LANES>(&self.lower[i], -1.0, &lo_r[i * blk..], &lo_i[i * blk..], &mut hi_r[..blk], &mut hi_i[..blk], k, act);
+                planar_gemm::<LANES>(
+                    &self.lower[i],
+                    -1.0,
+                    &lo_r[i * blk..],
+                    &lo_i[i * blk..],
+                    &mut hi_r[..blk],
+                    &mut hi_i[..blk],
+                    k,
+                    act,
+                );
             }
         }
         // Backward: x_i = z_i − Φ_i x_{i+1}, in place.
         for i in (0..n.saturating_sub(1)).rev() {
             let (lo_r, hi_r) = b.re.split_at_mut((i + 1) * blk);
             let (lo_i, hi_i) = b.im.split_at_mut((i + 1) * blk);
-            planar_gemm::<LANES>(&self.phi[i], -1.0, &hi_r[..blk], &hi_i[..blk], &mut lo_r[i * blk..], &mut lo_i[i * blk..], k, k);
+            planar_gemm::<LANES>(
+                &self.phi[i],
+                -1.0,
+                &hi_r[..blk],
+                &hi_i[..blk],
+                &mut lo_r[i * blk..],
+                &mut lo_i[i * blk..],
+                k,
+                k,
+            );
         }
     }
 }
@@ -523,7 +560,8 @@ mod planar_tests {
         let n = 5;
         let mut a = BlockTridiag::<C64>::zeros(n);
         for i in 0..n {
-            a.diag[i] = Matrix6::from_fn(|r, c| C64::new(if r == c { 9.0 } else { ((r * 6 + c + i) as f64).sin() }, 0.2));
+            a.diag[i] =
+                Matrix6::from_fn(|r, c| C64::new(if r == c { 9.0 } else { ((r * 6 + c + i) as f64).sin() }, 0.2));
             if i + 1 < n {
                 a.upper[i] = Matrix6::from_fn(|r, c| C64::new(0.3 * ((r + c) as f64).cos(), 0.1));
                 a.lower[i] = Matrix6::from_fn(|r, c| C64::new(-0.2 * ((r * c) as f64).sin(), 0.05));
@@ -536,7 +574,11 @@ mod planar_tests {
             let first: Vec<usize> = (0..k).map(|j| j * n / k).collect();
             for skip in [false, true] {
                 let b = DMatrix::<C64>::from_fn(6 * n, k, |r, c| {
-                    if skip && r / 6 < first[c] { C64::new(0.0, 0.0) } else { C64::new((r * 7 + c) as f64 % 5.0, (r + 2 * c) as f64 * 0.1) }
+                    if skip && r / 6 < first[c] {
+                        C64::new(0.0, 0.0)
+                    } else {
+                        C64::new((r * 7 + c) as f64 % 5.0, (r + 2 * c) as f64 * 0.1)
+                    }
                 });
                 let x = a.to_dense().lu().solve(&b).unwrap();
                 let mut p = PlanarRhs::zeros(6 * n, k);

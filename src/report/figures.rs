@@ -1,12 +1,12 @@
 //! The figures people look at, built from results: RAOs in the paper's Fig. 6 layout, response
 //! spectra in the style of its Fig. 7, direction sweeps and mode shapes.
 
-use crate::structure::Bridge;
-use crate::statistics::sea_response::SeaResponse;
 use crate::frequency::modal::Mode;
-use crate::report::plot::{Figure, Legend, Panel, Series};
 use crate::frequency::response::{Quantity, Response};
 use crate::frequency::solve::DirectionalTransfer;
+use crate::report::plot::{Figure, Legend, Panel, Series};
+use crate::statistics::sea_response::SeaResponse;
+use crate::structure::Bridge;
 use std::f64::consts::PI;
 
 /// A measured RAO point for overlays: quantity, position, direction [deg], period [s], amplitude.
@@ -20,7 +20,17 @@ pub struct RaoPoint {
 }
 
 /// Rows of the RAO figure (response types) and its columns (positions).
-const RAO_ROWS: [Quantity; 9] = [Quantity::YG, Quantity::ZG, Quantity::RXG, Quantity::MYG, Quantity::MZG, Quantity::QYG, Quantity::QZG, Quantity::FXG, Quantity::MXG];
+const RAO_ROWS: [Quantity; 9] = [
+    Quantity::YG,
+    Quantity::ZG,
+    Quantity::RXG,
+    Quantity::MYG,
+    Quantity::MZG,
+    Quantity::QYG,
+    Quantity::QZG,
+    Quantity::FXG,
+    Quantity::MXG,
+];
 
 fn unit_per_m(q: Quantity) -> String {
     format!("{}/m", q.unit())
@@ -43,7 +53,8 @@ pub fn rao_figure(responses: &[Response], rao: &DirectionalTransfer, measured: &
             let Some(idx) = responses.iter().position(|r| r.quantity == *q && &r.position == pos) else { continue };
             let mut panel = Panel::xy(format!("{} {}", q.name(), pos), "T [s]", unit_per_m(*q));
             for (j, th) in rao.directions.iter().enumerate() {
-                let pts: Vec<(f64, f64)> = rao.omegas.iter().zip(&rao.values).map(|(w, v)| (2.0 * PI / w, v[(idx, j)].norm())).collect();
+                let pts: Vec<(f64, f64)> =
+                    rao.omegas.iter().zip(&rao.values).map(|(w, v)| (2.0 * PI / w, v[(idx, j)].norm())).collect();
                 let deg = th.to_degrees();
                 panel = panel.with_series(Series::line(format!("θ = {deg:.1}°"), pts).with_color(j));
                 let mp: Vec<(f64, f64)> = measured
@@ -118,7 +129,9 @@ pub fn mode_shapes_figure(bridge: &Bridge, modes: &[Mode]) -> Figure {
         let peak = (0..bridge.nodes.len())
             .flat_map(|i| [m.shape[6 * i + 1].abs(), m.shape[6 * i + 2].abs(), 10.0 * m.shape[6 * i + 3].abs()])
             .fold(f64::MIN_POSITIVE, f64::max);
-        let comp = |dof: usize, scale: f64| -> Vec<(f64, f64)> { bridge.nodes.iter().enumerate().map(|(i, n)| (n.s, scale * m.shape[6 * i + dof] / peak)).collect() };
+        let comp = |dof: usize, scale: f64| -> Vec<(f64, f64)> {
+            bridge.nodes.iter().enumerate().map(|(i, n)| (n.s, scale * m.shape[6 * i + dof] / peak)).collect()
+        };
         let panel = Panel::xy(format!("{} {} T = {:.2} s", k + 1, m.label, m.period), "s [m]", "shape")
             .with_series(Series::line("Y_G", comp(1, 1.0)).with_color(0))
             .with_series(Series::line("Z_G", comp(2, 1.0)).with_color(1))

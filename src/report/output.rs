@@ -25,9 +25,9 @@ use crate::error::{Error, Result};
 /// disk and then renamed over `path`, so readers see either the old content or the complete new
 /// content. On any failure the temporary file is removed and the error names `path`.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let file_name = path.file_name().ok_or_else(|| {
-        Error::io(path, io::Error::new(io::ErrorKind::InvalidInput, "path has no file name"))
-    })?;
+    let file_name = path
+        .file_name()
+        .ok_or_else(|| Error::io(path, io::Error::new(io::ErrorKind::InvalidInput, "path has no file name")))?;
     let dir = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),

@@ -1,9 +1,9 @@
 //! Validation reports against the paper's tables (Markdown), from computed results only.
 
 use crate::error::{Error, Result};
-use crate::statistics::sea_response::SeaResponse;
 use crate::frequency::modal::Mode;
 use crate::frequency::response::Quantity;
+use crate::statistics::sea_response::SeaResponse;
 use serde::Deserialize;
 use std::fmt::Write;
 use std::path::Path;
@@ -84,7 +84,10 @@ fn fmt_opt(v: Option<f64>, prec: usize) -> String {
 pub fn modes_markdown(table: &[Table5Row], fei100: &[Mode], fei116: &[Mode], coupled: &[Mode], header: &str) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "{header}");
-    let _ = writeln!(s, "| n | label | SIMO f_EI=1.00 [s] | ours f_EI=1.00: T [s] | T_d [s] | T(A∞) [s] | ζ_pole | ours coupled DB: T_d [s] | SIMO f_EI=1.16 [s] | ours f_EI=1.16: T [s] | T_d [s] | T_peak [s] | measured [s] | ours T_d(1.16)/measured − 1 |");
+    let _ = writeln!(
+        s,
+        "| n | label | SIMO f_EI=1.00 [s] | ours f_EI=1.00: T [s] | T_d [s] | T(A∞) [s] | ζ_pole | ours coupled DB: T_d [s] | SIMO f_EI=1.16 [s] | ours f_EI=1.16: T [s] | T_d [s] | T_peak [s] | measured [s] | ours T_d(1.16)/measured − 1 |"
+    );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for row in table {
         let a = mode_by_label(fei100, &row.shape_fei100);
@@ -97,11 +100,21 @@ pub fn modes_markdown(table: &[Table5Row], fei100: &[Mode], fei116: &[Mode], cou
         let _ = writeln!(
             s,
             "| {} | {} / {} | {:.2} | {} | {} | {} | {} | {} | {:.2} | {} | {} | {} | {} | {} |",
-            row.n, row.shape_fei100, row.shape_fei116, row.period_fei100_s,
-            fmt_opt(a.map(|m| m.period), 2), fmt_opt(a.map(|m| m.damped_period), 2), fmt_opt(a.map(|m| m.period_start), 2),
-            fmt_opt(a.map(|m| m.damping_ratio), 3), fmt_opt(c.map(|m| m.damped_period), 2),
-            row.period_fei116_s, fmt_opt(b.map(|m| m.period), 2), fmt_opt(b.map(|m| m.damped_period), 2), fmt_opt(b.and_then(|m| m.forced_peak_period), 2),
-            fmt_opt(row.measured_s, 2), diff
+            row.n,
+            row.shape_fei100,
+            row.shape_fei116,
+            row.period_fei100_s,
+            fmt_opt(a.map(|m| m.period), 2),
+            fmt_opt(a.map(|m| m.damped_period), 2),
+            fmt_opt(a.map(|m| m.period_start), 2),
+            fmt_opt(a.map(|m| m.damping_ratio), 3),
+            fmt_opt(c.map(|m| m.damped_period), 2),
+            row.period_fei116_s,
+            fmt_opt(b.map(|m| m.period), 2),
+            fmt_opt(b.map(|m| m.damped_period), 2),
+            fmt_opt(b.and_then(|m| m.forced_peak_period), 2),
+            fmt_opt(row.measured_s, 2),
+            diff
         );
     }
     s
@@ -111,7 +124,10 @@ pub fn modes_markdown(table: &[Table5Row], fei100: &[Mode], fei116: &[Mode], cou
 /// `ours` = results at −89.0°, −89.5°, −90.0°.
 pub fn table6_markdown(table: &[Table6Row], ours: [&SeaResponse; 3]) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "| response | position | unit | measured | SIMO −89.0 | SIMO −89.5 | SIMO −90.0 | ours −89.0 | ours −89.5 | ours −90.0 | SIMO factor −89.5 | ours factor −89.0 | ours factor −89.5 | ours factor −90.0 |");
+    let _ = writeln!(
+        s,
+        "| response | position | unit | measured | SIMO −89.0 | SIMO −89.5 | SIMO −90.0 | ours −89.0 | ours −89.5 | ours −90.0 | SIMO factor −89.5 | ours factor −89.0 | ours factor −89.5 | ours factor −90.0 |"
+    );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     let mut fac: [Vec<f64>; 3] = Default::default();
     let mut simo: [Vec<f64>; 3] = Default::default();
@@ -127,14 +143,31 @@ pub fn table6_markdown(table: &[Table6Row], ours: [&SeaResponse; 3]) -> String {
         let _ = writeln!(
             s,
             "| {} | {} | {} | {:.3e} | {:.3e} | {:.3e} | {:.3e} | {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.2} |",
-            r.response, r.position, r.unit, r.measured, r.simo_riflex_m89p0, r.simo_riflex_m89p5, r.simo_riflex_m90p0,
-            fmt_e(v[0]), fmt_e(v[1]), fmt_e(v[2]), r.simo_riflex_m89p5 / r.measured, f[0], f[1], f[2]
+            r.response,
+            r.position,
+            r.unit,
+            r.measured,
+            r.simo_riflex_m89p0,
+            r.simo_riflex_m89p5,
+            r.simo_riflex_m90p0,
+            fmt_e(v[0]),
+            fmt_e(v[1]),
+            fmt_e(v[2]),
+            r.simo_riflex_m89p5 / r.measured,
+            f[0],
+            f[1],
+            f[2]
         );
     }
     let _ = writeln!(
         s,
         "| **median \\|ln factor\\|** | | | | {:.3} | {:.3} | {:.3} | | | | | {:.3} | {:.3} | {:.3} |",
-        median_abs_ln(&simo[0]), median_abs_ln(&simo[1]), median_abs_ln(&simo[2]), median_abs_ln(&fac[0]), median_abs_ln(&fac[1]), median_abs_ln(&fac[2])
+        median_abs_ln(&simo[0]),
+        median_abs_ln(&simo[1]),
+        median_abs_ln(&simo[2]),
+        median_abs_ln(&fac[0]),
+        median_abs_ln(&fac[1]),
+        median_abs_ln(&fac[2])
     );
     s
 }
@@ -146,7 +179,10 @@ fn fmt_e(v: Option<f64>) -> String {
 /// validation table 8 body: std/Hs for tests 530 and 533 (measured Hs of Table 4).
 pub fn table8_markdown(table: &[Table8Row], r530: &SeaResponse, hs530: f64, r533: &SeaResponse, hs533: f64) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "| response | position | unit | measured 530 | measured 533 | SIMO 530 | SIMO 533 | ours 530 | ours 533 | ours factor 530 | ours factor 533 | SIMO factor 530 | SIMO factor 533 |");
+    let _ = writeln!(
+        s,
+        "| response | position | unit | measured 530 | measured 533 | SIMO 530 | SIMO 533 | ours 530 | ours 533 | ours factor 530 | ours factor 533 | SIMO factor 530 | SIMO factor 533 |"
+    );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     let (mut f0, mut f3, mut s0, mut s3) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let (mut inc_exp, mut inc_simo, mut inc_ours) = (Vec::new(), Vec::new(), Vec::new());
@@ -167,20 +203,36 @@ pub fn table8_markdown(table: &[Table8Row], r530: &SeaResponse, hs530: f64, r533
         let _ = writeln!(
             s,
             "| {} | {} | {} | {:.3e} | {:.3e} | {:.3e} | {:.3e} | {} | {} | {:.2} | {:.2} | {:.2} | {:.2} |",
-            r.response, r.position, r.unit, r.measured_530, r.measured_533, r.simo_riflex_530, r.simo_riflex_533, fmt_e(a), fmt_e(b), fa, fb,
-            r.simo_riflex_530 / r.measured_530, r.simo_riflex_533 / r.measured_533
+            r.response,
+            r.position,
+            r.unit,
+            r.measured_530,
+            r.measured_533,
+            r.simo_riflex_530,
+            r.simo_riflex_533,
+            fmt_e(a),
+            fmt_e(b),
+            fa,
+            fb,
+            r.simo_riflex_530 / r.measured_530,
+            r.simo_riflex_533 / r.measured_533
         );
     }
     let _ = writeln!(
         s,
         "| **median \\|ln factor\\|** | | | | | | | | | {:.3} | {:.3} | {:.3} | {:.3} |",
-        median_abs_ln(&f0), median_abs_ln(&f3), median_abs_ln(&s0), median_abs_ln(&s3)
+        median_abs_ln(&f0),
+        median_abs_ln(&f3),
+        median_abs_ln(&s0),
+        median_abs_ln(&s3)
     );
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
     let _ = writeln!(
         s,
         "\nAverage increase of the normalised response from test 530 to 533 (effect of the 0.92 m/s current): measured {:+.0} %, SIMO-RIFLEX {:+.0} %, ours {:+.0} %.",
-        100.0 * mean(&inc_exp), 100.0 * mean(&inc_simo), 100.0 * mean(&inc_ours)
+        100.0 * mean(&inc_exp),
+        100.0 * mean(&inc_simo),
+        100.0 * mean(&inc_ours)
     );
     s
 }

@@ -6,7 +6,7 @@ pub mod drag;
 pub mod sea_response;
 pub mod spectral;
 
-pub use drag::{linearise_drag, mean_abs, mean_signed_square, LinearisedDrag, PontoonDrag};
+pub use drag::{LinearisedDrag, PontoonDrag, linearise_drag, mean_abs, mean_signed_square};
 pub use spectral::{
-    expected_max_asymptotic, expected_max_rayleigh, relative_std_sampling_error, spectral_moment, ResponseStats,
+    ResponseStats, expected_max_asymptotic, expected_max_rayleigh, relative_std_sampling_error, spectral_moment,
 };

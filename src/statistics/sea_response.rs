@@ -16,16 +16,18 @@
 //! the mean relative velocity in the drag. Radiation coefficients and the diffraction excitation
 //! at the pontoon are those without current (the paper's Wadam run changed the excitation only).
 
+use crate::C64;
 use crate::error::{Error, Result};
 use crate::frames::rotation_z;
-use crate::structure::{rigid, Bridge};
 use crate::frequency::response::Response;
 use crate::frequency::solve::{DirectionalExcitation, System, TransferFunctions};
 use crate::hydro::{DirectionPlan, PontoonHydro};
 use crate::numeric::quadrature_weights;
-use crate::statistics::{linearise_drag, ResponseStats};
-use crate::waves::{intrinsic_frequency, particle_velocity, wave_number, wave_number_in_current, DirectionWeight, SeaState, Spreading};
-use crate::C64;
+use crate::statistics::{ResponseStats, linearise_drag};
+use crate::structure::{Bridge, rigid};
+use crate::waves::{
+    DirectionWeight, SeaState, Spreading, intrinsic_frequency, particle_velocity, wave_number, wave_number_in_current,
+};
 use nalgebra::{DMatrix, DVector, Matrix6, Vector3};
 
 /// Drag-linearisation settings.
@@ -211,7 +213,8 @@ impl DirectionalExcitation for SeaExcitation<'_> {
         let e = self.exc;
         let at = e.at_omega(omega)?;
         let dirs = self.plan.directions();
-        let waves: Vec<(f64, f64)> = dirs.iter().map(|&th| wave_k(e.bridge, e.sea, omega, th)).collect::<Result<_>>()?;
+        let waves: Vec<(f64, f64)> =
+            dirs.iter().map(|&th| wave_k(e.bridge, e.sea, omega, th)).collect::<Result<_>>()?;
         let ks: Vec<f64> = waves.iter().map(|w| w.0).collect();
         at.table.fill(&self.plan, &ks, out);
         let rows = out.nrows();
@@ -238,21 +241,33 @@ fn drag_matrix(drag: &[DragElement], damping: &[[f64; 3]]) -> DMatrix<f64> {
 
 /// Spectral integration of a set of transfer functions over directions: per response
 /// S_r(ω) = Σ_θ w_θ |Z(ω) F(ω, θ)|² S_η(ω).
-fn response_spectra(tf: &TransferFunctions, dirs: &[DirectionWeight], wave: &[f64], exc: &Excitation) -> Result<Vec<Vec<f64>>> {
+fn response_spectra(
+    tf: &TransferFunctions,
+    dirs: &[DirectionWeight],
+    wave: &[f64],
+    exc: &Excitation,
+) -> Result<Vec<Vec<f64>>> {
     let thetas: Vec<f64> = dirs.iter().map(|d| d.theta).collect();
     let h = tf.for_directions(&SeaExcitation::new(exc, &thetas)?)?;
     let nr = tf.responses.len();
     let mut spectra = vec![vec![0.0; h.omegas.len()]; nr];
     for (i, vals) in h.values.iter().enumerate() {
         for r in 0..nr {
-            spectra[r][i] = dirs.iter().enumerate().map(|(j, d)| d.weight * vals[(r, j)].norm_sqr()).sum::<f64>() * wave[i];
+            spectra[r][i] =
+                dirs.iter().enumerate().map(|(j, d)| d.weight * vals[(r, j)].norm_sqr()).sum::<f64>() * wave[i];
         }
     }
     Ok(spectra)
 }
 
 /// Standard deviation of the relative velocity at every drag element and axis.
-fn relative_velocity_std(tf: &TransferFunctions, dirs: &[DirectionWeight], wave: &[f64], weights: &[f64], exc: &Excitation) -> Result<Vec<[f64; 3]>> {
+fn relative_velocity_std(
+    tf: &TransferFunctions,
+    dirs: &[DirectionWeight],
+    wave: &[f64],
+    weights: &[f64],
+    exc: &Excitation,
+) -> Result<Vec<[f64; 3]>> {
     let np = exc.drag.len();
     let mut var = vec![[0.0f64; 3]; np];
     for (i, fs) in tf.frequencies.iter().enumerate() {
@@ -300,7 +315,15 @@ pub fn omega_grid(bridge: &Bridge) -> Vec<f64> {
 }
 
 /// Full analysis of one sea state.
-pub fn analyse(bridge: &Bridge, hydro: &PontoonHydro, responses: &[Response], sea: &SeaState, omegas: &[f64], extra_offset_deg: f64, opts: &DragOptions) -> Result<SeaResponse> {
+pub fn analyse(
+    bridge: &Bridge,
+    hydro: &PontoonHydro,
+    responses: &[Response],
+    sea: &SeaState,
+    omegas: &[f64],
+    extra_offset_deg: f64,
+    opts: &DragOptions,
+) -> Result<SeaResponse> {
     crate::frequency::solve::check_frequencies(hydro, omegas)?;
     let weights = quadrature_weights(omegas)?;
     let wave = sea.spectrum.discretise(omegas)?;
@@ -324,7 +347,8 @@ pub fn analyse(bridge: &Bridge, hydro: &PontoonHydro, responses: &[Response], se
         let mut change = 0.0f64;
         states.clear();
         for (p, el) in drag.iter().enumerate() {
-            let mut st = PontoonDragState { mean_velocity: mu[p], std_velocity: sd[p], damping: [0.0; 3], mean_force: [0.0; 3] };
+            let mut st =
+                PontoonDragState { mean_velocity: mu[p], std_velocity: sd[p], damping: [0.0; 3], mean_force: [0.0; 3] };
             for j in 0..3 {
                 let lin = linearise_drag(el.coeff[j], mu[p][j], sd[p][j]);
                 st.damping[j] = lin.damping;
@@ -347,18 +371,38 @@ pub fn analyse(bridge: &Bridge, hydro: &PontoonHydro, responses: &[Response], se
         }
     }
     if opts.enabled && !report.converged {
-        return Err(Error::Numerical(format!("drag linearisation did not converge in {} iterations (last change {:.2e})", opts.max_iterations, report.last_change)));
+        return Err(Error::Numerical(format!(
+            "drag linearisation did not converge in {} iterations (last change {:.2e})",
+            opts.max_iterations, report.last_change
+        )));
     }
     report.pontoons = states;
     let exc = Excitation { bridge, hydro, sea, drag: &drag, damping: damping.clone() };
     let spectra = response_spectra(&tf, &dirs, &wave, &exc)?;
-    let stats = spectra.iter().map(|s| ResponseStats::from_spectrum(omegas, s, sea.duration_s)).collect::<Result<Vec<_>>>()?;
+    let stats =
+        spectra.iter().map(|s| ResponseStats::from_spectrum(omegas, s, sea.duration_s)).collect::<Result<Vec<_>>>()?;
     let mean = mean_response(bridge, responses, &drag, &report.pontoons)?;
-    Ok(SeaResponse { case: sea.id.clone(), omegas: omegas.to_vec(), responses: responses.to_vec(), spectra, stats, mean, drag: report, directions: dirs, transfer: tf, wave_spectrum: wave })
+    Ok(SeaResponse {
+        case: sea.id.clone(),
+        omegas: omegas.to_vec(),
+        responses: responses.to_vec(),
+        spectra,
+        stats,
+        mean,
+        drag: report,
+        directions: dirs,
+        transfer: tf,
+        wave_spectrum: wave,
+    })
 }
 
 /// Static response to the mean drag forces.
-fn mean_response(bridge: &Bridge, responses: &[Response], drag: &[DragElement], states: &[PontoonDragState]) -> Result<Vec<f64>> {
+fn mean_response(
+    bridge: &Bridge,
+    responses: &[Response],
+    drag: &[DragElement],
+    states: &[PontoonDragState],
+) -> Result<Vec<f64>> {
     let mut f = DVector::zeros(bridge.n_dof());
     let mut any = false;
     for ((el, st), p) in drag.iter().zip(states).zip(&bridge.pontoons) {
@@ -379,12 +423,23 @@ fn mean_response(bridge: &Bridge, responses: &[Response], drag: &[DragElement], 
 /// Standard deviations of every response for many main directions, reusing the transfer
 /// functions of `base` (the drag damping stays that of the base analysis): the direction sweep.
 /// All directions of all offsets go through one combination pass. Returns [offset][response].
-pub fn sweep(bridge: &Bridge, hydro: &PontoonHydro, sea: &SeaState, base: &SeaResponse, offsets_deg: &[f64]) -> Result<Vec<Vec<f64>>> {
+pub fn sweep(
+    bridge: &Bridge,
+    hydro: &PontoonHydro,
+    sea: &SeaState,
+    base: &SeaResponse,
+    offsets_deg: &[f64],
+) -> Result<Vec<Vec<f64>>> {
     let drag = drag_elements(bridge);
-    let damping: Vec<[f64; 3]> = if base.drag.pontoons.is_empty() { vec![[0.0; 3]; drag.len()] } else { base.drag.pontoons.iter().map(|s| s.damping).collect() };
+    let damping: Vec<[f64; 3]> = if base.drag.pontoons.is_empty() {
+        vec![[0.0; 3]; drag.len()]
+    } else {
+        base.drag.pontoons.iter().map(|s| s.damping).collect()
+    };
     let exc = Excitation { bridge, hydro, sea, drag: &drag, damping };
     let weights = quadrature_weights(&base.omegas)?;
-    let sets: Vec<Vec<DirectionWeight>> = offsets_deg.iter().map(|&off| sea_directions(bridge, sea, off)).collect::<Result<_>>()?;
+    let sets: Vec<Vec<DirectionWeight>> =
+        offsets_deg.iter().map(|&off| sea_directions(bridge, sea, off)).collect::<Result<_>>()?;
     let thetas: Vec<f64> = sets.iter().flatten().map(|d| d.theta).collect();
     let h = base.transfer.for_directions(&SeaExcitation::new(&exc, &thetas)?)?;
     let nr = base.responses.len();

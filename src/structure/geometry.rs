@@ -4,8 +4,8 @@
 //! the chord from End 1 to End 2, Z up. The girder frame at arc position `s` has X_G tangent to
 //! the arc (towards End 2), Z_G = Z and Y_G = Z_G × X_G.
 
-use crate::model::{BridgeModel, CurvatureSide};
 use crate::frames::rotation_z;
+use crate::model::{BridgeModel, CurvatureSide};
 use nalgebra::{Matrix3, Vector3};
 
 /// The girder's centre line.
@@ -46,7 +46,6 @@ impl Arc {
         rotation_z(self.tangent_angle(s))
     }
 }
-
 
 /// Arc positions of the nodes: every forced position (merged when closer than `merge_tol`) plus
 /// enough evenly spaced nodes between them that no element exceeds `target` [m].

@@ -35,7 +35,11 @@ pub fn support_loads(bridge: &Bridge) -> Result<Vec<SupportLoad>> {
     let mut targets = Vec::new();
     for (p, entry) in bridge.pontoons.iter().zip(&m.pontoons) {
         let own: f64 = entry.mass.unwrap_or(m.pontoon_type.mass)
-            + m.point_masses.iter().filter(|pm| pm.on_pontoon && bridge.node_at(pm.s) == Some(p.node)).map(|pm| pm.mass).sum::<f64>();
+            + m.point_masses
+                .iter()
+                .filter(|pm| pm.on_pontoon && bridge.node_at(pm.s) == Some(p.node))
+                .map(|pm| pm.mass)
+                .sum::<f64>();
         f[6 * p.node + 2] += own * g;
         targets.push(m.pontoon_type.displacement - own);
     }
@@ -50,10 +54,21 @@ pub fn support_loads(bridge: &Bridge) -> Result<Vec<SupportLoad>> {
     let u = BlockLu::factor(&k)?.solve(&rhs);
     let reaction = bridge.matrices.elastic.mul_vec(&u) - &f;
     let last = bridge.nodes.len() - 1;
-    let mut out = vec![SupportLoad { name: "End1".into(), s: bridge.nodes[0].s, carried: reaction[2] / g, target: 0.0 }];
+    let mut out =
+        vec![SupportLoad { name: "End1".into(), s: bridge.nodes[0].s, carried: reaction[2] / g, target: 0.0 }];
     for (p, t) in bridge.pontoons.iter().zip(targets) {
-        out.push(SupportLoad { name: p.name.clone(), s: bridge.nodes[p.node].s, carried: reaction[6 * p.node + 2] / g, target: t });
+        out.push(SupportLoad {
+            name: p.name.clone(),
+            s: bridge.nodes[p.node].s,
+            carried: reaction[6 * p.node + 2] / g,
+            target: t,
+        });
     }
-    out.push(SupportLoad { name: "End2".into(), s: bridge.nodes[last].s, carried: reaction[6 * last + 2] / g, target: 0.0 });
+    out.push(SupportLoad {
+        name: "End2".into(),
+        s: bridge.nodes[last].s,
+        carried: reaction[6 * last + 2] / g,
+        target: 0.0,
+    });
     Ok(out)
 }

@@ -16,10 +16,10 @@ pub mod rigid;
 pub mod statics;
 
 use crate::error::{Error, Result};
-use crate::model::{BridgeModel, ModelFile, PontoonEntry};
-use beam::{Mat12, Section};
-use crate::numeric::blocktri::BlockTridiag;
 use crate::frames::rotation_z;
+use crate::model::{BridgeModel, ModelFile, PontoonEntry};
+use crate::numeric::blocktri::BlockTridiag;
+use beam::{Mat12, Section};
 use geometry::Arc;
 use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3};
 use std::path::PathBuf;
@@ -133,8 +133,10 @@ impl Bridge {
     pub fn build(file: &ModelFile) -> Result<Bridge> {
         let m = &file.model;
         let arc = Arc::from_model(m);
-        let s_nodes = geometry::node_positions(arc.half_length, &forced_positions(m), m.girder.element_length, MERGE_TOL);
-        let nodes: Vec<Node> = s_nodes.iter().map(|&s| Node { s, position: arc.point(s), frame: arc.frame(s) }).collect();
+        let s_nodes =
+            geometry::node_positions(arc.half_length, &forced_positions(m), m.girder.element_length, MERGE_TOL);
+        let nodes: Vec<Node> =
+            s_nodes.iter().map(|&s| Node { s, position: arc.point(s), frame: arc.frame(s) }).collect();
         let elements = build_elements(m, &nodes);
         let n = nodes.len();
         let mut mats = StructuralMatrices {
@@ -166,11 +168,14 @@ impl Bridge {
         let d = &m.damping;
         let mut c = BlockTridiag::zeros(n);
         for i in 0..n {
-            c.diag[i] = bridge.matrices.mass.diag[i] * d.mass_coefficient + bridge.matrices.elastic.diag[i] * d.stiffness_coefficient;
+            c.diag[i] = bridge.matrices.mass.diag[i] * d.mass_coefficient
+                + bridge.matrices.elastic.diag[i] * d.stiffness_coefficient;
         }
         for i in 0..n - 1 {
-            c.lower[i] = bridge.matrices.mass.lower[i] * d.mass_coefficient + bridge.matrices.elastic.lower[i] * d.stiffness_coefficient;
-            c.upper[i] = bridge.matrices.mass.upper[i] * d.mass_coefficient + bridge.matrices.elastic.upper[i] * d.stiffness_coefficient;
+            c.lower[i] = bridge.matrices.mass.lower[i] * d.mass_coefficient
+                + bridge.matrices.elastic.lower[i] * d.stiffness_coefficient;
+            c.upper[i] = bridge.matrices.mass.upper[i] * d.mass_coefficient
+                + bridge.matrices.elastic.upper[i] * d.stiffness_coefficient;
         }
         bridge.matrices.damping = c;
         Ok(bridge)
@@ -186,12 +191,8 @@ impl Bridge {
 
     /// Index of the node at arc position `s` (nodes are forced at every named position).
     pub fn node_at(&self, s: f64) -> Option<usize> {
-        let (i, d) = self
-            .nodes
-            .iter()
-            .enumerate()
-            .map(|(i, n)| (i, (n.s - s).abs()))
-            .min_by(|a, b| a.1.total_cmp(&b.1))?;
+        let (i, d) =
+            self.nodes.iter().enumerate().map(|(i, n)| (i, (n.s - s).abs())).min_by(|a, b| a.1.total_cmp(&b.1))?;
         (d <= MERGE_TOL + 1e-9).then_some(i)
     }
 
@@ -205,7 +206,8 @@ impl Bridge {
     }
 
     fn node_of(&self, s: f64, field: &str) -> Result<usize> {
-        self.node_at(s).ok_or_else(|| Error::input(self.file.path.display().to_string(), field, format!("no node at s = {s} m")))
+        self.node_at(s)
+            .ok_or_else(|| Error::input(self.file.path.display().to_string(), field, format!("no node at s = {s} m")))
     }
 
     fn add_ends(&mut self) {
@@ -222,7 +224,14 @@ impl Bridge {
     }
 
     /// Adds a rigid body (mass about its COG in frame `body_frame`) at offset from `node`.
-    fn add_body_mass(&mut self, node: usize, cog: Vector3<f64>, body_frame: &Matrix3<f64>, mass: f64, inertia: [f64; 3]) {
+    fn add_body_mass(
+        &mut self,
+        node: usize,
+        cog: Vector3<f64>,
+        body_frame: &Matrix3<f64>,
+        mass: f64,
+        inertia: [f64; 3],
+    ) {
         let nd = &self.nodes[node];
         let g = rigid::link(&nd.frame, body_frame, &(cog - nd.position));
         self.matrices.mass.diag[node] += rigid::to_node(&g, &rigid::body_mass(mass, inertia));
@@ -250,7 +259,11 @@ impl Bridge {
         for (i, gauge) in m.gauges.iter().enumerate() {
             let node = self.node_of(gauge.s, &format!("gauges.{i}.s"))?;
             let [l, w, h] = gauge.size;
-            let inertia = [gauge.mass * (w * w + h * h) / 12.0, gauge.mass * (l * l + h * h) / 12.0, gauge.mass * (l * l + w * w) / 12.0];
+            let inertia = [
+                gauge.mass * (w * w + h * h) / 12.0,
+                gauge.mass * (l * l + h * h) / 12.0,
+                gauge.mass * (l * l + w * w) / 12.0,
+            ];
             let (cog, frame) = (self.nodes[node].position, self.nodes[node].frame);
             self.add_body_mass(node, cog, &frame, gauge.mass, inertia);
         }
@@ -332,17 +345,9 @@ fn forced_positions(m: &BridgeModel) -> Vec<f64> {
 /// Section of the element whose midpoint is `s_mid`, with the global modifiers and any gauge
 /// stiffening applied.
 fn section_at(m: &BridgeModel, s_mid: f64) -> Section {
-    let e = m
-        .girder
-        .sections
-        .iter()
-        .find(|sec| s_mid >= sec.s_from && s_mid <= sec.s_to)
-        .unwrap_or(&m.girder.sections[0]);
-    let gauge = m
-        .gauges
-        .iter()
-        .find(|g| (s_mid - g.s).abs() < 0.5 * g.size[0])
-        .map_or(1.0, |g| g.stiffness_factor);
+    let e =
+        m.girder.sections.iter().find(|sec| s_mid >= sec.s_from && s_mid <= sec.s_to).unwrap_or(&m.girder.sections[0]);
+    let gauge = m.gauges.iter().find(|g| (s_mid - g.s).abs() < 0.5 * g.size[0]).map_or(1.0, |g| g.stiffness_factor);
     Section {
         mass: e.mass,
         torsional_inertia: e.torsional_inertia,

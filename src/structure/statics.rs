@@ -66,7 +66,12 @@ pub fn load_vector(bridge: &Bridge, loads: &[StaticLoad]) -> Result<DVector<f64>
     let mut f = DVector::zeros(bridge.n_dof());
     for l in loads {
         let node = match &l.point {
-            LoadPoint::Named(n) => bridge.named_node(n).ok_or_else(|| Error::Usage(format!("--load: unknown position `{n}` (known: End1, End2, {})", bridge.positions.iter().map(|p| p.name.as_str()).collect::<Vec<_>>().join(", "))))?,
+            LoadPoint::Named(n) => bridge.named_node(n).ok_or_else(|| {
+                Error::Usage(format!(
+                    "--load: unknown position `{n}` (known: End1, End2, {})",
+                    bridge.positions.iter().map(|p| p.name.as_str()).collect::<Vec<_>>().join(", ")
+                ))
+            })?,
             LoadPoint::Arc(s) => nearest_node(bridge, *s),
         };
         f[6 * node + l.component] += l.value;
@@ -75,7 +80,9 @@ pub fn load_vector(bridge: &Bridge, loads: &[StaticLoad]) -> Result<DVector<f64>
 }
 
 fn nearest_node(bridge: &Bridge, s: f64) -> usize {
-    (0..bridge.nodes.len()).min_by(|&a, &b| (bridge.nodes[a].s - s).abs().total_cmp(&(bridge.nodes[b].s - s).abs())).unwrap_or(0)
+    (0..bridge.nodes.len())
+        .min_by(|&a, &b| (bridge.nodes[a].s - s).abs().total_cmp(&(bridge.nodes[b].s - s).abs()))
+        .unwrap_or(0)
 }
 
 /// Solves K u = F with the supports of the model.

@@ -11,9 +11,9 @@ pub mod seastate;
 pub mod spectrum;
 pub mod spreading;
 
-pub use current::{encounter_frequency, intrinsic_frequency, particle_velocity, wave_number_in_current, Current};
-pub use dispersion::{wave_number, Depth};
+pub use crate::numeric::quadrature_weights;
+pub use current::{Current, encounter_frequency, intrinsic_frequency, particle_velocity, wave_number_in_current};
+pub use dispersion::{Depth, wave_number};
 pub use seastate::{SeaState, SeaStates, SpreadingSpec};
 pub use spectrum::Spectrum;
 pub use spreading::{DirectionWeight, Spreading};
-pub use crate::numeric::quadrature_weights;

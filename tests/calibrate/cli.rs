@@ -1,11 +1,11 @@
 //! `floatbridge calibrate` end to end: measured CSV in, report.json (issue schema), report.md,
 //! errors.svg and a calibrated.toml that the other subcommands run; reader errors name the line.
 
-use floatbridge::calibrate::measured;
-use floatbridge::structure::Bridge;
-use floatbridge::model::ModelFile;
-use std::process::Command;
 use crate::support::calibrate::*;
+use floatbridge::calibrate::measured;
+use floatbridge::model::ModelFile;
+use floatbridge::structure::Bridge;
+use std::process::Command;
 
 fn temp_dir(name: &str) -> std::path::PathBuf {
     let d = std::env::temp_dir().join(format!("floatbridge-calibrate-{}-{name}", std::process::id()));
@@ -36,7 +36,13 @@ fn calibrate_writes_the_report_and_a_runnable_calibrated_model() {
     let st = bin()
         .args(["calibrate", "--measured"])
         .arg(&csv)
-        .args(["--effects", "girder_bending_stiffness,end_spring_stiffness", "--holdout", "case=Pos5:FZ=-6396", "--out"])
+        .args([
+            "--effects",
+            "girder_bending_stiffness,end_spring_stiffness",
+            "--holdout",
+            "case=Pos5:FZ=-6396",
+            "--out",
+        ])
         .arg(&out)
         .output()
         .unwrap();
@@ -44,7 +50,8 @@ fn calibrate_writes_the_report_and_a_runnable_calibrated_model() {
     for f in ["report.json", "report.md", "errors.svg", "calibrated.toml"] {
         assert!(out.join(f).is_file(), "{f} missing");
     }
-    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
     for k in ["effects", "rejected", "error_before", "error_after", "holdout_before", "holdout_after", "observations"] {
         assert!(j.get(k).is_some(), "key {k} missing");
     }
@@ -69,7 +76,13 @@ fn calibrate_writes_the_report_and_a_runnable_calibrated_model() {
     let cal = ModelFile::load(&out.join("calibrated.toml"), &[]).unwrap();
     assert_eq!(cal.model.girder.f_ei, f_ei);
     Bridge::build(&cal).unwrap();
-    let st = bin().args(["modes", "--n", "4", "--model"]).arg(out.join("calibrated.toml")).arg("--out").arg(dir.join("modes")).output().unwrap();
+    let st = bin()
+        .args(["modes", "--n", "4", "--model"])
+        .arg(out.join("calibrated.toml"))
+        .arg("--out")
+        .arg(dir.join("modes"))
+        .output()
+        .unwrap();
     assert!(st.status.success(), "modes on calibrated.toml: {}", String::from_utf8_lossy(&st.stderr));
     assert!(std::fs::read_to_string(out.join("errors.svg")).unwrap().starts_with("<svg"));
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();

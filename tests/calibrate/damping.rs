@@ -12,11 +12,23 @@ fn extra_structural_damping_is_identified_and_recovered() {
     let data = measured(&s, &template, &["damping.mass_coefficient=0.031", "damping.stiffness_coefficient=0.024"], 13);
     let r = run(&input(s, data, &["structural_damping", "drag_scale", "wave_direction_offset"], &["case=530"]));
     let (v, u) = found(&r, "structural_damping", "factor");
-    eprintln!("damping factor {v:.2} ± {u:.2} (true 10); effects {:?}; χ² {:.1} -> {:.1}; held out rms {:.3} -> {:.3}", names(&r), r.error_before.chi2, r.error_after.chi2, r.holdout_before.rms_log, r.holdout_after.rms_log);
+    eprintln!(
+        "damping factor {v:.2} ± {u:.2} (true 10); effects {:?}; χ² {:.1} -> {:.1}; held out rms {:.3} -> {:.3}",
+        names(&r),
+        r.error_before.chi2,
+        r.error_after.chi2,
+        r.holdout_before.rms_log,
+        r.holdout_after.rms_log
+    );
     assert_eq!(names(&r), ["structural_damping"]);
     assert!(u > 0.0 && (v - 10.0).abs() < 2.0 * u, "factor {v} ± {u}, true 10");
     assert!(u < 5.0);
     assert!(r.error_after.chi2 < 2.0 * r.error_after.n as f64 && r.error_after.chi2 < 0.5 * r.error_before.chi2);
-    assert!(r.holdout_after.rms_log < r.holdout_before.rms_log, "held out {:?} -> {:?}", r.holdout_before, r.holdout_after);
+    assert!(
+        r.holdout_after.rms_log < r.holdout_before.rms_log,
+        "held out {:?} -> {:?}",
+        r.holdout_before,
+        r.holdout_after
+    );
     assert!(!r.residual_remains, "{}", r.verdict);
 }

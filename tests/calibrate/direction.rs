@@ -11,16 +11,39 @@ fn direction_offset_is_identified_recovered_and_predicts_another_test() {
     template.extend(stds("530", -90.0, &TABLE6));
     let data = measured(&s, &template, &["analysis.direction_offset=0.6"], 7);
     let r = run(&input(s, data, &["wave_direction_offset", "drag_scale", "structural_damping"], &["case=530"]));
-    assert_eq!(names(&r), ["wave_direction_offset"], "rejected: {:?}", r.rejected.iter().map(|x| (&x.name, x.best_fit_improvement)).collect::<Vec<_>>());
+    assert_eq!(
+        names(&r),
+        ["wave_direction_offset"],
+        "rejected: {:?}",
+        r.rejected.iter().map(|x| (&x.name, x.best_fit_improvement)).collect::<Vec<_>>()
+    );
     let (v, u) = found(&r, "wave_direction_offset", "offset_deg");
-    eprintln!("offset {v:.3} ± {u:.3} (true 0.6); calibration rms {:.3} -> {:.3}, χ² {:.1} -> {:.1}; held out rms {:.3} -> {:.3}", r.error_before.rms_log, r.error_after.rms_log, r.error_before.chi2, r.error_after.chi2, r.holdout_before.rms_log, r.holdout_after.rms_log);
+    eprintln!(
+        "offset {v:.3} ± {u:.3} (true 0.6); calibration rms {:.3} -> {:.3}, χ² {:.1} -> {:.1}; held out rms {:.3} -> {:.3}",
+        r.error_before.rms_log,
+        r.error_after.rms_log,
+        r.error_before.chi2,
+        r.error_after.chi2,
+        r.holdout_before.rms_log,
+        r.holdout_after.rms_log
+    );
     assert!(u > 0.0 && u < 0.3, "uncertainty {u}");
     assert!((v - 0.6).abs() < 2.0 * u, "offset {v} ± {u}, true 0.6");
     // Error reduced to the noise level: χ² ≈ n after (the rms log error includes the noise of
     // the rotations, whose 0.08° accuracy is ~25 % of their std).
-    assert!(r.error_after.rms_log < r.error_before.rms_log && r.error_after.chi2 < 0.25 * r.error_before.chi2, "{:?} -> {:?}", r.error_before, r.error_after);
+    assert!(
+        r.error_after.rms_log < r.error_before.rms_log && r.error_after.chi2 < 0.25 * r.error_before.chi2,
+        "{:?} -> {:?}",
+        r.error_before,
+        r.error_after
+    );
     assert!(r.error_after.chi2 < 2.0 * r.error_after.n as f64);
-    assert!(r.holdout_after.rms_log < r.holdout_before.rms_log, "held out {:?} -> {:?}", r.holdout_before, r.holdout_after);
+    assert!(
+        r.holdout_after.rms_log < r.holdout_before.rms_log,
+        "held out {:?} -> {:?}",
+        r.holdout_before,
+        r.holdout_after
+    );
     assert!(!r.residual_remains, "{}", r.verdict);
     // The symmetric pair Pos1/Pos5 carries the sign of the offset: the wrong sign must not fit.
     assert!(v > 0.0);

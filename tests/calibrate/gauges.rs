@@ -21,13 +21,30 @@ fn stiffer_gauges_are_told_apart_from_global_bending_stiffness() {
     let s = setup(&[]);
     let variant = ["gauges.0.stiffness_factor=3", "gauges.1.stiffness_factor=3", "gauges.2.stiffness_factor=3"];
     let data = measured(&s, &static_tests(), &variant, 11);
-    let r = run(&input(s, data, &["gauge_stiffness", "girder_bending_stiffness", "end_spring_stiffness", "torsional_stiffness"], &["case~FY"]));
+    let r = run(&input(
+        s,
+        data,
+        &["gauge_stiffness", "girder_bending_stiffness", "end_spring_stiffness", "torsional_stiffness"],
+        &["case~FY"],
+    ));
     let (v, u) = found(&r, "gauge_stiffness", "stiffness_factor");
-    eprintln!("gauge factor {v:.3} ± {u:.3} (true 3); effects {:?}; calibration χ² {:.1} -> {:.1}; held out rms {:.4} -> {:.4}", names(&r), r.error_before.chi2, r.error_after.chi2, r.holdout_before.rms_log, r.holdout_after.rms_log);
+    eprintln!(
+        "gauge factor {v:.3} ± {u:.3} (true 3); effects {:?}; calibration χ² {:.1} -> {:.1}; held out rms {:.4} -> {:.4}",
+        names(&r),
+        r.error_before.chi2,
+        r.error_after.chi2,
+        r.holdout_before.rms_log,
+        r.holdout_after.rms_log
+    );
     assert_eq!(names(&r), ["gauge_stiffness"]);
     assert!(u > 0.0 && (v - 3.0).abs() < 2.0 * u, "factor {v} ± {u}, true 3");
     assert!(u < 1.0);
     assert!(r.error_after.chi2 < 2.0 * r.error_after.n as f64 && r.error_after.chi2 < 0.2 * r.error_before.chi2);
-    assert!(r.holdout_after.rms_log < 0.5 * r.holdout_before.rms_log, "held out {:?} -> {:?}", r.holdout_before, r.holdout_after);
+    assert!(
+        r.holdout_after.rms_log < 0.5 * r.holdout_before.rms_log,
+        "held out {:?} -> {:?}",
+        r.holdout_before,
+        r.holdout_after
+    );
     assert!(!r.residual_remains, "{}", r.verdict);
 }

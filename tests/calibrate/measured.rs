@@ -6,7 +6,8 @@ use floatbridge::frequency::response::Quantity;
 use std::path::Path;
 
 fn read(name: &str) -> Vec<floatbridge::calibrate::Observation> {
-    measured::read(&Path::new(env!("CARGO_MANIFEST_DIR")).join("validation/measured").join(name)).expect("committed file parses")
+    measured::read(&Path::new(env!("CARGO_MANIFEST_DIR")).join("validation/measured").join(name))
+        .expect("committed file parses")
 }
 
 #[test]
@@ -16,7 +17,9 @@ fn paper_tables_are_converted_faithfully() {
     let y2 = p.iter().find(|o| o.label == "Y2").unwrap();
     assert_eq!((y2.value, y2.case.as_str()), (9.96, ""));
     assert!((y2.uncertainty / y2.value - 0.01).abs() < 1e-9);
-    assert!(p.iter().filter(|o| o.label != "Y2").all(|o| o.case == "532" && (o.uncertainty / o.value - 0.03).abs() < 1e-9));
+    assert!(
+        p.iter().filter(|o| o.label != "Y2").all(|o| o.case == "532" && (o.uncertainty / o.value - 0.03).abs() < 1e-9)
+    );
     let labels: Vec<&str> = p.iter().map(|o| o.label.as_str()).collect();
     assert_eq!(labels, ["Y2", "Z1", "Z2", "Z3", "RX1", "Y3", "RX2"]);
 
@@ -27,7 +30,9 @@ fn paper_tables_are_converted_faithfully() {
     assert_eq!(qz3.value, 171.0);
     // Shear: at least the 65 kN instrument floor; everything at least the 5 % overall accuracy.
     assert!(qz3.uncertainty >= 65.0);
-    assert!(t6.iter().chain(&read("table8_tests530_533_std.csv")).all(|o| o.uncertainty >= 0.05 * o.value * (1.0 - 1e-3)));
+    assert!(
+        t6.iter().chain(&read("table8_tests530_533_std.csv")).all(|o| o.uncertainty >= 0.05 * o.value * (1.0 - 1e-3))
+    );
 
     let t8 = read("table8_tests530_533_std.csv");
     assert_eq!(t8.len(), 30);

@@ -5,7 +5,15 @@
 use crate::support::calibrate::*;
 
 fn template() -> Vec<floatbridge::calibrate::Observation> {
-    let mut t = periods(&[("Y2", true), ("Z1", false), ("Z2", false), ("Z3", false), ("RX1", false), ("Y3", false), ("RX2", false)]);
+    let mut t = periods(&[
+        ("Y2", true),
+        ("Z1", false),
+        ("Z2", false),
+        ("Z3", false),
+        ("RX1", false),
+        ("Y3", false),
+        ("RX2", false),
+    ]);
     t.extend(stds("532", -90.0, &TABLE6));
     t
 }
@@ -17,7 +25,12 @@ fn data_from_the_nominal_model_add_no_effect() {
     let s = setup(&["analysis.n_omega=80"]);
     let data = measured(&s, &template(), &[], 1);
     let r = run(&input(s, data, &CANDIDATES, &["kind=period"]));
-    eprintln!("nominal data: χ² {:.1} for n = {}; best rejected {:?}", r.error_before.chi2, r.error_before.n, r.rejected.first().map(|x| (&x.name, x.best_fit_improvement)));
+    eprintln!(
+        "nominal data: χ² {:.1} for n = {}; best rejected {:?}",
+        r.error_before.chi2,
+        r.error_before.n,
+        r.rejected.first().map(|x| (&x.name, x.best_fit_improvement))
+    );
     assert!(names(&r).is_empty(), "added {:?}", names(&r));
     assert!(!r.residual_remains, "{}", r.verdict);
     assert_eq!(r.rejected.len(), CANDIDATES.len());
@@ -34,7 +47,15 @@ fn an_effect_outside_the_library_leaves_the_residual() {
     t.extend(stds("530", -90.0, &TABLE6));
     let data = measured(&s, &t, &["pontoon_type.inertia=[3.675e5, 4.42e4, 2.4e5]"], 5);
     let r = run(&input(s, data, &CANDIDATES, &["case=530"]));
-    eprintln!("heavier pontoon roll inertia: effects {:?}, χ² {:.1} -> {:.1} (n = {}), p = {:.2e}, Birge {:.2}", names(&r), r.error_before.chi2, r.error_after.chi2, r.error_after.n, r.chi2_p_value, r.birge_factor);
+    eprintln!(
+        "heavier pontoon roll inertia: effects {:?}, χ² {:.1} -> {:.1} (n = {}), p = {:.2e}, Birge {:.2}",
+        names(&r),
+        r.error_before.chi2,
+        r.error_after.chi2,
+        r.error_after.n,
+        r.chi2_p_value,
+        r.birge_factor
+    );
     assert!(r.residual_remains, "{}", r.verdict);
     assert!(r.verdict.contains("residual remains"));
     assert!(r.chi2_p_value < 0.01);

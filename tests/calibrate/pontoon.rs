@@ -6,7 +6,8 @@
 use crate::support::calibrate::*;
 
 fn template() -> Vec<floatbridge::calibrate::Observation> {
-    let mut t = periods(&[("Y2", true), ("Z1", true), ("Z2", true), ("Z3", true), ("RX1", true), ("Y3", true), ("RX2", true)]);
+    let mut t =
+        periods(&[("Y2", true), ("Z1", true), ("Z2", true), ("Z3", true), ("RX1", true), ("Y3", true), ("RX2", true)]);
     t.extend(stds("532", -90.0, &TABLE6));
     t.extend(stds("530", -90.0, &TABLE6));
     t
@@ -30,7 +31,14 @@ fn with_precise_data_the_heavier_pontoon_is_found() {
     let data = measured_scaled(&s, &template(), &["pontoons.2.mass=1353"], 17, 0.1);
     let r = run(&input(s, data, &CANDIDATES, &["case=530"]));
     let (v, u) = found(&r, "pontoon_mass.P3", "mass_t");
-    eprintln!("precise data: P3 mass {v:.1} ± {u:.1} t (true 1353); effects {:?}; χ² {:.1} -> {:.1}; held out rms {:.4} -> {:.4}", names(&r), r.error_before.chi2, r.error_after.chi2, r.holdout_before.rms_log, r.holdout_after.rms_log);
+    eprintln!(
+        "precise data: P3 mass {v:.1} ± {u:.1} t (true 1353); effects {:?}; χ² {:.1} -> {:.1}; held out rms {:.4} -> {:.4}",
+        names(&r),
+        r.error_before.chi2,
+        r.error_after.chi2,
+        r.holdout_before.rms_log,
+        r.holdout_after.rms_log
+    );
     assert_eq!(names(&r), ["pontoon_mass.P3"]);
     assert!(u > 0.0 && (v - 1353.0).abs() < 2.0 * u, "{v} ± {u}");
     assert!(r.holdout_after.rms_log < r.holdout_before.rms_log);

@@ -30,7 +30,8 @@ fn bad_model_files_are_named_errors_with_exit_code_2() {
         (model_with("rho = 1.025", "rho = nan"), "environment.rho"),
     ];
     for (path, field) in &cases {
-        let (code, err) = run(&["modes", "--model", path, "--out", &std::env::temp_dir().join("fb-err").display().to_string()]);
+        let (code, err) =
+            run(&["modes", "--model", path, "--out", &std::env::temp_dir().join("fb-err").display().to_string()]);
         assert_eq!(code, 2, "exit code for `{field}`: {err}");
         assert!(err.contains(field), "message must name `{field}`: {err}");
         assert!(err.contains("bad.toml") || err.contains("missing"), "message must name the file: {err}");

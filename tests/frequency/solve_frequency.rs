@@ -3,12 +3,12 @@
 
 use crate::support::common;
 
-use floatbridge::structure::Bridge;
+use floatbridge::C64;
 use floatbridge::frequency::response::{self, Quantity};
 use floatbridge::frequency::solve::{self, IncidentExcitation, System};
-use floatbridge::hydro::{PontoonHydro};
+use floatbridge::hydro::PontoonHydro;
+use floatbridge::structure::Bridge;
 use floatbridge::structure::statics;
-use floatbridge::C64;
 use nalgebra::DVector;
 
 fn setup(overrides: &[&str]) -> (Bridge, PontoonHydro) {
@@ -50,12 +50,24 @@ fn low_frequency_limit_is_the_static_solution() {
     let stat: Vec<f64> = resp.iter().map(|r| r.evaluate_static(st.displacement.as_slice())).collect();
     for (r, s) in resp.iter().zip(&stat) {
         // Scale: the largest static value of the same quantity anywhere.
-        let scale = resp.iter().zip(&stat).filter(|(q, _)| q.quantity == r.quantity).fold(0.0f64, |m, (_, v)| m.max(v.abs()));
+        let scale =
+            resp.iter().zip(&stat).filter(|(q, _)| q.quantity == r.quantity).fold(0.0f64, |m, (_, v)| m.max(v.abs()));
         // Quantities that vanish statically (horizontal ones) only pick up the O(ω) wave drift of
         // the very long wave: an absolute floor per unit.
-        let floor = match r.unit() { "m" => 1e-4, "deg" => 1e-3, _ => 1.0 };
+        let floor = match r.unit() {
+            "m" => 1e-4,
+            "deg" => 1e-3,
+            _ => 1.0,
+        };
         let dyn_v = r.evaluate(u.as_slice(), omega);
-        assert!((dyn_v - s).norm() < 1e-2 * scale + floor, "{} {}: {} vs static {}", r.quantity.name(), r.position, dyn_v, s);
+        assert!(
+            (dyn_v - s).norm() < 1e-2 * scale + floor,
+            "{} {}: {} vs static {}",
+            r.quantity.name(),
+            r.position,
+            dyn_v,
+            s
+        );
     }
     // The bridge follows a very long wave: 1 m heave in the middle per metre of amplitude.
     let n3 = b.named_node("Pos3").unwrap();
@@ -97,12 +109,20 @@ fn power_input_equals_dissipation() {
         let (ure, uim) = (u.map(|x| x.re), u.map(|x| x.im));
         let p_struct = 0.5 * omega * omega * (ure.dot(&c.mul_vec(&ure)) + uim.dot(&c.mul_vec(&uim)));
         let bm = h.radiation(omega).unwrap().damping;
-        let up = DVector::from_iterator(6 * h.nodes.len(), h.nodes.iter().flat_map(|&n| (0..6).map(move |r| 6 * n + r)).map(|d| u[d]));
+        let up = DVector::from_iterator(
+            6 * h.nodes.len(),
+            h.nodes.iter().flat_map(|&n| (0..6).map(move |r| 6 * n + r)).map(|d| u[d]),
+        );
         let upr = up.map(|x| x.re);
         let upi = up.map(|x| x.im);
         let p_rad = 0.5 * omega * omega * (upr.dot(&(&bm * &upr)) + upi.dot(&(&bm * &upi)));
         assert!(p_in > 0.0);
-        assert!((p_in - p_struct - p_rad).abs() < 1e-8 * p_in, "ω {omega}: in {p_in}, dissipated {} + {}", p_struct, p_rad);
+        assert!(
+            (p_in - p_struct - p_rad).abs() < 1e-8 * p_in,
+            "ω {omega}: in {p_in}, dissipated {} + {}",
+            p_struct,
+            p_rad
+        );
         assert!(p_rad > p_struct, "radiation damping dominates");
     }
 }
@@ -125,7 +145,10 @@ fn beam_sea_response_is_mirror_symmetric_and_does_not_excite_y2() {
     // Y2 (first horizontal, antisymmetric, T ≈ 9.8 s) shows as YG(Pos1) ≠ YG(Pos5) only off beam sea.
     let (i1, i5) = (idx(Quantity::YG, "Pos1"), idx(Quantity::YG, "Pos5"));
     let k = rao.omegas.iter().position(|w| (2.0 * std::f64::consts::PI / w - 9.8).abs() < 1e-9).unwrap();
-    let anti = |j: usize| (rao.values[k][(i1, j)] - rao.values[k][(i5, j)]).norm() / (rao.values[k][(i1, j)] + rao.values[k][(i5, j)]).norm();
+    let anti = |j: usize| {
+        (rao.values[k][(i1, j)] - rao.values[k][(i5, j)]).norm()
+            / (rao.values[k][(i1, j)] + rao.values[k][(i5, j)]).norm()
+    };
     assert!(anti(0) < 1e-5, "−90°: antisymmetric part {}", anti(0));
     assert!(anti(1) > 0.5, "−89.5°: Y2 must be excited, antisymmetric part {}", anti(1));
 }
@@ -143,7 +166,11 @@ fn fast_path_matches_dense_sequential_and_single_direction() {
         let par = sys.solve(&omegas, true).unwrap().for_directions(&exc).unwrap();
         let seq = sys.solve(&omegas, false).unwrap().for_directions(&exc).unwrap();
         let j = 45; // −90°
-        let one = sys.solve(&omegas, true).unwrap().for_directions(&IncidentExcitation::new(&h, &dirs[j..j + 1], env.depth, env.g).unwrap()).unwrap();
+        let one = sys
+            .solve(&omegas, true)
+            .unwrap()
+            .for_directions(&IncidentExcitation::new(&h, &dirs[j..j + 1], env.depth, env.g).unwrap())
+            .unwrap();
         // A kept result of another shape is resized and overwritten: the same values as a fresh one.
         let mut kept = one.clone();
         sys.solve(&omegas, true).unwrap().for_directions_into(&exc, &mut kept).unwrap();
@@ -156,9 +183,18 @@ fn fast_path_matches_dense_sequential_and_single_direction() {
                 let dense = rs.evaluate(u.as_slice(), w);
                 let fast = par.values[k][(r, j)];
                 // Relative to the largest value of the same quantity (some vanish by symmetry).
-                let scale = resp.iter().enumerate().filter(|(_, q)| q.quantity == rs.quantity).fold(0.0f64, |m, (i, _)| m.max(par.values[k][(i, j)].norm()));
+                let scale = resp
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, q)| q.quantity == rs.quantity)
+                    .fold(0.0f64, |m, (i, _)| m.max(par.values[k][(i, j)].norm()));
                 let tol = 1e-9 * scale;
-                assert!((fast - dense).norm() < tol, "{ov:?} ω {w} {} {}: fast {fast} dense {dense}", rs.quantity.name(), rs.position);
+                assert!(
+                    (fast - dense).norm() < tol,
+                    "{ov:?} ω {w} {} {}: fast {fast} dense {dense}",
+                    rs.quantity.name(),
+                    rs.position
+                );
                 assert!((seq.values[k][(r, j)] - fast).norm() < tol);
                 assert!((one.values[k][(r, 0)] - fast).norm() < tol);
             }

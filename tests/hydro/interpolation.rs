@@ -1,22 +1,15 @@
 //! Interpolation in frequency and heading: exact at the knots, accurate between them, the
 //! ω = 0 and ω = ∞ limits, periodic headings.
 
-
 use std::f64::consts::{PI, TAU};
 
+use crate::support::hydro as s;
 use floatbridge::C64;
 use floatbridge::hydro::HydroDatabase;
-use crate::support::hydro as s;
 use nalgebra::DMatrix;
 
 fn db_dense(limits: bool, hst: bool) -> HydroDatabase {
-    s::database(
-        6,
-        &s::omegas(40, 0.1, 3.0),
-        &s::headings_deg(15.0, 360.0),
-        limits,
-        hst,
-    )
+    s::database(6, &s::omegas(40, 0.1, 3.0), &s::headings_deg(15.0, 360.0), limits, hst)
 }
 
 #[test]
@@ -93,10 +86,7 @@ fn zero_frequency_limits() {
     for w in [0.02, 0.05, 0.09] {
         let p = db.radiation(w).unwrap();
         for (i, j) in [(0, 0), (2, 2), (0, 4), (4, 0)] {
-            let (lo, hi) = (
-                a0[(i, j)].min(p1.added_mass[(i, j)]),
-                a0[(i, j)].max(p1.added_mass[(i, j)]),
-            );
+            let (lo, hi) = (a0[(i, j)].min(p1.added_mass[(i, j)]), a0[(i, j)].max(p1.added_mass[(i, j)]));
             assert!(p.added_mass[(i, j)] >= lo - 1e-9 && p.added_mass[(i, j)] <= hi + 1e-9);
         }
         for i in 0..6 {
@@ -109,11 +99,7 @@ fn zero_frequency_limits() {
         let x = db.excitation(0.0, b).unwrap();
         let expect = [0.0, 0.0, c[(2, 2)], c[(3, 2)], c[(4, 2)], 0.0];
         for m in 0..6 {
-            assert!(
-                (x[m] - C64::new(expect[m], 0.0)).norm() < 1e-12,
-                "{m}: {}",
-                x[m]
-            );
+            assert!((x[m] - C64::new(expect[m], 0.0)).norm() < 1e-12, "{m}: {}", x[m]);
         }
     }
     assert!(db.excitation(0.05, 0.3).is_ok());
@@ -128,8 +114,5 @@ fn infinite_frequency_gives_a_inf() {
     let r = db.radiation(f64::INFINITY).unwrap();
     assert_eq!(&r.added_mass, db.a_inf().unwrap());
     assert_eq!(r.damping, DMatrix::zeros(6, 6));
-    assert!(
-        db.added_mass(3.01).is_err(),
-        "no interpolation between the last ω and ∞"
-    );
+    assert!(db.added_mass(3.01).is_err(), "no interpolation between the last ω and ∞");
 }

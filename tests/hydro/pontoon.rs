@@ -32,11 +32,7 @@ fn database() -> HydroDatabase {
 #[track_caller]
 fn within(value: f64, reference: f64, rel: f64, what: &str) {
     let d = (value / reference - 1.0).abs();
-    assert!(
-        d <= rel,
-        "{what}: {value:.5e} vs {reference:.5e} ({:.3} %)",
-        100.0 * d
-    );
+    assert!(d <= rel, "{what}: {value:.5e} vs {reference:.5e} ({:.3} %)", 100.0 * d);
 }
 
 #[test]
@@ -45,44 +41,14 @@ fn hydrostatics_match_paper_table_2() {
     let c = db.hydrostatics().expect("pontoon.hst");
     within(c[(2, 2)], 8.92e3, 0.01, "heave stiffness [kN/m]");
     // The 45 m length lies along the pontoon Y axis, so roll (about X) is the large one.
-    within(
-        c[(3, 3)],
-        1.25e6,
-        0.01,
-        "roll water-plane stiffness [kN·m/rad]",
-    );
-    within(
-        c[(4, 4)],
-        3.21e5,
-        0.01,
-        "pitch water-plane stiffness [kN·m/rad]",
-    );
+    within(c[(3, 3)], 1.25e6, 0.01, "roll water-plane stiffness [kN·m/rad]");
+    within(c[(4, 4)], 3.21e5, 0.01, "pitch water-plane stiffness [kN·m/rad]");
     let p = props();
-    within(
-        p.heave_stiffness(),
-        c[(2, 2)],
-        1e-5,
-        "props ρgA_wp vs .hst C33",
-    );
-    within(
-        p.roll_stiffness(),
-        c[(3, 3)],
-        1e-5,
-        "props ρgI_xx vs .hst C44",
-    );
-    within(
-        p.pitch_stiffness(),
-        c[(4, 4)],
-        1e-5,
-        "props ρgI_yy vs .hst C55",
-    );
+    within(p.heave_stiffness(), c[(2, 2)], 1e-5, "props ρgA_wp vs .hst C33");
+    within(p.roll_stiffness(), c[(3, 3)], 1e-5, "props ρgI_xx vs .hst C44");
+    within(p.pitch_stiffness(), c[(4, 4)], 1e-5, "props ρgI_yy vs .hst C55");
     within(p.displacement_t, 2.35e3, 0.01, "displacement [t]");
-    within(
-        p.displacement_t,
-        p.rho * p.volume_m3,
-        1e-6,
-        "displacement = ρ V",
-    );
+    within(p.displacement_t, p.rho * p.volume_m3, 1e-6, "displacement = ρ V");
 }
 
 /// Mode parities of a body symmetric about the xz plane (y → −y) and the yz plane (x → −x):
@@ -113,22 +79,14 @@ fn radiation_matrices_have_the_double_symmetry() {
     // surge-pitch (1,5)/(5,1) and sway-roll (2,4)/(4,2) remain.
     let db = database();
     let mats = radiation_matrices(&db);
-    assert!(
-        mats.len() >= 2 * 80 + 2,
-        "expected ≥ 80 frequencies and both limits"
-    );
+    assert!(mats.len() >= 2 * 80 + 2, "expected ≥ 80 frequencies and both limits");
     for (name, _, m) in &mats {
         for i in 0..6 {
             for j in 0..6 {
                 if PARITY_X[i] * PARITY_X[j] < 0.0 || PARITY_Y[i] * PARITY_Y[j] < 0.0 {
                     let v = m[(i, j)];
                     let ok = v.abs() <= 1e-6 * coupling_scale(m, i, j);
-                    assert!(
-                        ok,
-                        "{name} ({},{}) = {v} must vanish by symmetry",
-                        i + 1,
-                        j + 1
-                    );
+                    assert!(ok, "{name} ({},{}) = {v} must vanish by symmetry", i + 1, j + 1);
                 }
             }
         }
@@ -137,12 +95,7 @@ fn radiation_matrices_have_the_double_symmetry() {
     let p = db.radiation(0.6).unwrap();
     for (i, j) in [(0, 4), (1, 3)] {
         for m in [&p.added_mass, &p.damping] {
-            assert!(
-                m[(i, j)].abs() > 0.05 * coupling_scale(m, i, j),
-                "({},{}) coupling",
-                i + 1,
-                j + 1
-            );
+            assert!(m[(i, j)].abs() > 0.05 * coupling_scale(m, i, j), "({},{}) coupling", i + 1, j + 1);
         }
     }
 }
@@ -162,14 +115,7 @@ fn radiation_matrices_are_reciprocal_where_the_mesh_is_converged() {
         for i in 0..6 {
             for j in 0..i {
                 let d = (m[(i, j)] - m[(j, i)]).abs() / coupling_scale(m, i, j);
-                assert!(
-                    d <= tol,
-                    "{name} ({},{}) vs ({},{}): {d:.2e}",
-                    i + 1,
-                    j + 1,
-                    j + 1,
-                    i + 1
-                );
+                assert!(d <= tol, "{name} ({},{}) vs ({},{}): {d:.2e}", i + 1, j + 1, j + 1, i + 1);
             }
         }
     }
@@ -183,36 +129,20 @@ fn excitation_has_the_double_symmetry() {
     let db = database();
     let t = db.excitation_table();
     let hs = t.headings();
-    assert!(
-        t.covers_full_circle() && hs.len() >= 24,
-        "headings every 15° or finer"
-    );
+    assert!(t.covers_full_circle() && hs.len() >= 24, "headings every 15° or finer");
     let find = |b: f64| {
         let b = b.rem_euclid(TAU);
         let same = |h: &f64| (h - b).abs() < 1e-6 || (h - b).abs() > TAU - 1e-6;
-        hs.iter()
-            .position(same)
-            .expect("mirrored heading in the table")
+        hs.iter().position(same).expect("mirrored heading in the table")
     };
     for (iw, w) in t.omegas().iter().enumerate() {
-        let peak = |m: usize| {
-            (0..hs.len())
-                .map(|ib| t.value(iw, ib)[m].norm())
-                .fold(0.0, f64::max)
-        };
+        let peak = |m: usize| (0..hs.len()).map(|ib| t.value(iw, ib)[m].norm()).fold(0.0, f64::max);
         let heave = peak(2);
         for (ib, &b) in hs.iter().enumerate() {
-            let (x, xy, xx) = (
-                t.value(iw, ib),
-                t.value(iw, find(-b)),
-                t.value(iw, find(PI - b)),
-            );
+            let (x, xy, xx) = (t.value(iw, ib), t.value(iw, find(-b)), t.value(iw, find(PI - b)));
             for m in 0..6 {
                 let tol = 1e-5 * peak(m).max(1e-6 * heave);
-                let (dy, dx) = (
-                    (xy[m] - x[m] * PARITY_Y[m]).norm(),
-                    (xx[m] - x[m] * PARITY_X[m]).norm(),
-                );
+                let (dy, dx) = ((xy[m] - x[m] * PARITY_Y[m]).norm(), (xx[m] - x[m] * PARITY_X[m]).norm());
                 assert!(dy <= tol, "ω {w} β {b}: X{}(−β) off by {dy:.2e}", m + 1);
                 assert!(dx <= tol, "ω {w} β {b}: X{}(π−β) off by {dx:.2e}", m + 1);
             }
@@ -232,11 +162,7 @@ fn low_frequency_heave_excitation_tends_to_the_hydrostatic_force() {
     let t = db.excitation_table();
     let rga = p.rho * p.g * p.waterplane_area_m2;
     let a33 = db.a_zero().expect("zero-frequency added mass")[(2, 2)];
-    assert!(
-        (t.omegas()[0] / 0.1 - 1.0).abs() < 1e-6,
-        "lowest frequency {}",
-        t.omegas()[0]
-    );
+    assert!((t.omegas()[0] / 0.1 - 1.0).abs() < 1e-6, "lowest frequency {}", t.omegas()[0]);
     for iw in 0..2 {
         let w = t.omegas()[iw];
         let expansion = rga - w * w * (p.displacement_t + a33);
@@ -244,18 +170,9 @@ fn low_frequency_heave_excitation_tends_to_the_hydrostatic_force() {
             let x3 = t.value(iw, ib)[2];
             within(x3.norm(), expansion, 0.005, "|X3| vs long-wave expansion");
             if iw == 0 {
-                within(
-                    x3.norm(),
-                    rga,
-                    0.02,
-                    "|X3| at the lowest frequency vs ρ g A_wp",
-                );
+                within(x3.norm(), rga, 0.02, "|X3| at the lowest frequency vs ρ g A_wp");
             }
-            assert!(
-                x3.arg().abs() < 0.01,
-                "heave force in phase with the crest: {}",
-                x3.arg()
-            );
+            assert!(x3.arg().abs() < 0.01, "heave force in phase with the crest: {}", x3.arg());
         }
     }
     // The database's own ω → 0 limit is exactly C33 (from the hydrostatics).
@@ -277,53 +194,28 @@ fn haskind_relation_holds_for_all_modes() {
     let nb = t.headings().len();
     let dbeta = TAU / nb as f64;
     for (k, h) in t.headings().iter().enumerate() {
-        assert!(
-            (h - k as f64 * dbeta).abs() < 1e-6,
-            "uniform headings needed"
-        );
+        assert!((h - k as f64 * dbeta).abs() < 1e-6, "uniform headings needed");
     }
-    let peak: Vec<f64> = (0..6)
-        .map(|j| {
-            db.radiation_points()
-                .iter()
-                .map(|r| r.damping[(j, j)])
-                .fold(0.0, f64::max)
-        })
-        .collect();
+    let peak: Vec<f64> =
+        (0..6).map(|j| db.radiation_points().iter().map(|r| r.damping[(j, j)]).fold(0.0, f64::max)).collect();
     let mut checked = [0usize; 6];
     let mut worst = [0.0f64; 6];
-    for (iw, &w) in t
-        .omegas()
-        .iter()
-        .enumerate()
-        .filter(|(_, w)| **w <= 1.8 + 1e-6)
-    {
+    for (iw, &w) in t.omegas().iter().enumerate().filter(|(_, w)| **w <= 1.8 + 1e-6) {
         let k = wave_number(w, Depth::Deep, p.g).unwrap();
         let b = db.damping(w).unwrap();
         for j in 0..6 {
             if b[(j, j)] < 0.02 * peak[j] {
                 continue;
             }
-            let integral: f64 =
-                (0..nb).map(|ib| t.value(iw, ib)[j].norm_sqr()).sum::<f64>() * dbeta;
+            let integral: f64 = (0..nb).map(|ib| t.value(iw, ib)[j].norm_sqr()).sum::<f64>() * dbeta;
             let haskind = k * w / (4.0 * PI * p.rho * p.g * p.g) * integral;
             let d = (haskind / b[(j, j)] - 1.0).abs();
             let tol = if w <= 1.5 + 1e-6 { 0.015 } else { 0.05 };
-            assert!(
-                d <= tol,
-                "mode {}: ω {w}: Haskind {haskind:.5e} vs B {:.5e}",
-                j + 1,
-                b[(j, j)]
-            );
+            assert!(d <= tol, "mode {}: ω {w}: Haskind {haskind:.5e} vs B {:.5e}", j + 1, b[(j, j)]);
             worst[j] = worst[j].max(d);
             checked[j] += 1;
         }
     }
-    eprintln!(
-        "Haskind: worst relative deviation per mode {worst:.4?} over {checked:?} frequencies"
-    );
-    assert!(
-        checked.iter().all(|&c| c >= 40),
-        "too few frequencies checked: {checked:?}"
-    );
+    eprintln!("Haskind: worst relative deviation per mode {worst:.4?} over {checked:?} frequencies");
+    assert!(checked.iter().all(|&c| c >= 40), "too few frequencies checked: {checked:?}");
 }

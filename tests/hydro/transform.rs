@@ -1,42 +1,31 @@
 //! Rotation to global axes, reference-point shift, relative heading and wave phase.
 
-
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
+use crate::support::hydro as s;
 use floatbridge::C64;
-use floatbridge::hydro::BodyPose;
 use floatbridge::frames::{body_rotation, rigid_offset};
+use floatbridge::hydro::BodyPose;
 use floatbridge::hydro::transform::{
     global_excitation, relative_heading, rotate_matrix, rotate_vector, shift_matrix, shift_vector, wave_phase,
 };
 use floatbridge::waves::{Depth, wave_number};
-use crate::support::hydro as s;
 use nalgebra::{DMatrix, DVector, Vector3, Vector6};
 
 const G: f64 = 9.81;
 
 /// A symmetric positive definite 12x12 (two bodies) test matrix with inter-body coupling.
 fn spd(n: usize) -> DMatrix<f64> {
-    let m = DMatrix::from_fn(n, n, |i, j| {
-        ((i * 13 + j * 7) as f64).sin() + if i == j { 3.0 } else { 0.0 }
-    });
+    let m = DMatrix::from_fn(n, n, |i, j| ((i * 13 + j * 7) as f64).sin() + if i == j { 3.0 } else { 0.0 });
     &m * m.transpose()
 }
 
 fn cvec(n: usize) -> DVector<C64> {
-    DVector::from_fn(n, |i, _| {
-        C64::new((i as f64 + 1.0).cos(), (2.0 * i as f64).sin())
-    })
+    DVector::from_fn(n, |i, _| C64::new((i as f64 + 1.0).cos(), (2.0 * i as f64).sin()))
 }
 
 fn sorted_eigs(m: &DMatrix<f64>) -> Vec<f64> {
-    let mut e: Vec<f64> = m
-        .clone()
-        .symmetric_eigen()
-        .eigenvalues
-        .iter()
-        .copied()
-        .collect();
+    let mut e: Vec<f64> = m.clone().symmetric_eigen().eigenvalues.iter().copied().collect();
     e.sort_by(f64::total_cmp);
     e
 }
@@ -162,26 +151,14 @@ fn relative_heading_and_wave_phase_conventions() {
         assert!((p - C64::new(0.0, -1.0)).norm() < 1e-12);
     }
     // Finite depth: shorter waves than in deep water at the same frequency.
-    assert!(
-        wave_number(w, Depth::Finite(20.0), G).unwrap() > wave_number(w, Depth::Deep, G).unwrap()
-    );
+    assert!(wave_number(w, Depth::Finite(20.0), G).unwrap() > wave_number(w, Depth::Deep, G).unwrap());
 }
 
 #[test]
 fn global_excitation_rotates_relabels_heading_and_adds_the_position_phase() {
-    let db = s::database(
-        6,
-        &s::omegas(8, 0.3, 1.7),
-        &s::headings_deg(15.0, 360.0),
-        false,
-        true,
-    );
+    let db = s::database(6, &s::omegas(8, 0.3, 1.7), &s::headings_deg(15.0, 360.0), false, true);
     let (w, psi, beta) = (0.8, 1.2, 30f64.to_radians());
-    let pose = BodyPose {
-        x: 120.0,
-        y: -40.0,
-        heading: psi,
-    };
+    let pose = BodyPose { x: 120.0, y: -40.0, heading: psi };
     // The wave reaching the rotated body at relative heading β travels towards θ = ψ + β.
     let theta = psi + beta;
     let x = global_excitation(&db, w, theta, &pose, Depth::Deep, G).unwrap();

@@ -1,9 +1,8 @@
 //! WAMIT reader/writer: round trips and the non-dimensional convention on a hand-written file.
 
-
+use crate::support::hydro as s;
 use floatbridge::C64;
 use floatbridge::hydro::{FirstColumn, HydroDatabase, WamitConvention};
-use crate::support::hydro as s;
 
 const RHO: f64 = 1.025;
 const G: f64 = 9.81;
@@ -17,11 +16,7 @@ fn assert_same(a: &HydroDatabase, b: &HydroDatabase, tol: f64) {
         assert!(s::rel_diff(&p.added_mass, &q.added_mass) < tol);
         assert!(s::rel_diff(&p.damping, &q.damping) < tol);
     }
-    for (x, y) in [
-        (a.a_zero(), b.a_zero()),
-        (a.a_inf(), b.a_inf()),
-        (a.hydrostatics(), b.hydrostatics()),
-    ] {
+    for (x, y) in [(a.a_zero(), b.a_zero()), (a.a_inf(), b.a_inf()), (a.hydrostatics(), b.hydrostatics())] {
         assert_eq!(x.is_some(), y.is_some());
         if let (Some(x), Some(y)) = (x, y) {
             assert!(s::rel_diff(x, y) < tol);
@@ -33,9 +28,7 @@ fn assert_same(a: &HydroDatabase, b: &HydroDatabase, tol: f64) {
         assert!((h - k).abs() < 1e-9);
     }
     let scale = (0..tb.omegas().len())
-        .flat_map(|i| {
-            (0..tb.headings().len()).flat_map(move |j| tb.value(i, j).iter().map(|z| z.norm()))
-        })
+        .flat_map(|i| (0..tb.headings().len()).flat_map(move |j| tb.value(i, j).iter().map(|z| z.norm())))
         .fold(0.0, f64::max);
     for i in 0..tb.omegas().len() {
         for j in 0..tb.headings().len() {
@@ -48,18 +41,9 @@ fn assert_same(a: &HydroDatabase, b: &HydroDatabase, tol: f64) {
 
 #[test]
 fn nondimensional_period_files_round_trip_with_limits_and_asymmetric_term() {
-    let db = s::database(
-        6,
-        &s::omegas(12, 0.2, 2.5),
-        &s::headings_deg(15.0, 360.0),
-        true,
-        true,
-    );
+    let db = s::database(6, &s::omegas(12, 0.2, 2.5), &s::headings_deg(15.0, 360.0), true, true);
     let a = db.radiation_points()[3].added_mass.clone();
-    assert!(
-        (a[(0, 4)] - a[(4, 0)]).abs() > 30.0,
-        "the synthetic A15 and A51 must differ"
-    );
+    assert!((a[(0, 4)] - a[(4, 0)]).abs() > 30.0, "the synthetic A15 and A51 must differ");
     let dir = s::scratch("hydro_roundtrip_nd");
     let stem = dir.join("body");
     // A non-unit length scale exercises every exponent of the convention.
@@ -68,14 +52,8 @@ fn nondimensional_period_files_round_trip_with_limits_and_asymmetric_term() {
     let back = HydroDatabase::read_wamit(&stem, &conv).unwrap();
     assert_same(&back, &db, 1e-8);
     // Reading with the wrong length scale must not round-trip (the scaling is really applied).
-    let wrong =
-        HydroDatabase::read_wamit(&stem, &WamitConvention::nondimensional(RHO, G, 1.0)).unwrap();
-    assert!(
-        s::rel_diff(
-            &wrong.radiation_points()[0].added_mass,
-            &db.radiation_points()[0].added_mass
-        ) > 0.5
-    );
+    let wrong = HydroDatabase::read_wamit(&stem, &WamitConvention::nondimensional(RHO, G, 1.0)).unwrap();
+    assert!(s::rel_diff(&wrong.radiation_points()[0].added_mass, &db.radiation_points()[0].added_mass) > 0.5);
 }
 
 #[test]
@@ -134,20 +112,11 @@ fn hand_written_files_follow_the_wamit_convention() {
     assert!(close(p.added_mass[(4, 0)], 4.5 * RHO * l.powi(4)));
     assert!(close(p.damping[(4, 0)], 5.5 * RHO * l.powi(4)));
     assert!(close(p.damping[(3, 3)], 7.0 * RHO * l.powi(5)));
-    assert!(
-        close(p.added_mass[(7, 7)], RHO * l.powi(3)),
-        "mode 8 = sway of body 2"
-    );
+    assert!(close(p.added_mass[(7, 7)], RHO * l.powi(3)), "mode 8 = sway of body 2");
     assert_eq!(p.added_mass[(1, 1)], 0.0, "omitted term is zero");
     let (a0, ainf) = (db.a_zero().unwrap(), db.a_inf().unwrap());
-    assert!(
-        close(a0[(0, 0)], 0.5 * RHO * l.powi(3)),
-        "PER = -1 is the zero frequency"
-    );
-    assert!(
-        close(ainf[(0, 0)], 0.25 * RHO * l.powi(3)),
-        "PER = 0 is the infinite frequency"
-    );
+    assert!(close(a0[(0, 0)], 0.5 * RHO * l.powi(3)), "PER = -1 is the zero frequency");
+    assert!(close(ainf[(0, 0)], 0.25 * RHO * l.powi(3)), "PER = 0 is the infinite frequency");
     let c = db.hydrostatics().unwrap();
     assert!(close(c[(2, 2)], 1.5 * RHO * G * l.powi(2)));
     assert!(close(c[(2, 4)], 0.5 * RHO * G * l.powi(3)));
@@ -158,8 +127,7 @@ fn hand_written_files_follow_the_wamit_convention() {
     let x = db.excitation(1.0, std::f64::consts::FRAC_PI_2).unwrap();
     assert!((x[0] - C64::new(0.5, -0.25) * RHO * G * l * l).norm() < 1e-9);
     // The same files read as angular frequency: ω = 2π rad/s.
-    let conv =
-        WamitConvention::nondimensional(RHO, G, l).with_first_column(FirstColumn::AngularFrequency);
+    let conv = WamitConvention::nondimensional(RHO, G, l).with_first_column(FirstColumn::AngularFrequency);
     let dbw = HydroDatabase::read_wamit(&stem, &conv).unwrap();
     let p = &dbw.radiation_points()[0];
     assert!(close(p.omega, t));
@@ -171,21 +139,13 @@ fn duplicate_heading_modulo_360_is_merged() {
     let dir = s::scratch("hydro_dup360");
     let stem = dir.join("d");
     std::fs::write(dir.join("d.1"), "6.0 1 1 1.0 1.0\n").unwrap();
-    let x3 =
-        "6.0 0.0 1 1.0 0.0 1.0 0.0\n6.0 180.0 1 1.0 0.0 -1.0 0.0\n6.0 360.0 1 1.0 0.0 1.0 0.0\n";
+    let x3 = "6.0 0.0 1 1.0 0.0 1.0 0.0\n6.0 180.0 1 1.0 0.0 -1.0 0.0\n6.0 360.0 1 1.0 0.0 1.0 0.0\n";
     std::fs::write(dir.join("d.3"), x3).unwrap();
     let db = HydroDatabase::read_wamit(&stem, &WamitConvention::dimensional()).unwrap();
     assert_eq!(db.excitation_table().headings().len(), 2);
     assert!(db.excitation_table().covers_full_circle());
     // Disagreeing values for 0° and 360° are an error naming the file.
-    std::fs::write(
-        dir.join("d.3"),
-        x3.replace("360.0 1 1.0 0.0 1.0", "360.0 1 1.0 0.0 2.0"),
-    )
-    .unwrap();
+    std::fs::write(dir.join("d.3"), x3.replace("360.0 1 1.0 0.0 1.0", "360.0 1 1.0 0.0 2.0")).unwrap();
     let err = HydroDatabase::read_wamit(&stem, &WamitConvention::dimensional()).unwrap_err();
-    assert!(
-        err.to_string().contains("d.3") && err.to_string().contains("360"),
-        "{err}"
-    );
+    assert!(err.to_string().contains("d.3") && err.to_string().contains("360"), "{err}");
 }

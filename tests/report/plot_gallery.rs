@@ -53,15 +53,12 @@ fn rao_grid() -> Figure {
                 if c == 0 { *resp } else { "" },
             );
             for (k, d) in directions.iter().enumerate() {
-                let s =
-                    Series::line(format!("θ = {d}°"), rao(scale, 0.6 + 0.2 * k as f64, 0.08)).with_color(k);
+                let s = Series::line(format!("θ = {d}°"), rao(scale, 0.6 + 0.2 * k as f64, 0.08)).with_color(k);
                 if k < 2 {
                     let upper: Vec<_> = s.points.iter().map(|&(w, v)| (w, 1.2 * v)).collect();
                     let lower: Vec<_> = s.points.iter().map(|&(w, v)| (w, 0.8 * v)).collect();
-                    p.series.push(
-                        Series::new(format!("±50 % drag, θ = {d}°"), upper, Style::Band { lower })
-                            .with_color(k),
-                    );
+                    p.series
+                        .push(Series::new(format!("±50 % drag, θ = {d}°"), upper, Style::Band { lower }).with_color(k));
                 }
                 p.series.push(s);
             }
@@ -121,16 +118,14 @@ fn tick_formats_for_extreme_magnitudes() {
     let mut fig = Figure::new("Tick formats", 1, 4);
     let big: Vec<(f64, f64)> = (0..20).map(|i| (i as f64 * 1e5, -1.2e6 + 2.3e5 * i as f64)).collect();
     let small: Vec<(f64, f64)> = (0..20).map(|i| (1e-3 * i as f64, 3e-6 * (i as f64).sqrt())).collect();
-    let narrow: Vec<(f64, f64)> =
-        (0..20).map(|i| (2.0 + 0.3 * i as f64, 1e-6 * 10f64.powf(0.6 * i as f64))).collect();
+    let narrow: Vec<(f64, f64)> = (0..20).map(|i| (2.0 + 0.3 * i as f64, 1e-6 * 10f64.powf(0.6 * i as f64))).collect();
     fig.panels[0] = Panel::xy("large", "x [m]", "force [kN]").with_series(Series::line("big", big));
     fig.panels[1] = Panel::xy("small", "t [s]", "strain [-]").with_series(Series::markers("small", small));
     let mut log = Panel::xy("log-log", "T [s]", "S [m²s]").with_series(Series::line("narrow x", narrow));
     log.x_log = true;
     log.y_log = true;
     fig.panels[2] = log;
-    let mut near =
-        Panel::xy("narrow log y", "x", "y").with_series(Series::line("n", vec![(0.0, 2.0), (1.0, 2.1)]));
+    let mut near = Panel::xy("narrow log y", "x", "y").with_series(Series::line("n", vec![(0.0, 2.0), (1.0, 2.1)]));
     near.y_log = true;
     fig.panels[3] = near;
     std::fs::create_dir_all(out_dir()).unwrap();

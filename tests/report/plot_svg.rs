@@ -86,19 +86,10 @@ fn demo_figure() -> Figure {
         .with_series(Series::bars("after", &[3.0, 4.5, 2.0, 1.0]));
     fig.panels[3] = Panel::xy("NaN gaps", "x", "y").with_series(Series::line(
         "gappy",
-        vec![
-            (0.0, 1.0),
-            (1.0, f64::NAN),
-            (2.0, 2.0),
-            (3.0, 3.0),
-            (f64::INFINITY, 1.0),
-            (4.0, 2.5),
-            (5.0, 1.0),
-        ],
+        vec![(0.0, 1.0), (1.0, f64::NAN), (2.0, 2.0), (3.0, 3.0), (f64::INFINITY, 1.0), (4.0, 2.5), (5.0, 1.0)],
     ));
     // panels[4] stays blank.
-    fig.panels[5] =
-        Panel::xy("Constant", "x", "y").with_series(Series::line("flat", vec![(0.0, 2.0), (1.0, 2.0)]));
+    fig.panels[5] = Panel::xy("Constant", "x", "y").with_series(Series::line("flat", vec![(0.0, 2.0), (1.0, 2.0)]));
     fig
 }
 
@@ -113,8 +104,7 @@ fn demo_figure_structure() {
     for title in ["Demo figure", "Linear lines", "Log spectrum", "Bars", "NaN gaps", "Constant"] {
         assert!(t.iter().any(|s| s == title), "missing title {title}");
     }
-    for label in ["θ = −90°", "θ = −67.5°", "measured", "±50 %", "S(ω)", "before", "after", "gappy", "flat"]
-    {
+    for label in ["θ = −90°", "θ = −67.5°", "measured", "±50 %", "S(ω)", "before", "after", "gappy", "flat"] {
         assert!(t.iter().any(|s| s == label), "missing legend label {label}");
     }
     for axis_label in ["ω [rad/s]", "|H| [m/m]", "S [m²s]", "error [%]"] {
@@ -144,10 +134,7 @@ fn bars_are_grouped_and_nan_bars_skipped() {
     // so count opaque filled rectangles only.
     let filled_rects = |color: &str| {
         let opaque = format!("opacity=\"1\" fill=\"{color}\"");
-        svg.split("<rect")
-            .skip(1)
-            .filter(|r| r.split_once("/>").is_some_and(|(e, _)| e.contains(&opaque)))
-            .count()
+        svg.split("<rect").skip(1).filter(|r| r.split_once("/>").is_some_and(|(e, _)| e.contains(&opaque))).count()
     };
     assert_eq!(filled_rects(&hex(0)), 3 + 1);
     assert_eq!(filled_rects(&hex(1)), 4 + 1);
@@ -205,8 +192,7 @@ fn lines_are_clipped_to_a_fixed_range() {
 #[test]
 fn degenerate_panels_render() {
     let mut fig = Figure::new("Degenerate", 2, 2);
-    fig.panels[0] =
-        Panel::xy("all NaN", "x", "y").with_series(Series::line("nan", vec![(f64::NAN, f64::NAN); 3]));
+    fig.panels[0] = Panel::xy("all NaN", "x", "y").with_series(Series::line("nan", vec![(f64::NAN, f64::NAN); 3]));
     fig.panels[1] = Panel::xy("no data", "x", "y");
     let mut log = Panel::xy("log, non-positive", "x", "y")
         .with_series(Series::markers("neg", vec![(-1.0, -1.0), (0.0, 0.0), (1.0, 5.0)]));

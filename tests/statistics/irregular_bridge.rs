@@ -3,10 +3,10 @@
 
 use crate::support::common;
 
-use floatbridge::structure::Bridge;
-use floatbridge::statistics::sea_response::{self, DragOptions, SeaResponse};
 use floatbridge::frequency::response;
 use floatbridge::hydro::PontoonHydro;
+use floatbridge::statistics::sea_response::{self, DragOptions, SeaResponse};
+use floatbridge::structure::Bridge;
 use floatbridge::waves::{SeaState, SeaStates, SpreadingSpec};
 
 fn seas() -> SeaStates {
@@ -16,7 +16,9 @@ fn seas() -> SeaStates {
 fn analyse(b: &Bridge, h: &PontoonHydro, sea: &SeaState, n_omega: usize) -> SeaResponse {
     let resp = response::standard_set(b);
     let a = &b.model().analysis;
-    let omegas: Vec<f64> = (0..n_omega).map(|i| a.omega_range[0] + (a.omega_range[1] - a.omega_range[0]) * i as f64 / (n_omega - 1) as f64).collect();
+    let omegas: Vec<f64> = (0..n_omega)
+        .map(|i| a.omega_range[0] + (a.omega_range[1] - a.omega_range[0]) * i as f64 / (n_omega - 1) as f64)
+        .collect();
     let r = sea_response::analyse(b, h, &resp, sea, &omegas, 0.0, &DragOptions::default()).unwrap();
     assert!(r.drag.converged, "drag linearisation converged");
     r
@@ -26,7 +28,12 @@ fn analyse(b: &Bridge, h: &PontoonHydro, sea: &SeaState, n_omega: usize) -> SeaR
 fn max_rel_diff(a: &SeaResponse, b: &SeaResponse) -> (f64, String) {
     let mut worst = (0.0, String::new());
     for (i, r) in a.responses.iter().enumerate() {
-        let scale = a.responses.iter().zip(&a.stats).filter(|(x, _)| x.quantity == r.quantity).fold(0.0f64, |m, (_, s)| m.max(s.std));
+        let scale = a
+            .responses
+            .iter()
+            .zip(&a.stats)
+            .filter(|(x, _)| x.quantity == r.quantity)
+            .fold(0.0f64, |m, (_, s)| m.max(s.std));
         if a.stats[i].std < 1e-3 * scale {
             continue;
         }
@@ -87,6 +94,11 @@ fn current_gives_a_mean_drag_response_and_more_damping() {
     assert!(without.mean.iter().all(|m| *m == 0.0));
     // The mean relative velocity raises the linearised drag damping of every pontoon in y.
     for (p, q) in with.drag.pontoons.iter().zip(&without.drag.pontoons) {
-        assert!(p.damping[1] > q.damping[1], "sway drag damping with current {} vs without {}", p.damping[1], q.damping[1]);
+        assert!(
+            p.damping[1] > q.damping[1],
+            "sway drag damping with current {} vs without {}",
+            p.damping[1],
+            q.damping[1]
+        );
     }
 }

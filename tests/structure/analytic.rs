@@ -2,11 +2,11 @@
 
 use crate::support::common;
 
-use floatbridge::structure::beam::{self, Section};
-use floatbridge::numeric::blocktri::BlockTridiag;
-use floatbridge::structure::Bridge;
 use floatbridge::frequency::modal::{self, Dominant, HydroAttachment, ModalOptions};
 use floatbridge::model::ModelFile;
+use floatbridge::numeric::blocktri::BlockTridiag;
+use floatbridge::structure::Bridge;
+use floatbridge::structure::beam::{self, Section};
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
@@ -15,8 +15,13 @@ fn modes_of(text: &str, n: usize) -> Vec<modal::Mode> {
     let bridge = Bridge::build(&ModelFile::load(&path, &[]).unwrap()).unwrap();
     let np = bridge.pontoons.len();
     let zero = move |_w: f64| Ok((DMatrix::zeros(6 * np, 6 * np), DMatrix::zeros(6 * np, 6 * np)));
-    let att = HydroAttachment { nodes: bridge.pontoons.iter().map(|p| p.node).collect(), radiation: &zero, a_inf: Some(DMatrix::zeros(6 * np, 6 * np)) };
-    modal::analyse(&bridge, &att, &ModalOptions { n_modes: n, frequency_dependent: false, ..Default::default() }).unwrap()
+    let att = HydroAttachment {
+        nodes: bridge.pontoons.iter().map(|p| p.node).collect(),
+        radiation: &zero,
+        a_inf: Some(DMatrix::zeros(6 * np, 6 * np)),
+    };
+    modal::analyse(&bridge, &att, &ModalOptions { n_modes: n, frequency_dependent: false, ..Default::default() })
+        .unwrap()
 }
 
 fn omegas_of(modes: &[modal::Mode], d: Dominant) -> Vec<f64> {
@@ -77,7 +82,10 @@ fn cantilever_frequencies_from_direct_assembly() {
     let close = |target: f64| w.iter().any(|&x| (x / target - 1.0).abs() < 2e-3);
     for beta_l in [1.875_104_07, 4.694_091_13] {
         assert!(close((beta_l / l).powi(2) * (sec.ei_y / sec.mass).sqrt()), "weak-axis cantilever mode βL = {beta_l}");
-        assert!(close((beta_l / l).powi(2) * (sec.ei_z / sec.mass).sqrt()), "strong-axis cantilever mode βL = {beta_l}");
+        assert!(
+            close((beta_l / l).powi(2) * (sec.ei_z / sec.mass).sqrt()),
+            "strong-axis cantilever mode βL = {beta_l}"
+        );
     }
     assert!(close(PI / (2.0 * l) * (sec.gj / sec.torsional_inertia).sqrt()), "torsional cantilever mode");
     assert!(close(PI / (2.0 * l) * (sec.ea / sec.mass).sqrt()), "axial cantilever mode");

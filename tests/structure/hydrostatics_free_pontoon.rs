@@ -4,9 +4,9 @@
 
 use crate::support::common;
 
-use floatbridge::structure::rigid::{body_mass, dead_load_stiffness, link, to_node};
-use floatbridge::hydro::{HydroDatabase, WamitConvention};
 use floatbridge::frequency::modal::generalized_symmetric;
+use floatbridge::hydro::{HydroDatabase, WamitConvention};
+use floatbridge::structure::rigid::{body_mass, dead_load_stiffness, link, to_node};
 use nalgebra::{DMatrix, Matrix3, Matrix6, Vector3};
 use std::f64::consts::PI;
 
@@ -26,7 +26,13 @@ fn pontoon() -> Pontoon {
     c[(3, 3)] = t.roll_stiffness;
     c[(4, 4)] = t.pitch_stiffness;
     // Free floating: weight equals buoyancy (the pontoon carries its displacement as its own mass).
-    Pontoon { mass: t.displacement, inertia: t.inertia, z_g: t.cog_above_keel - t.draft, z_b: -t.cob_below_waterline, c_wp: c }
+    Pontoon {
+        mass: t.displacement,
+        inertia: t.inertia,
+        z_g: t.cog_above_keel - t.draft,
+        z_b: -t.cob_below_waterline,
+        c_wp: c,
+    }
 }
 
 /// Mass and restoring of the pontoon referred to a node at height `zn` above its waterline centre.
@@ -75,7 +81,10 @@ fn heave_and_roll_periods_follow_the_classic_formulas() {
     // ω² = C44 / (M44 − M24²/M22) with M = body mass + added mass about the waterline centre.
     let classic = |omega: f64| {
         let a = sym(db.added_mass(omega).unwrap());
-        let mb = to_node(&link(&Matrix3::identity(), &Matrix3::identity(), &Vector3::new(0.0, 0.0, p.z_g)), &body_mass(p.mass, p.inertia)) + a;
+        let mb = to_node(
+            &link(&Matrix3::identity(), &Matrix3::identity(), &Vector3::new(0.0, 0.0, p.z_g)),
+            &body_mass(p.mass, p.inertia),
+        ) + a;
         let heave = (p.c_wp[(2, 2)] / mb[(2, 2)]).sqrt();
         let c44 = p.c_wp[(3, 3)] + p.mass * g * (p.z_b - p.z_g);
         let roll = (c44 / (mb[(3, 3)] - mb[(1, 3)] * mb[(1, 3)] / mb[(1, 1)])).sqrt();

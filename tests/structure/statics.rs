@@ -3,14 +3,15 @@
 
 use crate::support::common;
 
+use floatbridge::frequency::response::{Quantity, section_force};
 use floatbridge::structure::Bridge;
 use floatbridge::structure::layout;
-use floatbridge::frequency::response::{section_force, Quantity};
 use floatbridge::structure::statics::{self, LoadPoint, StaticLoad};
 use nalgebra::{DVector, Vector3};
 
 fn solve(b: &Bridge, at: &str, comp: usize, value: f64) -> statics::StaticSolution {
-    let f = statics::load_vector(b, &[StaticLoad { point: LoadPoint::Named(at.into()), component: comp, value }]).unwrap();
+    let f =
+        statics::load_vector(b, &[StaticLoad { point: LoadPoint::Named(at.into()), component: comp, value }]).unwrap();
     statics::solve(b, &f).unwrap()
 }
 
@@ -29,7 +30,9 @@ fn maxwell_betti_reciprocity() {
     let u_c = solve(&b, "Pos1", 1, 1000.0);
     let u_d = solve(&b, "Pos4", 1, 1000.0);
     let n1 = b.named_node("Pos1").unwrap();
-    assert!((u_c.displacement[6 * n4 + 1] - u_d.displacement[6 * n1 + 1]).abs() < 1e-9 * u_c.displacement[6 * n4 + 1].abs());
+    assert!(
+        (u_c.displacement[6 * n4 + 1] - u_d.displacement[6 * n1 + 1]).abs() < 1e-9 * u_c.displacement[6 * n4 + 1].abs()
+    );
 }
 
 /// Global force resultant of node-frame force vectors.
@@ -87,7 +90,13 @@ fn default_layout_carries_the_mass_balance_loads() {
     let b = common::default_bridge(&[]);
     let loads = layout::support_loads(&b).unwrap();
     for l in &loads {
-        assert!((l.carried - l.target).abs() < 10.0, "{} carries {:.1} t, mass balance needs {:.1} t", l.name, l.carried, l.target);
+        assert!(
+            (l.carried - l.target).abs() < 10.0,
+            "{} carries {:.1} t, mass balance needs {:.1} t",
+            l.name,
+            l.carried,
+            l.target
+        );
     }
     // Total mass balance: dry mass equals displacement within the paper's rounding (≈ 10 t).
     assert!((b.dry_mass - b.displacement).abs() < 15.0, "dry {} vs displaced {}", b.dry_mass, b.displacement);

@@ -13,11 +13,24 @@ pub fn model_path() -> PathBuf {
 /// The default model with `overrides` (a coarse frequency grid keeps the tests fast; data and
 /// model use the same grid, so it does not bias the identification).
 pub fn setup(overrides: &[&str]) -> Setup {
-    let seastates = SeaStates::load(concat!(env!("CARGO_MANIFEST_DIR"), "/inputs/seastates.toml")).expect("sea states load");
-    Setup { model_path: model_path(), overrides: overrides.iter().map(|s| s.to_string()).collect(), seastates, n_modes: 10 }
+    let seastates =
+        SeaStates::load(concat!(env!("CARGO_MANIFEST_DIR"), "/inputs/seastates.toml")).expect("sea states load");
+    Setup {
+        model_path: model_path(),
+        overrides: overrides.iter().map(|s| s.to_string()).collect(),
+        seastates,
+        n_modes: 10,
+    }
 }
 
-fn blank(kind: Kind, case: &str, response: Option<&str>, position: &str, label: &str, direction: Option<f64>) -> Observation {
+fn blank(
+    kind: Kind,
+    case: &str,
+    response: Option<&str>,
+    position: &str,
+    label: &str,
+    direction: Option<f64>,
+) -> Observation {
     Observation {
         kind,
         case: case.into(),
@@ -50,9 +63,23 @@ pub fn statics(list: &[(&str, &str, &str)]) -> Vec<Observation> {
 
 /// The paper's response set for one test (Table 6 subset).
 pub const TABLE6: [(&str, &str); 17] = [
-    ("YG", "Pos1"), ("YG", "Pos3"), ("YG", "Pos5"), ("ZG", "Pos1"), ("ZG", "Pos3"), ("ZG", "Pos5"),
-    ("RXG", "Pos1"), ("RXG", "Pos5"), ("MZG", "Pos1"), ("MZG", "Pos3"), ("MZG", "Pos5"), ("MYG", "Pos1"),
-    ("MYG", "Pos5"), ("QYG", "Pos1"), ("QYG", "Pos5"), ("QYG", "End1"), ("QYG", "End2"),
+    ("YG", "Pos1"),
+    ("YG", "Pos3"),
+    ("YG", "Pos5"),
+    ("ZG", "Pos1"),
+    ("ZG", "Pos3"),
+    ("ZG", "Pos5"),
+    ("RXG", "Pos1"),
+    ("RXG", "Pos5"),
+    ("MZG", "Pos1"),
+    ("MZG", "Pos3"),
+    ("MZG", "Pos5"),
+    ("MYG", "Pos1"),
+    ("MYG", "Pos5"),
+    ("QYG", "Pos1"),
+    ("QYG", "Pos5"),
+    ("QYG", "End1"),
+    ("QYG", "End2"),
 ];
 
 /// "Measured" data of `template` from the model variant `variant`, noise at the stated accuracy.
@@ -76,7 +103,9 @@ pub fn run(input: &Input) -> Report {
 
 /// The value and uncertainty of a found effect's parameter.
 pub fn found(report: &Report, effect: &str, param: &str) -> (f64, f64) {
-    let e = report.effects.iter().find(|e| e.name == effect).unwrap_or_else(|| panic!("{effect} not found; effects: {:?}", report.effects.iter().map(|e| &e.name).collect::<Vec<_>>()));
+    let e = report.effects.iter().find(|e| e.name == effect).unwrap_or_else(|| {
+        panic!("{effect} not found; effects: {:?}", report.effects.iter().map(|e| &e.name).collect::<Vec<_>>())
+    });
     let v = e.parameters[param].as_f64().expect("numeric parameter");
     (v, e.uncertainty.get(param).copied().unwrap_or(f64::NAN))
 }
@@ -86,7 +115,14 @@ pub fn names(report: &Report) -> Vec<String> {
 }
 
 /// As [`measured`] with the default uncertainties multiplied by `scale`.
-pub fn measured_scaled(setup: &Setup, template: &[Observation], variant: &[&str], seed: u64, scale: f64) -> Vec<Observation> {
+pub fn measured_scaled(
+    setup: &Setup,
+    template: &[Observation],
+    variant: &[&str],
+    seed: u64,
+    scale: f64,
+) -> Vec<Observation> {
     let v: Vec<String> = variant.iter().map(|s| s.to_string()).collect();
-    synthesize(setup, template, &v, seed, &|o: &Observation, x: f64| scale * default_uncertainty(o, x)).expect("synthetic data")
+    synthesize(setup, template, &v, seed, &|o: &Observation, x: f64| scale * default_uncertainty(o, x))
+        .expect("synthetic data")
 }

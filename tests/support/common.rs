@@ -1,7 +1,7 @@
 //! Shared helpers for the integration tests.
 
-use floatbridge::structure::Bridge;
 use floatbridge::model::ModelFile;
+use floatbridge::structure::Bridge;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -23,7 +23,11 @@ pub fn default_bridge(overrides: &[&str]) -> Bridge {
 /// Writes `text` to a fresh temporary file and returns its path.
 pub fn temp_file(name: &str, text: &str) -> PathBuf {
     static N: AtomicUsize = AtomicUsize::new(0);
-    let dir = std::env::temp_dir().join(format!("floatbridge-test-{}-{}", std::process::id(), N.fetch_add(1, Ordering::Relaxed)));
+    let dir = std::env::temp_dir().join(format!(
+        "floatbridge-test-{}-{}",
+        std::process::id(),
+        N.fetch_add(1, Ordering::Relaxed)
+    ));
     std::fs::create_dir_all(&dir).unwrap();
     let p = dir.join(name);
     std::fs::write(&p, text).unwrap();
@@ -88,7 +92,9 @@ s = 0.0
 
 /// The reduced bridge without structural damping and its infinite-frequency added mass in reduced
 /// coordinates, Bᵀ A∞ B symmetrised: the ingredients of the time-domain energy checks.
-pub fn undamped_reduced(m: &floatbridge::timedomain::bridge::reduced::ReducedBridge) -> (floatbridge::timedomain::StructuralSystem, nalgebra::DMatrix<f64>) {
+pub fn undamped_reduced(
+    m: &floatbridge::timedomain::bridge::reduced::ReducedBridge,
+) -> (floatbridge::timedomain::StructuralSystem, nalgebra::DMatrix<f64>) {
     let n = m.n_modes();
     let sys = floatbridge::timedomain::StructuralSystem { damping: nalgebra::DMatrix::zeros(n, n), ..m.system.clone() };
     let added = m.bodies.map.transpose() * m.radiation().a_inf() * &m.bodies.map;
@@ -96,6 +102,11 @@ pub fn undamped_reduced(m: &floatbridge::timedomain::bridge::reduced::ReducedBri
 }
 
 /// Mechanical energy ½ vᵀ(M + A)v + ½ uᵀKu of a reduced state [kJ].
-pub fn reduced_energy(sys: &floatbridge::timedomain::StructuralSystem, added: &nalgebra::DMatrix<f64>, u: &nalgebra::DVector<f64>, v: &nalgebra::DVector<f64>) -> f64 {
+pub fn reduced_energy(
+    sys: &floatbridge::timedomain::StructuralSystem,
+    added: &nalgebra::DMatrix<f64>,
+    u: &nalgebra::DVector<f64>,
+    v: &nalgebra::DVector<f64>,
+) -> f64 {
     0.5 * v.dot(&((&sys.mass + added) * v)) + 0.5 * u.dot(&(&sys.stiffness * u))
 }

@@ -8,11 +8,7 @@ use nalgebra::DMatrix;
 /// (5,1) pair so that index swaps are detectable. Mode indices 0-based.
 pub fn added_mass(n: usize, omega: f64) -> DMatrix<f64> {
     DMatrix::from_fn(n, n, |i, j| {
-        let base = if i == j {
-            1000.0 * (1.0 + i as f64)
-        } else {
-            10.0 * ((i + j) as f64).cos()
-        };
+        let base = if i == j { 1000.0 * (1.0 + i as f64) } else { 10.0 * ((i + j) as f64).cos() };
         let swap = if (i % 6, j % 6) == (0, 4) { 37.0 } else { 0.0 };
         (base + swap) * (1.0 + 0.3 / (1.0 + omega * omega))
     })
@@ -21,11 +17,7 @@ pub fn added_mass(n: usize, omega: f64) -> DMatrix<f64> {
 /// Analytic damping, zero at ω = 0, non-negative on the diagonal.
 pub fn damping(n: usize, omega: f64) -> DMatrix<f64> {
     DMatrix::from_fn(n, n, |i, j| {
-        let base = if i == j {
-            500.0 * (1.0 + 0.5 * i as f64)
-        } else {
-            5.0 * ((i * 7 + j) as f64).sin()
-        };
+        let base = if i == j { 500.0 * (1.0 + 0.5 * i as f64) } else { 5.0 * ((i * 7 + j) as f64).sin() };
         base * omega * omega * (-omega).exp()
     })
 }
@@ -49,9 +41,7 @@ pub fn hydrostatics(n: usize) -> DMatrix<f64> {
 }
 
 pub fn omegas(n: usize, lo: f64, hi: f64) -> Vec<f64> {
-    (0..n)
-        .map(|k| lo + (hi - lo) * k as f64 / (n - 1) as f64)
-        .collect()
+    (0..n).map(|k| lo + (hi - lo) * k as f64 / (n - 1) as f64).collect()
 }
 
 pub fn headings_deg(step: f64, to: f64) -> Vec<f64> {
@@ -60,13 +50,7 @@ pub fn headings_deg(step: f64, to: f64) -> Vec<f64> {
 }
 
 /// A synthetic database of `n_modes` modes on the given grids.
-pub fn database(
-    n_modes: usize,
-    w: &[f64],
-    betas: &[f64],
-    limits: bool,
-    hst: bool,
-) -> HydroDatabase {
+pub fn database(n_modes: usize, w: &[f64], betas: &[f64], limits: bool, hst: bool) -> HydroDatabase {
     let radiation = w
         .iter()
         .map(|&omega| RadiationPoint {
@@ -81,8 +65,7 @@ pub fn database(
             values.extend((0..n_modes).map(|m| excitation(m, omega, b)));
         }
     }
-    let excitation =
-        ExcitationTable::new(w.to_vec(), betas.to_vec(), n_modes, values).expect("table");
+    let excitation = ExcitationTable::new(w.to_vec(), betas.to_vec(), n_modes, values).expect("table");
     let data = HydroData {
         radiation,
         added_mass_zero: limits.then(|| added_mass(n_modes, 0.0)),

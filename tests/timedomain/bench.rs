@@ -7,7 +7,7 @@ use std::time::Instant;
 
 use floatbridge::C64;
 use floatbridge::timedomain::{
-    BodyLoads, Bodies, FitOptions, HarmonicLoad, NewmarkParams, RadiationData, RadiationModel, RunOptions, Simulator,
+    Bodies, BodyLoads, FitOptions, HarmonicLoad, NewmarkParams, RadiationData, RadiationModel, RunOptions, Simulator,
     StructuralSystem,
 };
 use nalgebra::{DMatrix, DVector};
@@ -53,7 +53,8 @@ fn kernel(i: usize, j: usize, w: f64, interaction: bool) -> C64 {
 fn radiation(interaction: bool) -> RadiationModel {
     let n = 48;
     let omega: Vec<f64> = (1..=100).map(|k| 0.06 * k as f64).collect();
-    let a_inf = DMatrix::from_fn(n, n, |i, j| if i == j { [800.0, 1200.0, 2500.0, 9e4, 1.5e5, 7e4][i % 6] } else { 0.0 });
+    let a_inf =
+        DMatrix::from_fn(n, n, |i, j| if i == j { [800.0, 1200.0, 2500.0, 9e4, 1.5e5, 7e4][i % 6] } else { 0.0 });
     let added = omega
         .iter()
         .map(|w| DMatrix::from_fn(n, n, |i, j| a_inf[(i, j)] + kernel(i, j, *w, interaction).im / w))
@@ -67,11 +68,14 @@ fn radiation(interaction: bool) -> RadiationModel {
 fn system(rng: &mut ChaCha8Rng) -> (StructuralSystem, DMatrix<f64>) {
     let (n, nb) = (80, 48);
     let map = DMatrix::from_fn(nb, n, |_, _| rng.random_range(-0.1..0.1));
-    let body_mass = DMatrix::from_fn(nb, nb, |i, j| if i == j { [3000.0, 3000.0, 3000.0, 2e5, 4e5, 5e5][i % 6] } else { 0.0 });
-    let body_stiff = DMatrix::from_fn(nb, nb, |i, j| if i == j { [1500.0, 1800.0, 5000.0, 3e5, 6e5, 4e5][i % 6] } else { 0.0 });
-    let mass = DMatrix::from_diagonal(&DVector::from_fn(n, |i, _| 500.0 + 10.0 * i as f64)) + map.transpose() * body_mass * &map;
-    let stiffness =
-        DMatrix::from_diagonal(&DVector::from_fn(n, |i, _| 2000.0 * (1.0 + i as f64).powi(2))) + map.transpose() * body_stiff * &map;
+    let body_mass =
+        DMatrix::from_fn(nb, nb, |i, j| if i == j { [3000.0, 3000.0, 3000.0, 2e5, 4e5, 5e5][i % 6] } else { 0.0 });
+    let body_stiff =
+        DMatrix::from_fn(nb, nb, |i, j| if i == j { [1500.0, 1800.0, 5000.0, 3e5, 6e5, 4e5][i % 6] } else { 0.0 });
+    let mass = DMatrix::from_diagonal(&DVector::from_fn(n, |i, _| 500.0 + 10.0 * i as f64))
+        + map.transpose() * body_mass * &map;
+    let stiffness = DMatrix::from_diagonal(&DVector::from_fn(n, |i, _| 2000.0 * (1.0 + i as f64).powi(2)))
+        + map.transpose() * body_stiff * &map;
     let damping = &mass * 0.0031 + &stiffness * 0.0024;
     (StructuralSystem { mass, damping, stiffness }, map)
 }
@@ -103,7 +107,8 @@ impl BodyLoads for WaveAndDrag {
 fn throughput_80_dof_8_bodies() {
     let mut rng = ChaCha8Rng::seed_from_u64(7);
     let (sys, map) = system(&mut rng);
-    let amplitude: Vec<C64> = (0..48).map(|i| C64::from_polar(500.0 * [1.0, 1.0, 2.0, 50.0, 80.0, 30.0][i % 6], 0.3 * i as f64)).collect();
+    let amplitude: Vec<C64> =
+        (0..48).map(|i| C64::from_polar(500.0 * [1.0, 1.0, 2.0, 50.0, 80.0, 30.0][i % 6], 0.3 * i as f64)).collect();
     let response = map.rows(0, 12).into_owned();
     for interaction in [false, true] {
         let t0 = Instant::now();

@@ -13,19 +13,19 @@ use crate::support::common;
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
-use floatbridge::structure::Bridge;
-use floatbridge::statistics::sea_response::{self, DragOptions, SeaResponse};
 use floatbridge::frequency::modal;
-use floatbridge::model::ModelFile;
 use floatbridge::frequency::response::{self, Quantity, Response};
 use floatbridge::frequency::solve::{self};
-use floatbridge::hydro::{PontoonHydro};
+use floatbridge::hydro::PontoonHydro;
+use floatbridge::model::ModelFile;
 use floatbridge::statistics::relative_std_sampling_error;
+use floatbridge::statistics::sea_response::{self, DragOptions, SeaResponse};
+use floatbridge::structure::Bridge;
 use floatbridge::timedomain::bridge::reduced::{
     BridgeLoads, DragModel, ReducedBridge, ReductionOptions, RunConfig, Simulation, decay, simulate, stiffness_only,
 };
-use floatbridge::timedomain::core::signal::{harmonic_fit, series_stats};
 use floatbridge::timedomain::bridge::synthesis::{Amplitudes, SynthesisOptions, WaveRecord};
+use floatbridge::timedomain::core::signal::{harmonic_fit, series_stats};
 use floatbridge::timedomain::{Bodies, FitOptions, NewmarkParams, NoLoads, RunOptions, Simulator, StructuralSystem};
 use floatbridge::waves::{SeaState, SeaStates};
 use nalgebra::{DMatrix, DVector};

@@ -9,14 +9,16 @@ use std::f64::consts::PI;
 use std::sync::OnceLock;
 use std::time::Instant;
 
-use floatbridge::structure::Bridge;
-use floatbridge::model::ModelFile;
 use floatbridge::frequency::response::{self, Quantity, Response};
 use floatbridge::frequency::solve::{self};
-use floatbridge::hydro::{PontoonHydro};
-use floatbridge::timedomain::bridge::reduced::{BridgeLoads, DragModel, ReducedBridge, ReductionOptions, RunConfig, simulate, stiffness_only};
-use floatbridge::timedomain::core::signal::harmonic_fit;
+use floatbridge::hydro::PontoonHydro;
+use floatbridge::model::ModelFile;
+use floatbridge::structure::Bridge;
+use floatbridge::timedomain::bridge::reduced::{
+    BridgeLoads, DragModel, ReducedBridge, ReductionOptions, RunConfig, simulate, stiffness_only,
+};
 use floatbridge::timedomain::bridge::synthesis::WaveRecord;
+use floatbridge::timedomain::core::signal::harmonic_fit;
 use floatbridge::timedomain::{Bodies, NewmarkParams, NoLoads, RunOptions, Simulator};
 use nalgebra::{DMatrix, DVector};
 
@@ -75,7 +77,13 @@ fn matrix_fit_accuracy_passivity_and_tail() {
     let m = rad.matrix().unwrap();
     println!(
         "matrix fit: {} poles, {} states; error (matrix norm) {:.4} in band, {:.4} with continuation; worst block {:.4} at pontoons {:?}; LS error {:.4}",
-        mx.poles, s.states, mx.band.matrix, mx.all.matrix, mx.band.block, mx.band.block_pair, m.ls_error()
+        mx.poles,
+        s.states,
+        mx.band.matrix,
+        mx.all.matrix,
+        mx.band.block,
+        mx.band.block_pair,
+        m.ls_error()
     );
     let dense: Vec<f64> = (1..=600).map(|k| 0.01 * k as f64).collect();
     let (worst, at) = rad.passivity(&dense);
@@ -87,10 +95,20 @@ fn matrix_fit_accuracy_passivity_and_tail() {
         let kk = d.kramers_kronig.term(i, i);
         worst_a_inf = worst_a_inf.max((rad.a_inf()[(i, i)] / db[(i, i)] - 1.0).abs());
         if i < 6 {
-            println!("pontoon 1 DOF {}: A∞ KK {:.4e}, database {:.4e}; KK relative error of A(ω) {:.3e}", i + 1, rad.a_inf()[(i, i)], db[(i, i)], kk.rel_error);
+            println!(
+                "pontoon 1 DOF {}: A∞ KK {:.4e}, database {:.4e}; KK relative error of A(ω) {:.3e}",
+                i + 1,
+                rad.a_inf()[(i, i)],
+                db[(i, i)],
+                kk.rel_error
+            );
         }
     }
-    println!("Kramers–Kronig: largest A∞ difference (sway, heave, roll) {:.2} %; largest relative error of a diagonal term {:.3e}", 100.0 * worst_a_inf, s.kk_max_rel_error);
+    println!(
+        "Kramers–Kronig: largest A∞ difference (sway, heave, roll) {:.2} %; largest relative error of a diagonal term {:.3e}",
+        100.0 * worst_a_inf,
+        s.kk_max_rel_error
+    );
     assert!(mx.band.matrix < 0.03 && mx.band.block < 0.05, "fit error {:?}", mx.band);
     assert!(m.poles().iter().all(|(p, _)| p.re < 0.0), "unstable pole");
     assert!(worst > -0.02, "non-passive by {worst} at {at} rad/s");
@@ -102,7 +120,11 @@ fn matrix_fit_accuracy_passivity_and_tail() {
     let n = 6 * hydro1.n_pontoons();
     let t = node_to_body(&f.model, n);
     let peak: Vec<f64> = (0..n)
-        .map(|i| (1..=30).map(|k| (t.row(i) * hydro1.radiation(0.1 * k as f64).unwrap().damping * t.row(i).transpose())[0]).fold(0.0, f64::max))
+        .map(|i| {
+            (1..=30)
+                .map(|k| (t.row(i) * hydro1.radiation(0.1 * k as f64).unwrap().damping * t.row(i).transpose())[0])
+                .fold(0.0, f64::max)
+        })
         .collect();
     let (mut worst_tail, mut excess): (f64, f64) = (0.0, 0.0);
     for w in [2.25, 2.5, 3.0] {
@@ -113,7 +135,13 @@ fn matrix_fit_accuracy_passivity_and_tail() {
             worst_tail = worst_tail.max(d.abs());
             excess = excess.max(d);
             if i < 6 {
-                println!("ω {w:.2}: pontoon 1 DOF {}: B single {:.4e}, B fit {:.4e} ({:+.2} % of peak)", i % 6 + 1, b1[(i, i)], bfit[(i, i)], 100.0 * d);
+                println!(
+                    "ω {w:.2}: pontoon 1 DOF {}: B single {:.4e}, B fit {:.4e} ({:+.2} % of peak)",
+                    i % 6 + 1,
+                    b1[(i, i)],
+                    bfit[(i, i)],
+                    100.0 * d
+                );
             }
         }
     }
@@ -142,8 +170,9 @@ fn rao_errors(m: &ReducedBridge, periods: &[f64]) -> (f64, f64) {
         (Quantity::MYG, "Pos3"),
     ];
     let all = response::standard_set(&f.bridge);
-    let resp: Vec<Response> =
-        stiffness_only(&checked.iter().map(|(q, p)| response::find(&all, *q, p).unwrap().1.clone()).collect::<Vec<_>>());
+    let resp: Vec<Response> = stiffness_only(
+        &checked.iter().map(|(q, p)| response::find(&all, *q, p).unwrap().1.clone()).collect::<Vec<_>>(),
+    );
     let rao = solve::raos(&f.bridge, &resp, periods, &[-90.0]).unwrap();
     let rmat = m.response_matrix(&resp);
     let (mut horizontal, mut vertical) = (0.0f64, 0.0f64);
@@ -152,7 +181,8 @@ fn rao_errors(m: &ReducedBridge, periods: &[f64]) -> (f64, f64) {
         let mut loads = BridgeLoads::new(m, &waves, DragModel::Off, vec![[0.0; 3]; 8]).unwrap();
         let period = 2.0 * PI / w;
         // dt = 0.02 s: Newmark's period error (ωh)²/12 < 1e-4 at 5 s; the memory update is exact.
-        let cfg = RunConfig { dt: 0.02, lead_in: 400.0, duration: 10.0 * period, output_dt: 0.04, ..Default::default() };
+        let cfg =
+            RunConfig { dt: 0.02, lead_in: 400.0, duration: 10.0 * period, output_dt: 0.04, ..Default::default() };
         let t = Instant::now();
         let sim = simulate(m, &mut loads, &rmat, &cfg, None).unwrap();
         println!("T = {period:.2} s: {:.0} steps/s", (cfg.lead_in + cfg.duration) / cfg.dt / t.elapsed().as_secs_f64());
@@ -176,7 +206,11 @@ fn rao_errors(m: &ReducedBridge, periods: &[f64]) -> (f64, f64) {
             }
         }
     }
-    println!("largest amplitude error: horizontal {:.3} %, roll/vertical {:.3} %", 100.0 * horizontal, 100.0 * vertical);
+    println!(
+        "largest amplitude error: horizontal {:.3} %, roll/vertical {:.3} %",
+        100.0 * horizontal,
+        100.0 * vertical
+    );
     (horizontal, vertical)
 }
 

@@ -1,11 +1,11 @@
 //! Newmark integrator: energy conservation, algorithmic damping, decay identification and the
 //! nonlinear-force corrector.
 
+use floatbridge::C64;
 use floatbridge::timedomain::{
-    BodyLoads, Bodies, HarmonicLoad, NewmarkParams, NoLoads, RunOptions, Simulator, StructuralSystem, decay_test,
+    Bodies, BodyLoads, HarmonicLoad, NewmarkParams, NoLoads, RunOptions, Simulator, StructuralSystem, decay_test,
     estimate_decay, ramp,
 };
-use floatbridge::C64;
 use nalgebra::{DMatrix, DVector};
 
 fn three_dof() -> (DMatrix<f64>, DMatrix<f64>) {
@@ -20,7 +20,14 @@ fn energy(m: &DMatrix<f64>, k: &DMatrix<f64>, u: &DVector<f64>, v: &DVector<f64>
 
 /// Runs free vibration in `chunks` consecutive runs, each continuing from the previous final
 /// state (equivalent to one run for a system without memory), returning the energy after each.
-fn energies(sim: &mut Simulator, m: &DMatrix<f64>, k: &DMatrix<f64>, u0: DVector<f64>, chunk: f64, chunks: usize) -> Vec<f64> {
+fn energies(
+    sim: &mut Simulator,
+    m: &DMatrix<f64>,
+    k: &DMatrix<f64>,
+    u0: DVector<f64>,
+    chunk: f64,
+    chunks: usize,
+) -> Vec<f64> {
     let mut e = vec![energy(m, k, &u0, &DVector::zeros(3))];
     let (mut u, mut v) = (u0, DVector::zeros(3));
     for _ in 0..chunks {
@@ -111,7 +118,10 @@ fn decay_test_recovers_period_and_damping() {
     let mut sim = Simulator::new(&system, None, 0.01, NewmarkParams::default()).unwrap();
     let (est, _) = decay_test(&mut sim, &DVector::from_element(1, 0.5), None, 40.0).unwrap();
     let td = 2.0 * std::f64::consts::PI / (wn * (1.0 - zeta * zeta).sqrt());
-    println!("decay: T = {:.5} s (exact {td:.5}), ζ = {:.5} (exact {zeta}), {} cycles", est.period, est.damping_ratio, est.cycles);
+    println!(
+        "decay: T = {:.5} s (exact {td:.5}), ζ = {:.5} (exact {zeta}), {} cycles",
+        est.period, est.damping_ratio, est.cycles
+    );
     assert!((est.period - td).abs() < 0.01 * td);
     assert!((est.damping_ratio - zeta).abs() < 0.01 * zeta);
     assert!(est.cycles >= 10);
@@ -165,7 +175,13 @@ fn nonlinear_callback_reproduces_equivalent_linear_damping() {
     let r = DMatrix::identity(2, 2);
     let run = |system: &StructuralSystem, dt: f64, loads: &mut dyn BodyLoads, corr: usize| {
         let mut sim = Simulator::new(system, Some(&bodies), dt, NewmarkParams::default()).unwrap();
-        let opts = RunOptions { duration: 60.0, ramp: 10.0, output_every: 1, corrector_iterations: corr, ..Default::default() };
+        let opts = RunOptions {
+            duration: 60.0,
+            ramp: 10.0,
+            output_every: 1,
+            corrector_iterations: corr,
+            ..Default::default()
+        };
         let out = sim.run(loads, &r, &opts, None).unwrap();
         out.final_state.u
     };

@@ -143,7 +143,8 @@ fn truncated_tail_is_worse_than_power_law() {
 fn kramers_kronig_recovers_added_mass_and_a_inf() {
     let body = Synthetic::new();
     let data = body.data(&grid(), false);
-    let ret = retardation_functions(&data, &RetardationOptions { dt: Some(0.02), t_max: 60.0, tail: Tail::Auto }).unwrap();
+    let ret =
+        retardation_functions(&data, &RetardationOptions { dt: Some(0.02), t_max: 60.0, tail: Tail::Auto }).unwrap();
     let kk = kramers_kronig(&data, &ret);
     assert!(kk.estimated);
     for &(i, j) in &NONZERO {
@@ -316,7 +317,11 @@ fn regular_wave_heave_amplitude_equals_frequency_domain() {
         let z = -w * w * (m + body.added_mass(w)[(2, 2)]) + C64::new(0.0, w * body.damping(w)[(2, 2)]) + c;
         let x_ref = f / z;
         let err = (x - x_ref).norm() / x_ref.norm();
-        println!("T = {period} s: |x| = {:.5} m, frequency domain {:.5} m, complex error {err:.2e}", x.norm(), x_ref.norm());
+        println!(
+            "T = {period} s: |x| = {:.5} m, frequency domain {:.5} m, complex error {err:.2e}",
+            x.norm(),
+            x_ref.norm()
+        );
         assert!(err < 0.02, "T = {period}: {err}");
     }
 }
@@ -327,14 +332,18 @@ fn regular_wave_six_dof_reduced_system_equals_frequency_domain() {
     // coupled radiation kernels and a complex (phased) load on several DOFs.
     let body = Synthetic::new();
     let model = model_from(&sub_data(&body, &[0, 1, 2, 3, 4, 5]));
-    let phi = DMatrix::from_row_slice(6, 4, &[
-        1.0, 0.2, 0.0, 0.1, //
-        0.1, 1.0, 0.3, 0.0, //
-        0.0, 0.1, 1.0, 0.2, //
-        0.0, 0.02, 0.01, 0.03, //
-        0.01, 0.0, 0.02, 0.04, //
-        0.003, 0.01, 0.0, 0.02,
-    ]);
+    let phi = DMatrix::from_row_slice(
+        6,
+        4,
+        &[
+            1.0, 0.2, 0.0, 0.1, //
+            0.1, 1.0, 0.3, 0.0, //
+            0.0, 0.1, 1.0, 0.2, //
+            0.0, 0.02, 0.01, 0.03, //
+            0.01, 0.0, 0.02, 0.04, //
+            0.003, 0.01, 0.0, 0.02,
+        ],
+    );
     let m_b = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![3000.0, 3000.0, 3000.0, 2.0e5, 4.0e5, 5.0e5]));
     let c_b = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![1500.0, 1800.0, 5000.0, 3.0e5, 6.0e5, 4.0e5]));
     let mass = phi.transpose() * &m_b * &phi;
@@ -365,7 +374,11 @@ fn regular_wave_six_dof_reduced_system_equals_frequency_domain() {
         for dof in 0..6 {
             let x = steady_amplitude(&out.time, out.responses.column(dof).as_slice(), w, 10.0);
             let err = (x - x_ref[dof]).norm() / x_ref[dof].norm();
-            println!("T = {period} s, DOF {dof}: |x| = {:.4e}, frequency domain {:.4e}, error {err:.2e}", x.norm(), x_ref[dof].norm());
+            println!(
+                "T = {period} s, DOF {dof}: |x| = {:.4e}, frequency domain {:.4e}, error {err:.2e}",
+                x.norm(),
+                x_ref[dof].norm()
+            );
             assert!(err < 0.02, "T = {period}, DOF {dof}: {err}");
         }
     }

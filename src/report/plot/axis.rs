@@ -139,18 +139,12 @@ fn nice_step(span: f64, max_ticks: usize) -> Step {
     let raw = span / (max_ticks.saturating_sub(1).max(1)) as f64;
     let exp = raw.log10().floor() as i32;
     let base = 10f64.powi(exp);
-    let mantissa =
-        [1.0, 2.0, 2.5, 5.0, 10.0].into_iter().find(|&m| m * base >= raw * (1.0 - 1e-9)).unwrap_or(10.0);
+    let mantissa = [1.0, 2.0, 2.5, 5.0, 10.0].into_iter().find(|&m| m * base >= raw * (1.0 - 1e-9)).unwrap_or(10.0);
     if mantissa == 10.0 { Step { mantissa: 1.0, exp: exp + 1 } } else { Step { mantissa, exp } }
 }
 
 /// Linear ticks for about `max_ticks` labels, refined until at least two fall in the range.
-fn at_least_two_ticks(
-    lo: f64,
-    hi: f64,
-    max_ticks: usize,
-    plot_to_data: impl Fn(f64) -> f64,
-) -> Vec<(f64, String)> {
+fn at_least_two_ticks(lo: f64, hi: f64, max_ticks: usize, plot_to_data: impl Fn(f64) -> f64) -> Vec<(f64, String)> {
     let mut step = nice_step(plot_to_data(hi) - plot_to_data(lo), max_ticks);
     loop {
         let ticks = linear_ticks(lo, hi, step, &plot_to_data);
@@ -254,8 +248,7 @@ mod tests {
     #[test]
     fn fit_log_ignores_non_positive() {
         let a =
-            Axis::fit([-1.0, 0.0, 10.0, 1000.0], true, None, RangeRule { margin: 0.0, include_zero: false })
-                .unwrap();
+            Axis::fit([-1.0, 0.0, 10.0, 1000.0], true, None, RangeRule { margin: 0.0, include_zero: false }).unwrap();
         assert_eq!((a.lo, a.hi), (1.0, 3.0));
     }
 

@@ -158,8 +158,7 @@ mod tests {
     #[test]
     fn polyline_breaks_at_gaps_and_exits() {
         // Inside, gap, inside pair, then leaves through the top and comes back.
-        let pts =
-            [Some((0.1, 0.1)), None, Some((0.2, 0.5)), Some((0.4, 0.5)), Some((0.5, 1.5)), Some((0.6, 0.5))];
+        let pts = [Some((0.1, 0.1)), None, Some((0.2, 0.5)), Some((0.4, 0.5)), Some((0.5, 1.5)), Some((0.6, 0.5))];
         let pieces = clip_polyline(&pts, &R);
         assert_eq!(pieces.len(), 2, "{pieces:?}");
         assert_eq!(pieces[0], vec![(0.2, 0.5), (0.4, 0.5), (0.45, 1.0)]);

@@ -122,8 +122,7 @@ pub(crate) fn render_svg(fig: &Figure) -> Result<String, Failure> {
         _ => Vec::new(),
     };
     let legend_rows = flow_legend(&entries, width as f64 - 20.0);
-    let legend_h =
-        if legend_rows.is_empty() { 0 } else { (legend_rows.len() as f64 * legend_row_h() + 8.0) as u32 };
+    let legend_h = if legend_rows.is_empty() { 0 } else { (legend_rows.len() as f64 * legend_row_h() + 8.0) as u32 };
     let height = title_h + legend_h + ph * fig.rows as u32;
 
     let mut svg = String::new();
@@ -137,9 +136,7 @@ pub(crate) fn render_svg(fig: &Figure) -> Result<String, Failure> {
         }
         draw_legend_rows(&root, &legend_rows, title_h as i32 + 4, width as i32)?;
         let (_, grid) = root.split_vertically(title_h + legend_h);
-        for (index, (cell, panel)) in
-            grid.split_evenly((fig.rows, fig.cols)).iter().zip(&fig.panels).enumerate()
-        {
+        for (index, (cell, panel)) in grid.split_evenly((fig.rows, fig.cols)).iter().zip(&fig.panels).enumerate() {
             if !panel.is_blank() {
                 draw_panel(cell, panel, index, fig.legend == Legend::PerPanel)?;
             }
@@ -176,8 +173,7 @@ fn caption_h(panel: &Panel) -> f64 {
 
 /// The data-fitted (or fixed) axes of panel number `index`.
 fn fit_axes(panel: &Panel, index: usize) -> Result<(Axis, Axis), Failure> {
-    let range_err =
-        |axis: &str, m: String| Failure::Range { panel: index, message: format!("{axis} axis: {m}") };
+    let range_err = |axis: &str, m: String| Failure::Range { panel: index, message: format!("{axis} axis: {m}") };
     let x = match &panel.kind {
         PanelKind::Xy => {
             let markers_only = panel.series.iter().all(|s| s.style == Style::Markers);
@@ -185,9 +181,7 @@ fn fit_axes(panel: &Panel, index: usize) -> Result<(Axis, Axis), Failure> {
             let xs = panel.series.iter().flat_map(|s| all_points(s).map(|p| p.0));
             Axis::fit(xs, panel.x_log, panel.x_range, rule).map_err(|m| range_err("x", m))?
         }
-        PanelKind::Bars { categories } => {
-            Axis { log: false, lo: -0.5, hi: categories.len().max(1) as f64 - 0.5 }
-        }
+        PanelKind::Bars { categories } => Axis { log: false, lo: -0.5, hi: categories.len().max(1) as f64 - 0.5 },
     };
     let bars = matches!(panel.kind, PanelKind::Bars { .. });
     let ys = panel.series.iter().flat_map(|s| all_points(s).map(|p| p.1));
@@ -196,12 +190,7 @@ fn fit_axes(panel: &Panel, index: usize) -> Result<(Axis, Axis), Failure> {
     Ok((x, y))
 }
 
-fn plan_panel(
-    panel: &Panel,
-    index: usize,
-    (pw, ph): (u32, u32),
-    legend: Option<&[Entry]>,
-) -> Result<Layout, Failure> {
+fn plan_panel(panel: &Panel, index: usize, (pw, ph): (u32, u32), legend: Option<&[Entry]>) -> Result<Layout, Failure> {
     let (x, y) = fit_axes(panel, index)?;
     let categories = match &panel.kind {
         PanelKind::Bars { categories } => Some(categories),
@@ -231,16 +220,13 @@ fn plan_panel(
         }
         Some(cats) => {
             let (labels, area_h) = plan_categories(cats, plot_w, ph, desc_h(&panel.x_label));
-            let ticks =
-                Ticks { major: (0..cats.len()).map(|i| (i as f64, String::new())).collect(), minor: vec![] };
+            let ticks = Ticks { major: (0..cats.len()).map(|i| (i as f64, String::new())).collect(), minor: vec![] };
             (ticks, Some(labels), area_h)
         }
     };
     let plot_h = ph - caption_h(panel) - 2.0 * MARGIN as f64 - x_area;
     let y = match legend {
-        Some(entries) if panel.y_range.is_none() => {
-            with_legend_headroom(panel, &x, y, entries, (plot_w, plot_h))
-        }
+        Some(entries) if panel.y_range.is_none() => with_legend_headroom(panel, &x, y, entries, (plot_w, plot_h)),
         _ => y,
     };
     let y_ticks = y.ticks(max_y_ticks(plot_h));
@@ -438,10 +424,8 @@ fn draw_xy_series(
                 s.points.iter().filter_map(map).chain(lower.iter().rev().filter_map(map)).collect();
             let visible = clip_polygon(&outline, clip);
             if visible.len() >= 3 {
-                chart.draw_series(std::iter::once(Polygon::new(
-                    visible,
-                    series_color(s, i).mix(BAND_ALPHA).filled(),
-                )))?;
+                chart
+                    .draw_series(std::iter::once(Polygon::new(visible, series_color(s, i).mix(BAND_ALPHA).filled())))?;
             }
         }
     }
@@ -641,21 +625,12 @@ fn legend_box_size(entries: &[Entry]) -> (i32, i32) {
 /// Top-left corner for a legend of `size` inside the plotting rectangle `plot` (pixels): the
 /// corner whose box (plus 3 px) is crossed by the fewest `occupied` pixel-space segments (upper
 /// right on a tie), and that count.
-fn legend_corner(
-    occupied: &[Segment],
-    plot: &(Range<i32>, Range<i32>),
-    (w, h): (i32, i32),
-) -> ((i32, i32), usize) {
+fn legend_corner(occupied: &[Segment], plot: &(Range<i32>, Range<i32>), (w, h): (i32, i32)) -> ((i32, i32), usize) {
     let (xr, yr) = plot;
     let (left, right) = (xr.start + 6, xr.end - 6 - w);
     let (top, bottom) = (yr.start + 6, yr.end - 6 - h);
     let covered = |(x0, y0): (i32, i32)| {
-        let r = Rect {
-            x0: (x0 - 3) as f64,
-            x1: (x0 + w + 3) as f64,
-            y0: (y0 - 3) as f64,
-            y1: (y0 + h + 3) as f64,
-        };
+        let r = Rect { x0: (x0 - 3) as f64, x1: (x0 + w + 3) as f64, y0: (y0 - 3) as f64, y1: (y0 + h + 3) as f64 };
         occupied.iter().filter(|(a, b)| segment_hits(*a, *b, &r)).count()
     };
     [(right, top), (left, top), (right, bottom), (left, bottom)]
@@ -695,9 +670,7 @@ fn draw_entry(area: &Area, e: &Entry, (x, yc): (i32, i32)) -> Result<(), Failure
         Swatch::Band => {
             area.draw(&Rectangle::new([(x, yc - half), (x1, yc + half)], color.mix(BAND_ALPHA).filled()))?
         }
-        Swatch::Bar => {
-            area.draw(&Rectangle::new([(x + 4, yc - half), (x1 - 4, yc + half)], color.filled()))?
-        }
+        Swatch::Bar => area.draw(&Rectangle::new([(x + 4, yc - half), (x1 - 4, yc + half)], color.filled()))?,
         Swatch::Marker => {}
     }
     if matches!(e.swatch, Swatch::Marker | Swatch::LineMarker) {

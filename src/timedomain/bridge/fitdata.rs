@@ -34,12 +34,14 @@
 
 use nalgebra::DMatrix;
 
-use crate::timedomain::core::data::RadiationData;
-use crate::timedomain::core::filon::{Trig, accumulate_weights};
-use crate::timedomain::core::retardation::{KkCheck, Retardation, RetardationOptions, Tail, kramers_kronig, retardation_functions};
 use crate::C64;
 use crate::error::Result;
 use crate::hydro::PontoonHydro;
+use crate::timedomain::core::data::RadiationData;
+use crate::timedomain::core::filon::{Trig, accumulate_weights};
+use crate::timedomain::core::retardation::{
+    KkCheck, Retardation, RetardationOptions, Tail, kramers_kronig, retardation_functions,
+};
 
 /// Which infinite-frequency added mass the time-domain model uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -132,7 +134,12 @@ pub fn prepare(hydro: &PontoonHydro, t: &DMatrix<f64>, opts: &FitDataOptions) ->
 /// Prepares the fit data of a coupled database (module documentation): all n_b × n_b terms in
 /// body axes (`t`: node → body force transform), from the database's B at its frequencies
 /// `knots` [rad/s]; `opts.n_omega` equally spaced frequencies on (0, Ω] plus the continuation.
-pub fn prepare_coupled(hydro: &PontoonHydro, t: &DMatrix<f64>, knots: &[f64], opts: &FitDataOptions) -> Result<FitData> {
+pub fn prepare_coupled(
+    hydro: &PontoonHydro,
+    t: &DMatrix<f64>,
+    knots: &[f64],
+    opts: &FitDataOptions,
+) -> Result<FitData> {
     let (lo, hi) = hydro.omega_range();
     let tol = 1e-6 * hi;
     let mut grid: Vec<f64> = knots.iter().copied().filter(|w| *w >= lo - tol && *w <= hi + tol).collect();
@@ -150,7 +157,10 @@ pub fn prepare_coupled(hydro: &PontoonHydro, t: &DMatrix<f64>, knots: &[f64], op
     }
     let a_inf_database = hydro.added_mass_inf().map(|a| to_body(&a));
     let band = RadiationData::new(grid, added, damping, a_inf_database.clone())?;
-    let ret = retardation_functions(&band, &RetardationOptions { t_max: 400.0, tail: Tail::AutoPerDof, ..Default::default() })?;
+    let ret = retardation_functions(
+        &band,
+        &RetardationOptions { t_max: 400.0, tail: Tail::AutoPerDof, ..Default::default() },
+    )?;
     let kk = kramers_kronig(&band, &ret);
     let nb = band.n_dof();
     let a_inf = match (opts.a_inf, &a_inf_database) {

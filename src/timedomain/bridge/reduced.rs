@@ -34,22 +34,24 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, SMatrix, Vector3};
 
-use crate::timedomain::core::decay::{DecayEstimate, decay_test};
 use super::fitdata::{self, FitData, FitDataOptions};
-use crate::timedomain::core::newmark::{Bodies, BodyLoads, NewmarkParams, Output, RunOptions, Simulator, StructuralSystem};
-use crate::timedomain::core::matrixfit::{MatrixFitError, MatrixFitOptions};
-use crate::timedomain::core::statespace::{FitOptions, RadiationModel};
 use super::synthesis::WaveRecord;
 use crate::C64;
 use crate::error::{Error, Result};
-use crate::structure::Bridge;
 use crate::frames::rotation_z;
-use crate::structure::rigid;
-use crate::hydro::{HydroDatabase, WamitConvention};
-use crate::statistics::sea_response::PontoonDragState;
 use crate::frequency::modal::{Mode, generalized_symmetric};
 use crate::frequency::response::Response;
 use crate::hydro::PontoonHydro;
+use crate::hydro::{HydroDatabase, WamitConvention};
+use crate::statistics::sea_response::PontoonDragState;
+use crate::structure::Bridge;
+use crate::structure::rigid;
+use crate::timedomain::core::decay::{DecayEstimate, decay_test};
+use crate::timedomain::core::matrixfit::{MatrixFitError, MatrixFitOptions};
+use crate::timedomain::core::newmark::{
+    Bodies, BodyLoads, NewmarkParams, Output, RunOptions, Simulator, StructuralSystem,
+};
+use crate::timedomain::core::statespace::{FitOptions, RadiationModel};
 use crate::waves::SeaState;
 
 /// Options of the modal reduction and the radiation fit.

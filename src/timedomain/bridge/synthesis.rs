@@ -25,13 +25,13 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
 use super::reduced::ReducedBridge;
-use crate::timedomain::core::signal::fft_in_place;
 use crate::C64;
 use crate::error::{Error, Result};
-use crate::structure::Bridge;
-use crate::statistics::sea_response::sea_directions;
 use crate::hydro::PontoonHydro;
 use crate::numeric::quadrature_weights;
+use crate::statistics::sea_response::sea_directions;
+use crate::structure::Bridge;
+use crate::timedomain::core::signal::fft_in_place;
 use crate::waves::{Current, SeaState, intrinsic_frequency, particle_velocity, wave_number, wave_number_in_current};
 
 /// Amplitudes of the wave components.

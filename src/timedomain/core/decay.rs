@@ -76,7 +76,11 @@ pub fn decay_test(
 ) -> Result<(DecayEstimate, Output)> {
     let norm2 = shape.norm_squared();
     if shape.len() != sim.n_dof() || norm2.is_nan() || norm2 <= 0.0 {
-        return Err(Error::input("decay test", "shape", format!("must be a non-zero vector of {} entries", sim.n_dof())));
+        return Err(Error::input(
+            "decay test",
+            "shape",
+            format!("must be a non-zero vector of {} entries", sim.n_dof()),
+        ));
     }
     let r = response.cloned().unwrap_or_else(|| shape / norm2);
     let row = DMatrix::from_row_slice(1, r.len(), r.as_slice());

@@ -23,12 +23,7 @@ fn unit_moments(theta: f64) -> [f64; 4] {
         [c0, c1, s0, s1]
     } else {
         let (s, c) = theta.sin_cos();
-        [
-            s / theta,
-            s / theta + (c - 1.0) / t2,
-            (1.0 - c) / theta,
-            (s - theta * c) / t2,
-        ]
+        [s / theta, s / theta + (c - 1.0) / t2, (1.0 - c) / theta, (s - theta * c) / t2]
     }
 }
 

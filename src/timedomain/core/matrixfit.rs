@@ -116,13 +116,23 @@ impl MatrixMemory {
     /// Fits K(iω) = B + iω(A − A∞) of `data` (all entries) with common poles; the starting
     /// poles are spread over the data up to `omega_band` [rad/s] (the database band, without a
     /// continuation).
-    pub fn fit(data: &RadiationData, a_inf: &DMatrix<f64>, omega_band: f64, knots: &[f64], opts: &MatrixFitOptions) -> Result<Self> {
+    pub fn fit(
+        data: &RadiationData,
+        a_inf: &DMatrix<f64>,
+        omega_band: f64,
+        knots: &[f64],
+        opts: &MatrixFitOptions,
+    ) -> Result<Self> {
         let n = data.n_dof();
         if a_inf.nrows() != n || a_inf.ncols() != n {
             return Err(Error::input("matrix fit", "a_inf", format!("must be {n}x{n}")));
         }
         if opts.pole_pairs == 0 || opts.iterations == 0 || !(opts.rank_tolerance >= 0.0) {
-            return Err(Error::input("matrix fit options", "pole_pairs/iterations", "need >= 1 and rank_tolerance >= 0"));
+            return Err(Error::input(
+                "matrix fit options",
+                "pole_pairs/iterations",
+                "need >= 1 and rank_tolerance >= 0",
+            ));
         }
         let scale = dof_scale(data, a_inf);
         let entries: Vec<(usize, usize)> = (0..n).flat_map(|j| (0..=j).map(move |i| (i, j))).collect();
@@ -140,9 +150,8 @@ impl MatrixMemory {
             .map(|&x| if knots.iter().any(|w| (w - x).abs() <= 1e-9 * x) { opts.knot_weight } else { 1.0 })
             .collect();
         let (poles, coeffs, ls_error) = fit_common(omega, &row_weight, &f, omega_band, opts)?;
-        let peak = (0..omega.len())
-            .map(|k| f.row(k).iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt())
-            .fold(0.0, f64::max);
+        let peak =
+            (0..omega.len()).map(|k| f.row(k).iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt()).fold(0.0, f64::max);
         let mut terms = Vec::with_capacity(poles.len());
         let mut col = 0;
         for p in &poles {
@@ -250,7 +259,8 @@ impl MatrixMemory {
                 }
             }
         }
-        let mut out = MatrixFitError { matrix: if peak > 0.0 { err / peak } else { 0.0 }, block: 0.0, block_pair: (0, 0) };
+        let mut out =
+            MatrixFitError { matrix: if peak > 0.0 { err / peak } else { 0.0 }, block: 0.0, block_pair: (0, 0) };
         for q in 0..n_body {
             for p in 0..n_body {
                 let den = (blk_peak[(p, p)] * blk_peak[(q, q)]).sqrt();
@@ -334,9 +344,16 @@ fn truncate(pole: C64, real: bool, residue: &DMatrix<C64>, scale: &[f64], thresh
 
 /// Common-pole vector fit of the columns of `f` (K frequencies × M entries). Returns the poles,
 /// the basis coefficients (N × M, the basis of [`vecfit`]) and the relative LS error.
-fn fit_common(omega: &[f64], weight: &[f64], f: &DMatrix<C64>, band: f64, opts: &MatrixFitOptions) -> Result<(Vec<Pole>, DMatrix<f64>, f64)> {
+fn fit_common(
+    omega: &[f64],
+    weight: &[f64],
+    f: &DMatrix<C64>,
+    band: f64,
+    opts: &MatrixFitOptions,
+) -> Result<(Vec<Pole>, DMatrix<f64>, f64)> {
     let s: Vec<C64> = omega.iter().map(|w| C64::new(0.0, *w)).collect();
-    let mut poles = vecfit::initial_poles(&[omega[0], band.min(*omega.last().expect("non-empty"))], 2 * opts.pole_pairs);
+    let mut poles =
+        vecfit::initial_poles(&[omega[0], band.min(*omega.last().expect("non-empty"))], 2 * opts.pole_pairs);
     let f_norm = f.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
     if f_norm == 0.0 {
         return Err(Error::Numerical("matrix fit: all kernels vanish".into()));
@@ -638,9 +655,12 @@ mod tests {
     /// 3 × 3 symmetric K(s) = Σ R_n/(s − p_n) + c.c. with two pairs and one real pole.
     fn exact(s: C64) -> DMatrix<C64> {
         let poles = [C64::new(-0.1, 0.8), C64::new(-0.3, 1.7)];
-        let r1 = DMatrix::from_row_slice(3, 3, &[2.0, 0.5, 0.1, 0.5, 1.0, 0.2, 0.1, 0.2, 0.6]).map(|x| C64::new(x, 0.3 * x));
-        let r2 = DMatrix::from_row_slice(3, 3, &[1.0, -0.4, 0.0, -0.4, 1.5, 0.3, 0.0, 0.3, 0.8]).map(|x| C64::new(0.5 * x, -x));
-        let r3 = DMatrix::from_row_slice(3, 3, &[0.5, 0.1, 0.1, 0.1, 0.4, 0.0, 0.1, 0.0, 0.3]).map(|x| C64::new(x, 0.0));
+        let r1 =
+            DMatrix::from_row_slice(3, 3, &[2.0, 0.5, 0.1, 0.5, 1.0, 0.2, 0.1, 0.2, 0.6]).map(|x| C64::new(x, 0.3 * x));
+        let r2 = DMatrix::from_row_slice(3, 3, &[1.0, -0.4, 0.0, -0.4, 1.5, 0.3, 0.0, 0.3, 0.8])
+            .map(|x| C64::new(0.5 * x, -x));
+        let r3 =
+            DMatrix::from_row_slice(3, 3, &[0.5, 0.1, 0.1, 0.1, 0.4, 0.0, 0.1, 0.0, 0.3]).map(|x| C64::new(x, 0.0));
         let mut k = r3 / (s + 0.6);
         for (p, r) in poles.iter().zip([r1, r2]) {
             k += &r / (s - p) + r.map(|z| z.conj()) / (s - p.conj());
@@ -662,7 +682,13 @@ mod tests {
             })
             .unzip();
         let data = RadiationData::new(omega, added, damping, Some(a_inf.clone())).unwrap();
-        let opts = MatrixFitOptions { pole_pairs: 3, iterations: 20, rank_tolerance: 0.0, zero_dc: false, ..Default::default() };
+        let opts = MatrixFitOptions {
+            pole_pairs: 3,
+            iterations: 20,
+            rank_tolerance: 0.0,
+            zero_dc: false,
+            ..Default::default()
+        };
         MatrixMemory::fit(&data, &a_inf, 3.0, &[], &opts).unwrap()
     }
 

@@ -113,7 +113,13 @@ impl BodyLoads for HarmonicLoad {
 
 /// Smooth half-cosine load ramp r(t) = ½(1 − cos(πt/T)) for t < T, 1 afterwards [T in s].
 pub fn ramp(t: f64, duration: f64) -> f64 {
-    if t >= duration { 1.0 } else if t <= 0.0 { 0.0 } else { 0.5 * (1.0 - (std::f64::consts::PI * t / duration).cos()) }
+    if t >= duration {
+        1.0
+    } else if t <= 0.0 {
+        0.0
+    } else {
+        0.5 * (1.0 - (std::f64::consts::PI * t / duration).cos())
+    }
 }
 
 /// Options of one simulation.
@@ -351,7 +357,15 @@ impl Simulator {
 
     /// One step to time `t` with ramp factor `r` (see the module documentation). No allocation.
     #[inline]
-    fn step<L: BodyLoads + ?Sized>(&mut self, st: &mut State, ws: &mut Workspace, loads: &mut L, t: f64, r: f64, correctors: usize) {
+    fn step<L: BodyLoads + ?Sized>(
+        &mut self,
+        st: &mut State,
+        ws: &mut Workspace,
+        loads: &mut L,
+        t: f64,
+        r: f64,
+        correctors: usize,
+    ) {
         let (n, h) = (self.n, self.dt);
         let (beta, gamma) = (self.params.beta, self.params.gamma);
         let (cu, cv) = (h * h * (0.5 - beta), h * (1.0 - gamma));
@@ -390,7 +404,15 @@ impl Simulator {
     /// Fixed-point treatment of f_nl given the linear acceleration `a`: v_b = v_b,lin + γh H f,
     /// starting from the previous step's f; adds M_eff⁻¹ Bᵀ f to `a` and leaves the consistent
     /// new body velocity in `ws.vb`.
-    fn add_nonlinear<L: BodyLoads + ?Sized>(&self, ws: &mut Workspace, a: &mut [f64], loads: &mut L, t: f64, r: f64, correctors: usize) {
+    fn add_nonlinear<L: BodyLoads + ?Sized>(
+        &self,
+        ws: &mut Workspace,
+        a: &mut [f64],
+        loads: &mut L,
+        t: f64,
+        r: f64,
+        correctors: usize,
+    ) {
         let (n, cav) = (self.n, self.params.gamma * self.dt);
         for ((t, x), ai) in ws.tmp.iter_mut().zip(&ws.x[n..2 * n]).zip(a.iter()) {
             *t = -x + cav * ai;
@@ -430,7 +452,16 @@ struct Workspace {
 impl Workspace {
     fn new(n: usize, n_b: usize, n_r: usize) -> Self {
         let z = |k| vec![0.0; k];
-        Self { x: z(2 * n + n_b), vb: z(n_b), vb_lin: z(n_b), f_nl: z(n_b), f_tmp: z(n_b), mu_hat: z(n_b), tmp: z(n), y: z(n_r) }
+        Self {
+            x: z(2 * n + n_b),
+            vb: z(n_b),
+            vb_lin: z(n_b),
+            f_nl: z(n_b),
+            f_tmp: z(n_b),
+            mu_hat: z(n_b),
+            tmp: z(n),
+            y: z(n_r),
+        }
     }
 }
 

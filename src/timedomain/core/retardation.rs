@@ -214,10 +214,8 @@ fn auto_exponent(omega: &[f64], data: &RadiationData, i: usize, j: usize) -> f64
 fn power_tail_transforms(big_omega: f64, exponents: &[f64], time: &[f64]) -> Vec<Vec<f64>> {
     const RATIO_MAX: f64 = 1000.0;
     const N_SEG: usize = 1000;
-    let nodes: Vec<f64> =
-        (0..=N_SEG).map(|j| big_omega * RATIO_MAX.powf(j as f64 / N_SEG as f64)).collect();
-    let f: Vec<Vec<f64>> =
-        exponents.iter().map(|&n| nodes.iter().map(|w| (big_omega / w).powf(n)).collect()).collect();
+    let nodes: Vec<f64> = (0..=N_SEG).map(|j| big_omega * RATIO_MAX.powf(j as f64 / N_SEG as f64)).collect();
+    let f: Vec<Vec<f64>> = exponents.iter().map(|&n| nodes.iter().map(|w| (big_omega / w).powf(n)).collect()).collect();
     let w_end = big_omega * RATIO_MAX;
     let mut out = vec![vec![0.0; time.len()]; exponents.len()];
     let mut row = vec![0.0; nodes.len()];
@@ -295,13 +293,20 @@ pub fn kramers_kronig(data: &RadiationData, ret: &Retardation) -> KkCheck {
         None => DMatrix::from_fn(n_b, n_b, |i, j| a_inf_kk[i + n_b * j]),
     };
     let rms = |f: &dyn Fn(usize) -> f64| ((0..omega.len()).map(|k| f(k).powi(2)).sum::<f64>() / nw).sqrt();
-    let a_rms: Vec<f64> =
-        (0..n_b * n_b).map(|col| rms(&|k| a_at(k, col) - a_inf[(col % n_b, col / n_b)])).collect();
+    let a_rms: Vec<f64> = (0..n_b * n_b).map(|col| rms(&|k| a_at(k, col) - a_inf[(col % n_b, col / n_b)])).collect();
     let terms = (0..n_b * n_b)
         .map(|col| {
             let (i, j) = (col % n_b, col / n_b);
             let err = rms(&|k| a_at(k, col) - a_inf[(i, j)] - a_kk[(k, col)]);
-            let ratio = |e: f64, r: f64| if r > 0.0 { e / r } else if e == 0.0 { 0.0 } else { f64::INFINITY };
+            let ratio = |e: f64, r: f64| {
+                if r > 0.0 {
+                    e / r
+                } else if e == 0.0 {
+                    0.0
+                } else {
+                    f64::INFINITY
+                }
+            };
             KkTerm {
                 i,
                 j,

@@ -145,13 +145,15 @@ impl RadiationModel {
         }
         let kernels = todo
             .into_par_iter()
-            .map(|(i, j, s)| fit_kernel(data.omega(), &s, opts).map(|(order, fit_error, rational)| KernelFit {
-                i,
-                j,
-                order,
-                fit_error,
-                rational,
-            }))
+            .map(|(i, j, s)| {
+                fit_kernel(data.omega(), &s, opts).map(|(order, fit_error, rational)| KernelFit {
+                    i,
+                    j,
+                    order,
+                    fit_error,
+                    rational,
+                })
+            })
             .collect::<Result<Vec<_>>>()?;
         Ok(Self { a_inf: a_inf.clone(), kernels, skipped, matrix: None })
     }
