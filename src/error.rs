@@ -2,8 +2,9 @@
 
 use std::path::PathBuf;
 
-/// Every failure the library reports. User-input problems are [`Error::Input`] or
-/// [`Error::Parse`], which the CLI maps to exit code 2.
+/// Every failure the library reports. Every variant but [`Error::Numerical`] is a problem of the
+/// user's input (a file, a field, a usage, a path): [`Error::is_user_error`] is true for them and
+/// the CLI exits with code 2; a numerical failure exits with code 1.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// A value in an input file is invalid (unknown key, negative mass, out of range...).

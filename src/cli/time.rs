@@ -3,28 +3,20 @@
 //! decay test.
 
 use super::ModelArgs;
-use super::stats::{default_seastates, stats_table};
-use floatbridge::frequency::modal;
-use floatbridge::frequency::response::{self, Quantity, Response};
-use floatbridge::frequency::solve::{self};
+use super::stats::default_seastates;
+use floatbridge::frequency::response::{self, Quantity};
 use floatbridge::hydro::PontoonHydro;
-use floatbridge::report::output::{CsvTable, fmt_f64};
-use floatbridge::report::plot::{Figure, Panel, Series};
-use floatbridge::statistics::relative_std_sampling_error;
-use floatbridge::statistics::sea_response::{self, DragOptions};
+use floatbridge::report::timedomain::{self as out, CompareFigure};
 use floatbridge::structure::Bridge;
+use floatbridge::timedomain::bridge::driver::RunConfig;
 use floatbridge::timedomain::bridge::fitdata::{AInfSource, FitDataOptions};
-use floatbridge::timedomain::bridge::reduced::{
-    self as td, BridgeLoads, DragModel, ReducedBridge, ReductionOptions, RunConfig, Simulation,
-};
-use floatbridge::timedomain::bridge::synthesis::{Amplitudes, SynthesisOptions, WaveRecord};
-use floatbridge::timedomain::core::signal::{SeriesStats, harmonic_fit, series_stats, welch};
+use floatbridge::timedomain::bridge::reduced::{MatrixSummary, RadiationSummary, ReducedBridge, ReductionOptions};
+use floatbridge::timedomain::verify::{self, Drag, Models, RegularWave, SeaStateRun};
 use floatbridge::timedomain::{FitOptions, MatrixFitOptions, NewmarkParams};
 use floatbridge::waves::{SeaState, SeaStates};
-use floatbridge::{C64, Error, Result};
-use std::f64::consts::PI;
+use floatbridge::{Error, Result};
 use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
 /// Source of A∞.
@@ -191,9 +183,23 @@ pub fn run(args: &Args) -> Result<()> {
     };
     let t0 = Instant::now();
     let bridge = args.model.bridge()?;
-    select_series(&args.series, &response::standard_set(&bridge))?;
+    let series = response::select(&args.series, &response::standard_set(&bridge))
+        .map_err(|e| Error::Usage(format!("--series: {e}")))?;
     let hydro = PontoonHydro::load(&bridge)?;
-    let opts = ReductionOptions {
+    let opts = reduction_options(args);
+    let model = ReducedBridge::build(&bridge, &hydro, &opts)?;
+    report_model(&model, t0.elapsed().as_secs_f64());
+    let run = Run { args, bridge: &bridge, hydro: &hydro, model: &model, series: &series };
+    match (sea, args.regular_period, &args.decay) {
+        (Some(sea), ..) => run.irregular(sea),
+        (None, Some(period), _) => run.regular(period),
+        (None, None, Some(key)) => run.decay(key),
+        _ => Err(Error::Usage("give exactly one of --case, --regular-period and --decay".into())),
+    }
+}
+
+fn reduction_options(args: &Args) -> ReductionOptions {
+    ReductionOptions {
         omega_max: args.omega_max,
         n_modes: args.modes,
         static_correction: !args.no_static_correction,
@@ -211,14 +217,6 @@ pub fn run(args: &Args) -> Result<()> {
             ..Default::default()
         },
         matrix_fit: MatrixFitOptions { pole_pairs: args.fit_poles, ..Default::default() },
-    };
-    let model = ReducedBridge::build(&bridge, &hydro, &opts)?;
-    report_model(&model, t0.elapsed().as_secs_f64());
-    match (sea, args.regular_period, &args.decay) {
-        (Some(sea), ..) => run_irregular(args, &bridge, &hydro, &model, sea),
-        (None, Some(period), _) => run_regular(args, &bridge, &hydro, &model, period),
-        (None, None, Some(key)) => run_decay(args, &bridge, &hydro, &model, key),
-        _ => Err(Error::Usage("give exactly one of --case, --regular-period and --decay".into())),
     }
 }
 
@@ -242,7 +240,7 @@ fn report_model(model: &ReducedBridge, seconds: f64) {
     );
 }
 
-fn report_kernel_fit(s: &td::RadiationSummary) {
+fn report_kernel_fit(s: &RadiationSummary) {
     println!(
         "radiation memory: {} kernels, {} states; fit error {:.2e} in the database band (to {:.2} rad/s), {:.2e} with the causal continuation (to {:.2} rad/s); passivity {:+.2e} at {:.2} rad/s",
         s.kernels,
@@ -262,7 +260,7 @@ fn report_kernel_fit(s: &td::RadiationSummary) {
     }
 }
 
-fn report_matrix_fit(s: &td::RadiationSummary, m: &td::MatrixSummary) {
+fn report_matrix_fit(s: &RadiationSummary, m: &MatrixSummary) {
     println!(
         "radiation memory (coupled, common poles): {} poles, {} states; matrix-norm fit error {:.2e} in the database band (to {:.2} rad/s), {:.2e} with the continuation (to {:.2} rad/s); worst pontoon-pair block {:.2e} (pontoons {}, {}); passivity {:+.2e} at {:.2} rad/s",
         m.poles,
@@ -309,452 +307,168 @@ fn run_config(args: &Args, duration: f64) -> RunConfig {
     }
 }
 
-/// Runs the simulation with a progress bar; returns it with the wall time.
-fn simulate(
-    model: &ReducedBridge,
-    loads: &mut BridgeLoads,
-    resp: &[Response],
-    cfg: &RunConfig,
-) -> Result<(Simulation, f64)> {
-    let rmat = model.response_matrix(resp);
-    let pb = progress_bar("simulating");
-    let mut progress = |done: usize, total: usize| {
-        pb.set_length(total as u64);
-        pb.set_position(done as u64);
-    };
-    let t = Instant::now();
-    let sim = td::simulate(model, loads, &rmat, cfg, Some(&mut progress));
-    pb.finish_and_clear();
-    Ok((sim?, t.elapsed().as_secs_f64()))
-}
-
-fn run_irregular(
-    args: &Args,
-    bridge: &Bridge,
-    hydro: &PontoonHydro,
-    model: &ReducedBridge,
-    sea: &SeaState,
-) -> Result<()> {
-    let case = sea.id.as_str();
-    let drag_arg = args.drag.unwrap_or(DragArg::Nonlinear);
-    let cfg = run_config(args, args.duration.unwrap_or(10800.0));
-    cfg.validate()?;
-    // Frequency domain: displacement-only responses (what the time domain samples) and the full ones.
-    let full = response::standard_set(bridge);
-    let k_only = td::stiffness_only(&full);
-    let n_r = full.len();
-    let both: Vec<Response> = k_only.iter().chain(&full).cloned().collect();
-    let t = Instant::now();
-    let drag_opts = DragOptions { enabled: drag_arg != DragArg::None, ..Default::default() };
-    let fd = sea_response::analyse(
-        bridge,
-        hydro,
-        &both,
-        sea,
-        &sea_response::omega_grid(bridge),
-        args.dir_offset,
-        &drag_opts,
-    )?;
-    let fd_seconds = t.elapsed().as_secs_f64();
-    println!(
-        "frequency domain (case {case}, drag {}): {:.2} s",
-        if drag_opts.enabled { "linearised" } else { "none" },
-        fd_seconds
-    );
-
-    let t = Instant::now();
-    let synth = SynthesisOptions {
-        length: cfg.lead_in + cfg.duration,
-        seed: args.seed,
-        offset_deg: args.dir_offset,
-        amplitudes: if args.rayleigh { Amplitudes::Rayleigh } else { Amplitudes::Deterministic },
-        ..Default::default()
-    };
-    let waves = WaveRecord::irregular(model, bridge, hydro, sea, &synth)?;
-    println!(
-        "wave synthesis: {} components, repeat period {:.0} s, {:.2} s",
-        waves.n_components(),
-        waves.repeat_period(),
-        t.elapsed().as_secs_f64()
-    );
-    let drag = match drag_arg {
-        DragArg::Nonlinear => DragModel::Nonlinear,
-        DragArg::Linearised => DragModel::Linearised(fd.drag.pontoons.clone()),
-        DragArg::None => DragModel::Off,
-    };
-    let mut loads = BridgeLoads::new(model, &waves, drag, model.mean_current(Some(sea)))?;
-    let (sim, wall) = simulate(model, &mut loads, &k_only, &cfg)?;
-    let steps = ((cfg.lead_in + cfg.duration) / cfg.dt).round();
-    println!(
-        "time domain: {:.0} s simulated at dt = {} s ({steps:.0} steps) in {wall:.2} s ({:.0} steps/s); ratio to the frequency domain {:.1}",
-        cfg.lead_in + cfg.duration,
-        cfg.dt,
-        steps / wall,
-        wall / fd_seconds
-    );
-    let td_stats = all_stats(&sim)?;
-    let eta = series_stats(&sim.elevation, sim.sample_dt)?;
-    println!("wave elevation at the origin: std {:.4} m (target Hs/4 = {:.4} m)", eta.std, sea.spectrum.hs() / 4.0);
-
-    let mut cmp = compare_table();
-    let mut ratios: Vec<(Quantity, f64)> = Vec::new();
-    let mut eps_all = Vec::with_capacity(n_r);
-    for (r, resp) in k_only.iter().enumerate() {
-        let fd_std = fd.stats[r].std;
-        let eps = relative_std_sampling_error(&fd.omegas, &fd.spectra[r], cfg.duration).unwrap_or(f64::NAN);
-        eps_all.push(eps);
-        let ratio = td_stats[r].std / fd_std;
-        if fd_std > 0.0 && fd_std > 1e-9 * fd.stats.iter().map(|s| s.std).fold(0.0, f64::max) {
-            ratios.push((resp.quantity, ratio));
-        }
-        cmp.push_row([
-            case.to_string(),
-            resp.quantity.name().into(),
-            resp.position.clone(),
-            resp.unit().into(),
-            fmt_f64(fd_std),
-            fmt_f64(fd.stats[n_r + r].std),
-            fmt_f64(td_stats[r].std),
-            fmt_f64(ratio),
-            fmt_f64(eps),
-            fmt_f64((ratio - 1.0) / eps),
-            fmt_f64(fd.mean[r]),
-            fmt_f64(td_stats[r].mean),
-            fmt_f64(fd.stats[r].tz_s),
-            fmt_f64(td_stats[r].tz_s),
-        ]);
+fn drag_of(arg: DragArg) -> Drag {
+    match arg {
+        DragArg::Nonlinear => Drag::Nonlinear,
+        DragArg::Linearised => Drag::Linearised,
+        DragArg::None => Drag::None,
     }
-    println!("time/frequency-domain std ratio:");
-    print_ratio_summary(&ratios, drag_arg);
-    let spectra = write_common(args, case, &k_only, &sim, &td_stats)?;
-    cmp.write(&args.out.join("compare.csv"))?;
-    let fd_spectra: Vec<(Vec<f64>, Vec<f64>)> =
-        fd.spectra[..n_r].iter().map(|s| (fd.omegas.clone(), s.clone())).collect();
-    compare_figure(
-        &format!("case {case}: time domain ({drag_arg:?} drag) vs frequency domain"),
-        &k_only,
-        &fd.stats.iter().map(|s| s.std).collect::<Vec<_>>(),
-        &eps_all,
-        &td_stats,
-        &fd_spectra,
-        &spectra,
-        &args.out,
-    )?;
-    println!("wrote {}/series.csv, stats.csv, spectra.csv, compare.csv, compare.svg", args.out.display());
-    Ok(())
 }
 
-fn compare_table() -> CsvTable {
-    CsvTable::new([
-        "case",
-        "response",
-        "position",
-        "unit",
-        "fd_std",
-        "fd_std_full",
-        "td_std",
-        "ratio",
-        "sampling_error",
-        "z",
-        "fd_mean",
-        "td_mean",
-        "fd_tz_s",
-        "td_tz_s",
-    ])
+/// One `time` run: the arguments, the model and the selected output series.
+struct Run<'a> {
+    args: &'a Args,
+    bridge: &'a Bridge,
+    hydro: &'a PontoonHydro,
+    model: &'a ReducedBridge,
+    series: &'a [usize],
+}
+
+impl Run<'_> {
+    fn models(&self) -> Models<'_> {
+        Models { bridge: self.bridge, hydro: self.hydro, reduced: self.model }
+    }
+
+    fn irregular(&self, sea: &SeaState) -> Result<()> {
+        let (args, case) = (self.args, sea.id.as_str());
+        let drag = args.drag.unwrap_or(DragArg::Nonlinear);
+        let cfg = run_config(args, args.duration.unwrap_or(10800.0));
+        let run = SeaStateRun {
+            seed: args.seed,
+            rayleigh: args.rayleigh,
+            direction_offset_deg: args.dir_offset,
+            drag: drag_of(drag),
+        };
+        let full = response::standard_set(self.bridge);
+        let pb = progress_bar("simulating");
+        let mut progress = |done: usize, total: usize| {
+            pb.set_length(total as u64);
+            pb.set_position(done as u64);
+        };
+        let c = verify::sea_state(self.models(), &full, sea, &run, &cfg, Some(&mut progress));
+        pb.finish_and_clear();
+        let c = c?;
+        let [fd_s, synth_s, td_s] = c.wall_s;
+        let drag_fd = if drag == DragArg::None { "none" } else { "linearised" };
+        println!("frequency domain (case {case}, drag {drag_fd}): {fd_s:.2} s");
+        println!(
+            "wave synthesis: {} components, repeat period {:.0} s, {synth_s:.2} s",
+            c.components.0, c.components.1
+        );
+        let steps = ((cfg.lead_in + cfg.duration) / cfg.dt).round();
+        println!(
+            "time domain: {:.0} s simulated at dt = {} s ({steps:.0} steps) in {td_s:.2} s ({:.0} steps/s); ratio to the frequency domain {:.1}",
+            cfg.lead_in + cfg.duration,
+            cfg.dt,
+            steps / td_s,
+            td_s / fd_s
+        );
+        println!(
+            "wave elevation at the origin: std {:.4} m (target Hs/4 = {:.4} m)",
+            c.elevation.std,
+            sea.spectrum.hs() / 4.0
+        );
+        let ratios: Vec<(Quantity, f64)> = (0..c.rows.len())
+            .filter(|&r| c.significant(r))
+            .map(|r| (c.responses[r].quantity, c.rows[r].ratio()))
+            .collect();
+        println!("time/frequency-domain std ratio:");
+        print_ratio_summary(&ratios, drag);
+        let dir = &args.out;
+        let td_spectra =
+            out::write_records(dir, case, &c.responses, &c.simulation, &c.stats, self.series, args.welch_segment)?;
+        out::write_sea_comparison(dir, case, &c)?;
+        let n_r = c.responses.len();
+        let fd = &c.frequency_domain;
+        let fig = CompareFigure {
+            title: format!("case {case}: time domain ({drag:?} drag) vs frequency domain"),
+            responses: &c.responses,
+            fd_std: c.rows.iter().map(|r| r.fd_std).collect(),
+            sampling_error: c.rows.iter().map(|r| r.sampling_error).collect(),
+            td: &c.stats,
+            fd_spectra: fd.spectra[..n_r].iter().map(|s| (fd.omegas.clone(), s.clone())).collect(),
+            td_spectra: &td_spectra,
+        };
+        out::write_compare_figure(&dir.join("compare.svg"), &fig)?;
+        println!("wrote {}/series.csv, stats.csv, spectra.csv, compare.csv, compare.svg", dir.display());
+        Ok(())
+    }
+
+    fn regular(&self, period: f64) -> Result<()> {
+        let args = self.args;
+        let drag = args.drag.unwrap_or(DragArg::None);
+        let cfg = run_config(args, args.duration.unwrap_or(20.0 * period));
+        let wave =
+            RegularWave { period, amplitude: args.regular_amplitude, direction_deg: args.dir, drag: drag_of(drag) };
+        let full = response::standard_set(self.bridge);
+        let pb = progress_bar("simulating");
+        let mut progress = |done: usize, total: usize| {
+            pb.set_length(total as u64);
+            pb.set_position(done as u64);
+        };
+        let c = verify::regular_wave(self.models(), &full, &wave, &cfg, Some(&mut progress));
+        pb.finish_and_clear();
+        let c = c?;
+        println!(
+            "regular wave T = {period} s, a = {} m, θ = {} deg, drag {drag:?}: simulated in {:.2} s",
+            args.regular_amplitude, args.dir, c.wall_s
+        );
+        let ratios: Vec<(Quantity, f64)> = (0..c.rows.len())
+            .filter(|&r| c.significant(r))
+            .map(|r| (c.responses[r].quantity, c.rows[r].ratio()))
+            .collect();
+        println!("steady-state amplitude / RAO:");
+        print_ratio_summary(&ratios, drag);
+        let label = format!("T{period}");
+        let dir = &args.out;
+        let td_spectra =
+            out::write_records(dir, &label, &c.responses, &c.simulation, &c.stats, self.series, args.welch_segment)?;
+        out::write_regular_comparison(dir, &label, period, &c)?;
+        let n_r = c.responses.len();
+        let fig = CompareFigure {
+            title: format!("regular wave T = {period} s"),
+            responses: &c.responses,
+            fd_std: c.rows.iter().map(|r| r.fd.norm() / std::f64::consts::SQRT_2).collect(),
+            sampling_error: vec![0.0; n_r],
+            td: &c.stats,
+            fd_spectra: vec![(Vec::new(), Vec::new()); n_r],
+            td_spectra: &td_spectra,
+        };
+        out::write_compare_figure(&dir.join("compare.svg"), &fig)?;
+        println!("wrote {}/regular.csv, series.csv, stats.csv, spectra.csv, compare.csv, compare.svg", dir.display());
+        Ok(())
+    }
+
+    fn decay(&self, key: &str) -> Result<()> {
+        let args = self.args;
+        let c = verify::decay(self.models(), key, args.duration, args.dt).map_err(|e| match e {
+            Error::Input { message, .. } => Error::Usage(format!("--decay: {message}")),
+            e => e,
+        })?;
+        let (m, e) = (&c.mode, &c.estimate);
+        println!("modal analysis: {:.2} s", c.wall_s[0]);
+        println!("decay test of {} ({:.0} s simulated in {:.2} s):", m.label, c.duration, c.wall_s[1]);
+        println!(
+            "  period: time domain {:.3} s, modal damped {:.3} s (ratio {:.4}), modal undamped {:.3} s",
+            e.period,
+            m.damped_period,
+            e.period / m.damped_period,
+            m.period
+        );
+        println!(
+            "  damping ratio: time domain {:.4}, modal {:.4} ({} cycles)",
+            e.damping_ratio, m.damping_ratio, e.cycles
+        );
+        out::write_decay(&args.out, &c)?;
+        println!("wrote {}/decay.csv and decay_summary.csv", args.out.display());
+        Ok(())
+    }
 }
 
 /// Mean TD/FD std ratio per response quantity.
 fn print_ratio_summary(ratios: &[(Quantity, f64)], drag: DragArg) {
     println!("  per response type ({drag:?} drag; mean, min, max):");
-    for q in Quantity::ALL {
-        let r: Vec<f64> = ratios.iter().filter(|(x, _)| *x == q).map(|(_, v)| *v).collect();
-        if r.is_empty() {
-            continue;
-        }
-        let mean = r.iter().sum::<f64>() / r.len() as f64;
-        let (lo, hi) = r.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
-        println!("  {:>4}: {mean:.4} ({lo:.4} … {hi:.4}), {} positions", q.name(), r.len());
+    for (q, mean, lo, hi, n) in verify::ratio_summary(ratios) {
+        println!("  {:>4}: {mean:.4} ({lo:.4} … {hi:.4}), {n} positions", q.name());
     }
-}
-
-fn all_stats(sim: &Simulation) -> Result<Vec<SeriesStats>> {
-    (0..sim.values.ncols()).map(|r| series_stats(sim.values.column(r).as_slice(), sim.sample_dt)).collect()
-}
-
-/// Writes series.csv, stats.csv and spectra.csv; returns the Welch spectra per response.
-fn write_common(
-    args: &Args,
-    case: &str,
-    resp: &[Response],
-    sim: &Simulation,
-    stats: &[SeriesStats],
-) -> Result<Vec<(Vec<f64>, Vec<f64>)>> {
-    let mut st = stats_table();
-    for (r, s) in resp.iter().zip(stats) {
-        st.push_row([
-            case.to_string(),
-            r.quantity.name().into(),
-            r.position.clone(),
-            r.unit().into(),
-            fmt_f64(s.std),
-            fmt_f64(s.tz_s),
-            fmt_f64(s.max_abs_dev),
-            fmt_f64(s.mean),
-        ]);
-    }
-    st.write(&args.out.join("stats.csv"))?;
-    let n = sim.time.len();
-    let want = ((args.welch_segment / sim.sample_dt).round() as usize).max(8);
-    let mut segment = want.next_power_of_two();
-    if segment > want * 3 / 2 {
-        segment /= 2;
-    }
-    while segment > n {
-        segment /= 2;
-    }
-    let omega_max = 3.0f64.min(PI / sim.sample_dt);
-    let mut sp = CsvTable::new(["case", "response", "position", "omega_rad_s", "density"]);
-    let mut spectra = Vec::with_capacity(resp.len());
-    for (r, rr) in resp.iter().enumerate() {
-        let w = welch(sim.values.column(r).as_slice(), sim.sample_dt, segment, omega_max)?;
-        for (o, d) in w.omega.iter().zip(&w.density) {
-            sp.push_row([case.to_string(), rr.quantity.name().into(), rr.position.clone(), fmt_f64(*o), fmt_f64(*d)]);
-        }
-        spectra.push((w.omega, w.density));
-    }
-    sp.write(&args.out.join("spectra.csv"))?;
-    write_series(&args.out.join("series.csv"), &args.series, resp, sim)?;
-    Ok(spectra)
-}
-
-/// Indices of the responses selected by `spec` (see `--series`).
-fn select_series(spec: &str, resp: &[Response]) -> Result<Vec<usize>> {
-    let mut out = Vec::new();
-    for item in spec.split(',').map(str::trim).filter(|s| !s.is_empty()) {
-        let hits: Vec<usize> = if item.eq_ignore_ascii_case("all") {
-            (0..resp.len()).collect()
-        } else if let Some((q, pos)) = item.split_once(':') {
-            let q =
-                Quantity::parse(q).ok_or_else(|| Error::Usage(format!("--series `{item}`: unknown quantity `{q}`")))?;
-            resp.iter()
-                .enumerate()
-                .filter(|(_, r)| r.quantity == q && r.position.eq_ignore_ascii_case(pos))
-                .map(|(i, _)| i)
-                .collect()
-        } else {
-            resp.iter().enumerate().filter(|(_, r)| r.position.eq_ignore_ascii_case(item)).map(|(i, _)| i).collect()
-        };
-        if hits.is_empty() {
-            let positions: std::collections::BTreeSet<&str> = resp.iter().map(|r| r.position.as_str()).collect();
-            return Err(Error::Usage(format!(
-                "--series `{item}`: no such response; positions: {}",
-                positions.into_iter().collect::<Vec<_>>().join(", ")
-            )));
-        }
-        out.extend(hits.into_iter().filter(|h| !out.contains(h)).collect::<Vec<_>>());
-    }
-    Ok(out)
-}
-
-fn write_series(path: &Path, spec: &str, resp: &[Response], sim: &Simulation) -> Result<()> {
-    let sel = select_series(spec, resp)?;
-    let header = ["time_s".to_string(), "eta_m".to_string()]
-        .into_iter()
-        .chain(sel.iter().map(|&i| format!("{}_{}_{}", resp[i].quantity.name(), resp[i].position, resp[i].unit())));
-    let mut t = CsvTable::new(header);
-    for (s, time) in sim.time.iter().enumerate() {
-        t.push_row(
-            [fmt_f64(*time), fmt_f64(sim.elevation[s])]
-                .into_iter()
-                .chain(sel.iter().map(|&i| fmt_f64(sim.values[(s, i)]))),
-        );
-    }
-    t.write(path)
-}
-
-/// compare.svg: TD/FD std ratio per response with the ±2σ sampling band (`eps` relative), and
-/// the spectra of YG, ZG, MZG at Pos3. Responses whose FD std is negligible (zero by symmetry)
-/// are left out of the ratio panel.
-#[allow(clippy::too_many_arguments)]
-fn compare_figure(
-    title: &str,
-    resp: &[Response],
-    fd_std: &[f64],
-    eps: &[f64],
-    td: &[SeriesStats],
-    fd_spectra: &[(Vec<f64>, Vec<f64>)],
-    td_spectra: &[(Vec<f64>, Vec<f64>)],
-    out: &Path,
-) -> Result<()> {
-    let mut fig = Figure::new(title, 2, 2);
-    let big = fd_std.iter().copied().fold(0.0, f64::max);
-    let shown: Vec<usize> = (0..resp.len()).filter(|&r| fd_std[r] > 1e-9 * big).collect();
-    let pts: Vec<(f64, f64)> = shown.iter().map(|&r| (r as f64, td[r].std / fd_std[r])).collect();
-    let n = resp.len() as f64;
-    let mut panel = Panel::xy("std ratio time / frequency domain", "response index (stats.csv order)", "ratio [-]");
-    if shown.iter().any(|&r| eps[r] > 0.0) {
-        let upper = shown.iter().map(|&r| (r as f64, 1.0 + 2.0 * eps[r])).collect();
-        let lower = shown.iter().map(|&r| (r as f64, 1.0 - 2.0 * eps[r])).collect();
-        panel = panel.with_series(Series::band("±2σ sampling", upper, lower));
-    }
-    fig.panels[0] =
-        panel.with_series(Series::line("1", vec![(0.0, 1.0), (n, 1.0)])).with_series(Series::markers("TD/FD", pts));
-    let picks: Vec<usize> = [(Quantity::YG, "Pos3"), (Quantity::ZG, "Pos3"), (Quantity::MZG, "Pos3")]
-        .iter()
-        .filter_map(|(q, p)| response::find(resp, *q, p).map(|x| x.0))
-        .collect();
-    for (k, &r) in picks.iter().enumerate() {
-        let fd: Vec<(f64, f64)> = fd_spectra[r].0.iter().copied().zip(fd_spectra[r].1.iter().copied()).collect();
-        let tdp: Vec<(f64, f64)> = td_spectra[r].0.iter().copied().zip(td_spectra[r].1.iter().copied()).collect();
-        fig.panels[k + 1] = Panel::xy(
-            format!("{} {} spectrum", resp[r].quantity.name(), resp[r].position),
-            "ω [rad/s]",
-            format!("S [{}²·s/rad]", resp[r].unit()),
-        )
-        .with_series(Series::line("frequency domain", fd))
-        .with_series(Series::line("time domain (Welch)", tdp));
-    }
-    fig.write_svg(&out.join("compare.svg"))
-}
-
-fn run_regular(args: &Args, bridge: &Bridge, hydro: &PontoonHydro, model: &ReducedBridge, period: f64) -> Result<()> {
-    let drag_arg = args.drag.unwrap_or(DragArg::None);
-    let omega = 2.0 * PI / period;
-    let cfg = run_config(args, args.duration.unwrap_or(20.0 * period));
-    cfg.validate()?;
-    let full = response::standard_set(bridge);
-    let k_only = td::stiffness_only(&full);
-    let n_r = full.len();
-    let both: Vec<Response> = k_only.iter().chain(&full).cloned().collect();
-    let rao = solve::raos(bridge, &both, &[period], &[args.dir])?;
-    let theta = (args.dir + bridge.model().analysis.direction_offset).to_radians();
-    let waves = WaveRecord::regular(model, bridge, hydro, omega, args.regular_amplitude, theta)?;
-    let drag = if drag_arg == DragArg::Nonlinear { DragModel::Nonlinear } else { DragModel::Off };
-    let mut loads = BridgeLoads::new(model, &waves, drag, vec![[0.0; 3]; model.drag.len()])?;
-    let (sim, wall) = simulate(model, &mut loads, &k_only, &cfg)?;
-    println!(
-        "regular wave T = {period} s, a = {} m, θ = {} deg, drag {drag_arg:?}: simulated in {wall:.2} s",
-        args.regular_amplitude, args.dir
-    );
-    let label = format!("T{period}");
-    let td_stats = all_stats(&sim)?;
-    let mut reg = CsvTable::new([
-        "response",
-        "position",
-        "unit",
-        "fd_amplitude",
-        "td_amplitude",
-        "ratio",
-        "fd_phase_deg",
-        "td_phase_deg",
-    ]);
-    let mut cmp = compare_table();
-    let mut ratios = Vec::new();
-    let scale = args.regular_amplitude;
-    let peak = (0..n_r).map(|r| rao.values[0][(r, 0)].norm()).fold(0.0, f64::max);
-    for (r, resp) in k_only.iter().enumerate() {
-        let fd: C64 = rao.values[0][(r, 0)] * scale;
-        let (x, _) = harmonic_fit(&sim.time, sim.values.column(r).as_slice(), omega)?;
-        let ratio = x.norm() / fd.norm();
-        if fd.norm() > 1e-9 * peak * scale {
-            ratios.push((resp.quantity, ratio));
-        }
-        reg.push_row([
-            resp.quantity.name().into(),
-            resp.position.clone(),
-            resp.unit().into(),
-            fmt_f64(fd.norm()),
-            fmt_f64(x.norm()),
-            fmt_f64(ratio),
-            fmt_f64(fd.arg().to_degrees()),
-            fmt_f64(x.arg().to_degrees()),
-        ]);
-        let fd_full = rao.values[0][(n_r + r, 0)].norm() * scale / 2f64.sqrt();
-        cmp.push_row([
-            label.clone(),
-            resp.quantity.name().into(),
-            resp.position.clone(),
-            resp.unit().into(),
-            fmt_f64(fd.norm() / 2f64.sqrt()),
-            fmt_f64(fd_full),
-            fmt_f64(td_stats[r].std),
-            fmt_f64(td_stats[r].std * 2f64.sqrt() / fd.norm()),
-            "0".into(),
-            "NaN".into(),
-            "0".into(),
-            fmt_f64(td_stats[r].mean),
-            fmt_f64(period),
-            fmt_f64(td_stats[r].tz_s),
-        ]);
-    }
-    println!("steady-state amplitude / RAO:");
-    print_ratio_summary(&ratios, drag_arg);
-    let spectra = write_common(args, &label, &k_only, &sim, &td_stats)?;
-    reg.write(&args.out.join("regular.csv"))?;
-    cmp.write(&args.out.join("compare.csv"))?;
-    let fd_std: Vec<f64> = (0..n_r).map(|r| rao.values[0][(r, 0)].norm() * scale / 2f64.sqrt()).collect();
-    let fd_lines: Vec<(Vec<f64>, Vec<f64>)> = fd_std.iter().map(|_| (Vec::new(), Vec::new())).collect();
-    compare_figure(
-        &format!("regular wave T = {period} s"),
-        &k_only,
-        &fd_std,
-        &vec![0.0; n_r],
-        &td_stats,
-        &fd_lines,
-        &spectra,
-        &args.out,
-    )?;
-    println!("wrote {}/regular.csv, series.csv, stats.csv, spectra.csv, compare.csv, compare.svg", args.out.display());
-    Ok(())
-}
-
-fn run_decay(args: &Args, bridge: &Bridge, hydro: &PontoonHydro, model: &ReducedBridge, key: &str) -> Result<()> {
-    // The modes whose frequency (with A∞) lies well inside the hydrodynamic database.
-    let top = 0.9 * hydro.omega_range().1;
-    let n_modes = model.omegas[..model.n_eigenmodes].iter().filter(|w| **w < top).count().clamp(1, 30);
-    let t = Instant::now();
-    let modes = modal::analyse_bridge(bridge, n_modes, true)?;
-    let mode = td::find_mode(&modes, key)?;
-    println!("modal analysis ({} modes): {:.2} s", modes.len(), t.elapsed().as_secs_f64());
-    let duration = args.duration.unwrap_or(30.0 * mode.damped_period);
-    let t = Instant::now();
-    let (est, out) = td::decay(model, &mode.shape, 1.0, duration, args.dt, NewmarkParams::default())?;
-    println!("decay test of {} ({:.0} s simulated in {:.2} s):", mode.label, duration, t.elapsed().as_secs_f64());
-    println!(
-        "  period: time domain {:.3} s, modal damped {:.3} s (ratio {:.4}), modal undamped {:.3} s",
-        est.period,
-        mode.damped_period,
-        est.period / mode.damped_period,
-        mode.period
-    );
-    println!(
-        "  damping ratio: time domain {:.4}, modal {:.4} ({} cycles)",
-        est.damping_ratio, mode.damping_ratio, est.cycles
-    );
-    let mut rec = CsvTable::new(["time_s", "amplitude"]);
-    for (s, t) in out.time.iter().enumerate() {
-        rec.push_row([fmt_f64(*t), fmt_f64(out.responses[(s, 0)])]);
-    }
-    rec.write(&args.out.join("decay.csv"))?;
-    let mut sum = CsvTable::new([
-        "label",
-        "modal_period_s",
-        "modal_damped_period_s",
-        "td_period_s",
-        "modal_damping_ratio",
-        "td_damping_ratio",
-        "cycles",
-    ]);
-    sum.push_row([
-        mode.label.clone(),
-        fmt_f64(mode.period),
-        fmt_f64(mode.damped_period),
-        fmt_f64(est.period),
-        fmt_f64(mode.damping_ratio),
-        fmt_f64(est.damping_ratio),
-        est.cycles.to_string(),
-    ]);
-    sum.write(&args.out.join("decay_summary.csv"))?;
-    println!("wrote {}/decay.csv and decay_summary.csv", args.out.display());
-    Ok(())
 }

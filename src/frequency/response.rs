@@ -10,6 +10,7 @@
 //! positive in tension). At End 1 and End 2 it is the force in the girder next to the support.
 
 use crate::C64;
+use crate::error::{Error, Result};
 use crate::structure::Bridge;
 use std::f64::consts::PI;
 
@@ -210,4 +211,38 @@ pub fn at_node(bridge: &Bridge, node: usize) -> Vec<Response> {
         .iter()
         .map(|&q| if q.is_force() { section_force(bridge, q, &name, node) } else { displacement(q, &name, node) })
         .collect()
+}
+
+/// Indices into `resp` of the responses selected by `spec`: comma-separated items, each a
+/// position (all responses there, e.g. `Pos3`), `QUANTITY:POSITION` (e.g. `MZG:Pos1`) or `all`;
+/// case-insensitive, duplicates removed, in the order given. An item that selects nothing is an
+/// error naming it and the known positions.
+pub fn select(spec: &str, resp: &[Response]) -> Result<Vec<usize>> {
+    let mut out: Vec<usize> = Vec::new();
+    for item in spec.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        let hits: Vec<usize> = if item.eq_ignore_ascii_case("all") {
+            (0..resp.len()).collect()
+        } else if let Some((q, pos)) = item.split_once(':') {
+            let q = Quantity::parse(q)
+                .ok_or_else(|| Error::input("response selection", item, format!("unknown quantity `{q}`")))?;
+            resp.iter()
+                .enumerate()
+                .filter(|(_, r)| r.quantity == q && r.position.eq_ignore_ascii_case(pos))
+                .map(|(i, _)| i)
+                .collect()
+        } else {
+            resp.iter().enumerate().filter(|(_, r)| r.position.eq_ignore_ascii_case(item)).map(|(i, _)| i).collect()
+        };
+        if hits.is_empty() {
+            let positions: std::collections::BTreeSet<&str> = resp.iter().map(|r| r.position.as_str()).collect();
+            let known = positions.into_iter().collect::<Vec<_>>().join(", ");
+            return Err(Error::input("response selection", item, format!("no such response; positions: {known}")));
+        }
+        for h in hits {
+            if !out.contains(&h) {
+                out.push(h);
+            }
+        }
+    }
+    Ok(out)
 }

@@ -136,11 +136,6 @@ impl System<'_> {
         Ok(g)
     }
 
-    /// Solves one frequency.
-    pub fn solve_frequency(&self, omega: f64) -> Result<FrequencySolution> {
-        self.solve_frequency_in(&mut Workspace::default(), omega)
-    }
-
     /// Solves one frequency using the scratch storage `ws` (reused across frequencies).
     pub fn solve_frequency_in(&self, ws: &mut Workspace, omega: f64) -> Result<FrequencySolution> {
         let rad = self.hydro.radiation(omega)?;

@@ -1,8 +1,9 @@
 //! Reports: result files written atomically ([`output`]), the SVG plotting layer ([`plot`]), the
-//! figures built from results ([`figures`]) and the Markdown comparisons with the paper
-//! ([`paper`]).
+//! figures built from results ([`figures`]), the Markdown comparisons with the paper
+//! ([`paper`]) and the result files of the time-domain checks ([`timedomain`]).
 
 pub mod figures;
 pub mod output;
 pub mod paper;
 pub mod plot;
+pub mod timedomain;

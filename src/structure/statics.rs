@@ -27,7 +27,8 @@ pub struct StaticLoad {
 
 /// Parses `Pos3:FZ=-6396` or `s=12:FY=-6101,FZ=-10` into loads.
 pub fn parse_load(spec: &str) -> Result<Vec<StaticLoad>> {
-    let bad = |m: &str| Error::Usage(format!("--load `{spec}`: {m} (expected e.g. Pos3:FZ=-6396 or s=12.0:FY=-6101)"));
+    let bad =
+        |m: &str| Error::input("static load", spec, format!("{m} (expected e.g. Pos3:FZ=-6396 or s=12.0:FY=-6101)"));
     let (at, comps) = spec.split_once(':').ok_or_else(|| bad("missing ':'"))?;
     let point = match at.strip_prefix("s=") {
         Some(v) => LoadPoint::Arc(v.trim().parse().map_err(|_| bad("arc position is not a number"))?),
@@ -67,10 +68,8 @@ pub fn load_vector(bridge: &Bridge, loads: &[StaticLoad]) -> Result<DVector<f64>
     for l in loads {
         let node = match &l.point {
             LoadPoint::Named(n) => bridge.named_node(n).ok_or_else(|| {
-                Error::Usage(format!(
-                    "--load: unknown position `{n}` (known: End1, End2, {})",
-                    bridge.positions.iter().map(|p| p.name.as_str()).collect::<Vec<_>>().join(", ")
-                ))
+                let known = bridge.positions.iter().map(|p| p.name.as_str()).collect::<Vec<_>>().join(", ");
+                Error::input("static load", n.as_str(), format!("unknown position (known: End1, End2, {known})"))
             })?,
             LoadPoint::Arc(s) => nearest_node(bridge, *s),
         };

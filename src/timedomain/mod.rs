@@ -1,9 +1,10 @@
 //! Time domain: Cummins' equation (paper Eq. 1) integrated by Newmark-β, with the radiation
 //! memory represented by fitted state-space models.
 //!
-//! Two rooms. [`core`] works on generic inputs (no dependence on the FE model or the hydrodynamic
+//! Three rooms. [`core`] works on generic inputs (no dependence on the FE model or the hydrodynamic
 //! reader); [`bridge`] builds the reduced bridge from the FE model and the pontoon databases,
-//! synthesises the wave loads and drives the simulation.
+//! synthesises the wave loads and drives the simulation; [`verify`] compares simulations with the
+//! frequency domain (regular wave vs RAO, sea state vs spectral analysis, decay vs modal analysis).
 //!
 //! Pipeline of [`core`]:
 //! 1. [`RadiationData`]: A(ω), B(ω) (and A∞ if known) of the n_b body DOFs.
@@ -20,6 +21,7 @@
 
 pub mod bridge;
 pub mod core;
+pub mod verify;
 
 pub use self::core::{
     Bodies, BodyLoads, DecayEstimate, FitOptions, HarmonicLoad, KernelFit, KkCheck, KkTerm, MatrixFitError,

@@ -10,22 +10,21 @@
 
 use crate::support::common;
 
-use std::f64::consts::PI;
 use std::sync::OnceLock;
 
 use floatbridge::frequency::modal;
 use floatbridge::frequency::response::{self, Quantity, Response};
-use floatbridge::frequency::solve::{self};
 use floatbridge::hydro::PontoonHydro;
 use floatbridge::model::ModelFile;
 use floatbridge::statistics::relative_std_sampling_error;
 use floatbridge::statistics::sea_response::{self, DragOptions, SeaResponse};
 use floatbridge::structure::Bridge;
-use floatbridge::timedomain::bridge::reduced::{
-    BridgeLoads, DragModel, ReducedBridge, ReductionOptions, RunConfig, Simulation, decay, simulate, stiffness_only,
-};
+use floatbridge::timedomain::bridge::driver::{RunConfig, Simulation, decay, simulate};
+use floatbridge::timedomain::bridge::loads::{BridgeLoads, DragModel};
+use floatbridge::timedomain::bridge::reduced::{ReducedBridge, ReductionOptions, stiffness_only};
 use floatbridge::timedomain::bridge::synthesis::{Amplitudes, SynthesisOptions, WaveRecord};
-use floatbridge::timedomain::core::signal::{harmonic_fit, series_stats};
+use floatbridge::timedomain::core::signal::series_stats;
+use floatbridge::timedomain::verify::{self, Drag, Models, RegularWave};
 use floatbridge::timedomain::{Bodies, FitOptions, NewmarkParams, NoLoads, RunOptions, Simulator, StructuralSystem};
 use floatbridge::waves::{SeaState, SeaStates};
 use nalgebra::{DMatrix, DVector};
@@ -67,35 +66,30 @@ const CHECKED: [(Quantity, &str); 10] = [
 
 fn checked_responses(bridge: &Bridge) -> Vec<Response> {
     let all = response::standard_set(bridge);
-    let picked: Vec<Response> = CHECKED.iter().map(|(q, p)| response::find(&all, *q, p).unwrap().1.clone()).collect();
-    stiffness_only(&picked)
+    CHECKED.iter().map(|(q, p)| response::find(&all, *q, p).unwrap().1.clone()).collect()
 }
 
 /// Largest relative amplitude error and phase error [deg] of the steady state against the RAOs
-/// at `periods` for the model `m`, printing each.
+/// at `periods` for the model `m` (the library's regular-wave check), printing each.
 fn rao_errors(m: &ReducedBridge, periods: &[f64], verbose: bool) -> (f64, f64) {
     let f = fixture();
     let resp = checked_responses(&f.bridge);
-    let rao = solve::raos(&f.bridge, &resp, periods, &[-90.0]).unwrap();
-    let rmat = m.response_matrix(&resp);
     let (mut amp_err, mut phase_err) = (0.0f64, 0.0f64);
-    for (i, &w) in rao.omegas.iter().enumerate() {
-        let waves = WaveRecord::regular(m, &f.bridge, &f.hydro, w, 1.0, (-90.0f64).to_radians()).unwrap();
-        let mut loads = BridgeLoads::new(m, &waves, DragModel::Off, vec![[0.0; 3]; 8]).unwrap();
-        let period = 2.0 * PI / w;
+    for &period in periods {
+        let wave = RegularWave { period, amplitude: 1.0, direction_deg: -90.0, drag: Drag::None };
         let cfg = RunConfig { lead_in: 400.0, duration: 10.0 * period, output_dt: 0.05, ..Default::default() };
-        let sim = simulate(m, &mut loads, &rmat, &cfg, None).unwrap();
-        for (r, resp) in resp.iter().enumerate() {
-            let (x, _) = harmonic_fit(&sim.time, sim.values.column(r).as_slice(), w).unwrap();
-            let h = rao.values[i][(r, 0)];
-            let (ea, ep) = (x.norm() / h.norm() - 1.0, (x / h).arg().to_degrees());
+        let c =
+            verify::regular_wave(Models { bridge: &f.bridge, hydro: &f.hydro, reduced: m }, &resp, &wave, &cfg, None)
+                .unwrap();
+        for (resp, row) in c.responses.iter().zip(&c.rows) {
+            let (ea, ep) = (row.ratio() - 1.0, row.phase_error_deg());
             if verbose {
                 println!(
                     "T = {period:5.2} s {:>4} {:>5}: RAO {:.4e}, TD {:.4e}, error {:+.3} %, phase {:+.2} deg",
                     resp.quantity.name(),
                     resp.position,
-                    h.norm(),
-                    x.norm(),
+                    row.fd.norm(),
+                    row.td.norm(),
                     100.0 * ea,
                     ep
                 );

@@ -32,7 +32,7 @@ fn bad_input_is_a_named_error_with_exit_code_2() {
     assert_user_error(&["--case", "532", "--duration", "-5", "--out", d], "--duration");
     assert_user_error(&["--case", "532", "--dt", "0", "--out", d], "--dt");
     assert_user_error(&["--case", "532", "--series", "XX:Pos3", "--out", d], "unknown quantity `XX`");
-    assert_user_error(&["--case", "532", "--series", "Pos9", "--out", d], "--series `Pos9`");
+    assert_user_error(&["--case", "532", "--series", "Pos9", "--out", d], "--series: response selection: field `Pos9`");
     assert_user_error(&["--regular-period", "7", "--drag", "linearised", "--out", d], "linearised needs a sea state");
     assert_user_error(&["--regular-period", "-7", "--out", d], "--regular-period");
     assert_user_error(&["--decay", "Q9", "--omega-max", "3", "--out", d], "unknown mode `Q9`");

@@ -12,7 +12,14 @@ use rand_chacha::ChaCha8Rng;
 #[test]
 fn fft_equals_direct_dft_both_signs() {
     let mut rng = ChaCha8Rng::seed_from_u64(11);
-    let n = 256;
+    // A power of two (the synthesis and Welch lengths) and a mixed-radix length.
+    for n in [256usize, 12 * 7] {
+        fft_matches_dft(&mut rng, n);
+    }
+    assert!(fft_in_place(&mut [], false).is_err());
+}
+
+fn fft_matches_dft(rng: &mut ChaCha8Rng, n: usize) {
     let x: Vec<C64> = (0..n).map(|_| C64::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0))).collect();
     for inverse in [false, true] {
         let sign = if inverse { 1.0 } else { -1.0 };
@@ -24,10 +31,9 @@ fn fft_equals_direct_dft_both_signs() {
                 .enumerate()
                 .map(|(j, xj)| xj * C64::from_polar(1.0, sign * 2.0 * PI * (j * k) as f64 / n as f64))
                 .sum();
-            assert!((yk - direct).norm() < 1e-11 * n as f64, "k = {k}: {yk} vs {direct}");
+            assert!((yk - direct).norm() < 1e-11 * n as f64, "n = {n}, k = {k}: {yk} vs {direct}");
         }
     }
-    assert!(fft_in_place(&mut [C64::new(0.0, 0.0); 12], false).is_err());
 }
 
 #[test]

@@ -10,15 +10,12 @@ use std::sync::OnceLock;
 use std::time::Instant;
 
 use floatbridge::frequency::response::{self, Quantity, Response};
-use floatbridge::frequency::solve::{self};
 use floatbridge::hydro::PontoonHydro;
 use floatbridge::model::ModelFile;
 use floatbridge::structure::Bridge;
-use floatbridge::timedomain::bridge::reduced::{
-    BridgeLoads, DragModel, ReducedBridge, ReductionOptions, RunConfig, simulate, stiffness_only,
-};
-use floatbridge::timedomain::bridge::synthesis::WaveRecord;
-use floatbridge::timedomain::core::signal::harmonic_fit;
+use floatbridge::timedomain::bridge::driver::RunConfig;
+use floatbridge::timedomain::bridge::reduced::{ReducedBridge, ReductionOptions};
+use floatbridge::timedomain::verify::{self, Drag, Models, RegularWave};
 use floatbridge::timedomain::{Bodies, NewmarkParams, NoLoads, RunOptions, Simulator};
 use nalgebra::{DMatrix, DVector};
 
@@ -170,34 +167,27 @@ fn rao_errors(m: &ReducedBridge, periods: &[f64]) -> (f64, f64) {
         (Quantity::MYG, "Pos3"),
     ];
     let all = response::standard_set(&f.bridge);
-    let resp: Vec<Response> = stiffness_only(
-        &checked.iter().map(|(q, p)| response::find(&all, *q, p).unwrap().1.clone()).collect::<Vec<_>>(),
-    );
-    let rao = solve::raos(&f.bridge, &resp, periods, &[-90.0]).unwrap();
-    let rmat = m.response_matrix(&resp);
+    let resp: Vec<Response> = checked.iter().map(|(q, p)| response::find(&all, *q, p).unwrap().1.clone()).collect();
     let (mut horizontal, mut vertical) = (0.0f64, 0.0f64);
-    for (i, &w) in rao.omegas.iter().enumerate() {
-        let waves = WaveRecord::regular(m, &f.bridge, &f.hydro, w, 1.0, (-90.0f64).to_radians()).unwrap();
-        let mut loads = BridgeLoads::new(m, &waves, DragModel::Off, vec![[0.0; 3]; 8]).unwrap();
-        let period = 2.0 * PI / w;
+    for &period in periods {
+        let wave = RegularWave { period, amplitude: 1.0, direction_deg: -90.0, drag: Drag::None };
         // dt = 0.02 s: Newmark's period error (ωh)²/12 < 1e-4 at 5 s; the memory update is exact.
         let cfg =
             RunConfig { dt: 0.02, lead_in: 400.0, duration: 10.0 * period, output_dt: 0.04, ..Default::default() };
-        let t = Instant::now();
-        let sim = simulate(m, &mut loads, &rmat, &cfg, None).unwrap();
-        println!("T = {period:.2} s: {:.0} steps/s", (cfg.lead_in + cfg.duration) / cfg.dt / t.elapsed().as_secs_f64());
-        for (r, x) in resp.iter().enumerate() {
-            let (z, _) = harmonic_fit(&sim.time, sim.values.column(r).as_slice(), w).unwrap();
-            let h = rao.values[i][(r, 0)];
-            let e = z.norm() / h.norm() - 1.0;
+        let c =
+            verify::regular_wave(Models { bridge: &f.bridge, hydro: &f.hydro, reduced: m }, &resp, &wave, &cfg, None)
+                .unwrap();
+        println!("T = {period:.2} s: {:.0} steps/s", (cfg.lead_in + cfg.duration) / cfg.dt / c.wall_s);
+        for (r, (x, row)) in c.responses.iter().zip(&c.rows).enumerate() {
+            let e = row.ratio() - 1.0;
             println!(
                 "T = {period:5.2} s {:>4} {:>5}: RAO {:.4e}, TD {:.4e}, error {:+.3} %, phase {:+.2} deg",
                 x.quantity.name(),
                 x.position,
-                h.norm(),
-                z.norm(),
+                row.fd.norm(),
+                row.td.norm(),
                 100.0 * e,
-                (z / h).arg().to_degrees()
+                row.phase_error_deg()
             );
             if r < 3 {
                 horizontal = horizontal.max(e.abs());

@@ -260,19 +260,9 @@ impl Simulator {
         self.n
     }
 
-    /// Number of body DOFs n_b.
-    pub fn n_body_dof(&self) -> usize {
-        self.n_b
-    }
-
     /// Time step \[s\].
     pub fn dt(&self) -> f64 {
         self.dt
-    }
-
-    /// Number of radiation memory states.
-    pub fn n_memory_states(&self) -> usize {
-        self.memory.as_ref().map_or(0, |m| m.n_states())
     }
 
     /// Integrates from rest (or the given initial state, memory at rest) for `opts.duration`,

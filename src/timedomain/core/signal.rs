@@ -9,43 +9,18 @@ use std::f64::consts::PI;
 use crate::C64;
 use crate::error::{Error, Result};
 
-/// In-place radix-2 FFT of `data` (length a power of two): X_k = Σ_n x_n e^{∓2πi kn/N}, with the
-/// minus sign for `inverse = false` and the plus sign (no 1/N scaling) for `inverse = true`.
+/// In-place FFT of `data` (any length ≥ 1): X_k = Σ_n x_n e^{∓2πi kn/N}, with the minus sign
+/// for `inverse = false` and the plus sign (no 1/N scaling) for `inverse = true`.
+///
+/// The transform is `rustfft`'s (mixed radix, SIMD where the CPU has it); the crate does the job
+/// well, so none is written here.
 pub fn fft_in_place(data: &mut [C64], inverse: bool) -> Result<()> {
     let n = data.len();
-    if n == 0 || !n.is_power_of_two() {
-        return Err(Error::Numerical(format!("fft: length {n} is not a power of two")));
+    if n == 0 {
+        return Err(Error::Numerical("fft: empty input".into()));
     }
-    let bits = n.trailing_zeros();
-    for i in 0..n {
-        let j = i.reverse_bits() >> (usize::BITS - bits);
-        if j > i {
-            data.swap(i, j);
-        }
-    }
-    let sign = if inverse { 1.0 } else { -1.0 };
-    let mut len = 2;
-    while len <= n {
-        let half = len / 2;
-        let step = C64::from_polar(1.0, sign * 2.0 * PI / len as f64);
-        // Twiddles of this stage, recomputed from the exact angle every 64 to bound rounding.
-        let twiddles: Vec<C64> = (0..half)
-            .scan(C64::new(1.0, 0.0), |w, k| {
-                let out = if k % 64 == 0 { C64::from_polar(1.0, sign * 2.0 * PI * k as f64 / len as f64) } else { *w };
-                *w = out * step;
-                Some(out)
-            })
-            .collect();
-        for chunk in data.chunks_exact_mut(len) {
-            let (lo, hi) = chunk.split_at_mut(half);
-            for ((a, b), w) in lo.iter_mut().zip(hi.iter_mut()).zip(&twiddles) {
-                let t = *b * w;
-                *b = *a - t;
-                *a += t;
-            }
-        }
-        len *= 2;
-    }
+    let direction = if inverse { rustfft::FftDirection::Inverse } else { rustfft::FftDirection::Forward };
+    rustfft::FftPlanner::new().plan_fft(n, direction).process(data);
     Ok(())
 }
 

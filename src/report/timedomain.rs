@@ -1,0 +1,276 @@
+//! Result files of the time-domain checks ([`crate::timedomain::verify`]): sampled series, their
+//! statistics and Welch spectra, the comparison tables with the frequency domain, the decay
+//! record and the `compare.svg` figure. Units: responses in their own units (m, rad, kN, kN·m),
+//! times in s, ω in rad/s, spectral densities in unit²·s/rad.
+
+use std::f64::consts::{PI, SQRT_2};
+use std::path::Path;
+
+use crate::error::Result;
+use crate::frequency::response::{self, Quantity, Response};
+use crate::report::output::{CsvTable, fmt_f64};
+use crate::report::plot::{Figure, Panel, Series};
+use crate::timedomain::bridge::driver::Simulation;
+use crate::timedomain::core::signal::{SeriesStats, welch};
+use crate::timedomain::verify::{DecayComparison, RegularComparison, SeaStateComparison};
+
+/// A one-sided spectrum: ω [rad/s] and density.
+pub type Spectrum = (Vec<f64>, Vec<f64>);
+
+/// Header of the statistics tables (`stats.csv`), shared with `floatbridge stats`.
+pub const STATS_HEADER: [&str; 8] = ["case", "response", "position", "unit", "std", "tz_s", "expected_max", "mean"];
+
+const COMPARE_HEADER: [&str; 14] = [
+    "case",
+    "response",
+    "position",
+    "unit",
+    "fd_std",
+    "fd_std_full",
+    "td_std",
+    "ratio",
+    "sampling_error",
+    "z",
+    "fd_mean",
+    "td_mean",
+    "fd_tz_s",
+    "td_tz_s",
+];
+
+/// Writes `dir/stats.csv`, `dir/spectra.csv` (Welch, segments of about `welch_segment` s) and
+/// `dir/series.csv` (the responses `series` of `resp`, indices into it, with the wave elevation);
+/// returns the Welch spectra per response.
+pub fn write_records(
+    dir: &Path,
+    case: &str,
+    resp: &[Response],
+    sim: &Simulation,
+    stats: &[SeriesStats],
+    series: &[usize],
+    welch_segment: f64,
+) -> Result<Vec<Spectrum>> {
+    let mut st = CsvTable::new(STATS_HEADER);
+    for (r, s) in resp.iter().zip(stats) {
+        st.push_row([
+            case.to_string(),
+            r.quantity.name().into(),
+            r.position.clone(),
+            r.unit().into(),
+            fmt_f64(s.std),
+            fmt_f64(s.tz_s),
+            fmt_f64(s.max_abs_dev),
+            fmt_f64(s.mean),
+        ]);
+    }
+    st.write(&dir.join("stats.csv"))?;
+    let spectra = write_spectra(&dir.join("spectra.csv"), case, resp, sim, welch_segment)?;
+    write_series(&dir.join("series.csv"), series, resp, sim)?;
+    Ok(spectra)
+}
+
+/// Power-of-two Welch segment nearest `welch_segment` [s] that fits in the record.
+fn segment_samples(sim: &Simulation, welch_segment: f64) -> usize {
+    let n = sim.time.len();
+    let want = ((welch_segment / sim.sample_dt).round() as usize).max(8);
+    let mut segment = want.next_power_of_two();
+    if segment > want * 3 / 2 {
+        segment /= 2;
+    }
+    while segment > n {
+        segment /= 2;
+    }
+    segment
+}
+
+fn write_spectra(
+    path: &Path,
+    case: &str,
+    resp: &[Response],
+    sim: &Simulation,
+    welch_segment: f64,
+) -> Result<Vec<Spectrum>> {
+    let segment = segment_samples(sim, welch_segment);
+    let omega_max = 3.0f64.min(PI / sim.sample_dt);
+    let mut sp = CsvTable::new(["case", "response", "position", "omega_rad_s", "density"]);
+    let mut spectra = Vec::with_capacity(resp.len());
+    for (r, rr) in resp.iter().enumerate() {
+        let w = welch(sim.values.column(r).as_slice(), sim.sample_dt, segment, omega_max)?;
+        for (o, d) in w.omega.iter().zip(&w.density) {
+            sp.push_row([case.to_string(), rr.quantity.name().into(), rr.position.clone(), fmt_f64(*o), fmt_f64(*d)]);
+        }
+        spectra.push((w.omega, w.density));
+    }
+    sp.write(path)?;
+    Ok(spectra)
+}
+
+fn write_series(path: &Path, sel: &[usize], resp: &[Response], sim: &Simulation) -> Result<()> {
+    let header = ["time_s".to_string(), "eta_m".to_string()]
+        .into_iter()
+        .chain(sel.iter().map(|&i| format!("{}_{}_{}", resp[i].quantity.name(), resp[i].position, resp[i].unit())));
+    let mut t = CsvTable::new(header);
+    for (s, time) in sim.time.iter().enumerate() {
+        t.push_row(
+            [fmt_f64(*time), fmt_f64(sim.elevation[s])]
+                .into_iter()
+                .chain(sel.iter().map(|&i| fmt_f64(sim.values[(s, i)]))),
+        );
+    }
+    t.write(path)
+}
+
+/// `dir/compare.csv` of a sea-state check.
+pub fn write_sea_comparison(dir: &Path, case: &str, c: &SeaStateComparison) -> Result<()> {
+    let mut cmp = CsvTable::new(COMPARE_HEADER);
+    for (resp, row) in c.responses.iter().zip(&c.rows) {
+        cmp.push_row([
+            case.to_string(),
+            resp.quantity.name().into(),
+            resp.position.clone(),
+            resp.unit().into(),
+            fmt_f64(row.fd_std),
+            fmt_f64(row.fd_std_full),
+            fmt_f64(row.td_std),
+            fmt_f64(row.ratio()),
+            fmt_f64(row.sampling_error),
+            fmt_f64(row.z()),
+            fmt_f64(row.fd_mean),
+            fmt_f64(row.td_mean),
+            fmt_f64(row.fd_tz_s),
+            fmt_f64(row.td_tz_s),
+        ]);
+    }
+    cmp.write(&dir.join("compare.csv"))
+}
+
+/// `dir/regular.csv` (amplitudes and phases) and `dir/compare.csv` (as stds: amplitude/√2) of a
+/// regular-wave check labelled `label`.
+pub fn write_regular_comparison(dir: &Path, label: &str, period: f64, c: &RegularComparison) -> Result<()> {
+    let mut reg = CsvTable::new([
+        "response",
+        "position",
+        "unit",
+        "fd_amplitude",
+        "td_amplitude",
+        "ratio",
+        "fd_phase_deg",
+        "td_phase_deg",
+    ]);
+    let mut cmp = CsvTable::new(COMPARE_HEADER);
+    for ((resp, row), st) in c.responses.iter().zip(&c.rows).zip(&c.stats) {
+        reg.push_row([
+            resp.quantity.name().into(),
+            resp.position.clone(),
+            resp.unit().into(),
+            fmt_f64(row.fd.norm()),
+            fmt_f64(row.td.norm()),
+            fmt_f64(row.ratio()),
+            fmt_f64(row.fd.arg().to_degrees()),
+            fmt_f64(row.td.arg().to_degrees()),
+        ]);
+        cmp.push_row([
+            label.to_string(),
+            resp.quantity.name().into(),
+            resp.position.clone(),
+            resp.unit().into(),
+            fmt_f64(row.fd.norm() / SQRT_2),
+            fmt_f64(row.fd_full.norm() / SQRT_2),
+            fmt_f64(st.std),
+            fmt_f64(st.std * SQRT_2 / row.fd.norm()),
+            "0".into(),
+            "NaN".into(),
+            "0".into(),
+            fmt_f64(st.mean),
+            fmt_f64(period),
+            fmt_f64(st.tz_s),
+        ]);
+    }
+    reg.write(&dir.join("regular.csv"))?;
+    cmp.write(&dir.join("compare.csv"))
+}
+
+/// `dir/decay.csv` (the record) and `dir/decay_summary.csv` of a decay check.
+pub fn write_decay(dir: &Path, c: &DecayComparison) -> Result<()> {
+    let mut rec = CsvTable::new(["time_s", "amplitude"]);
+    for (s, t) in c.record.time.iter().enumerate() {
+        rec.push_row([fmt_f64(*t), fmt_f64(c.record.responses[(s, 0)])]);
+    }
+    rec.write(&dir.join("decay.csv"))?;
+    let mut sum = CsvTable::new([
+        "label",
+        "modal_period_s",
+        "modal_damped_period_s",
+        "td_period_s",
+        "modal_damping_ratio",
+        "td_damping_ratio",
+        "cycles",
+    ]);
+    let (m, e) = (&c.mode, &c.estimate);
+    sum.push_row([
+        m.label.clone(),
+        fmt_f64(m.period),
+        fmt_f64(m.damped_period),
+        fmt_f64(e.period),
+        fmt_f64(m.damping_ratio),
+        fmt_f64(e.damping_ratio),
+        e.cycles.to_string(),
+    ]);
+    sum.write(&dir.join("decay_summary.csv"))
+}
+
+/// What `compare.svg` shows: per response the frequency-domain std, the relative sampling error
+/// (0 for a regular wave), the time-domain statistics, and both spectra (the frequency-domain
+/// one may be empty).
+pub struct CompareFigure<'a> {
+    /// Figure title.
+    pub title: String,
+    /// The compared responses.
+    pub responses: &'a [Response],
+    /// Frequency-domain std per response.
+    pub fd_std: Vec<f64>,
+    /// Relative sampling error of the std per response.
+    pub sampling_error: Vec<f64>,
+    /// Time-domain statistics per response.
+    pub td: &'a [SeriesStats],
+    /// Frequency-domain spectra per response (empty vectors: none).
+    pub fd_spectra: Vec<Spectrum>,
+    /// Time-domain Welch spectra per response.
+    pub td_spectra: &'a [Spectrum],
+}
+
+/// `compare.svg`: TD/FD std ratio per response with the ±2σ sampling band, and the spectra of
+/// YG, ZG, MZG at Pos3. Responses whose FD std is negligible (zero by symmetry) are left out of
+/// the ratio panel.
+pub fn write_compare_figure(path: &Path, f: &CompareFigure) -> Result<()> {
+    let mut fig = Figure::new(&f.title, 2, 2);
+    fig.panels[0] = ratio_panel(f);
+    let picks: Vec<usize> = [(Quantity::YG, "Pos3"), (Quantity::ZG, "Pos3"), (Quantity::MZG, "Pos3")]
+        .iter()
+        .filter_map(|(q, p)| response::find(f.responses, *q, p).map(|x| x.0))
+        .collect();
+    for (k, &r) in picks.iter().enumerate() {
+        let pairs = |s: &Spectrum| s.0.iter().copied().zip(s.1.iter().copied()).collect::<Vec<_>>();
+        fig.panels[k + 1] = Panel::xy(
+            format!("{} {} spectrum", f.responses[r].quantity.name(), f.responses[r].position),
+            "ω [rad/s]",
+            format!("S [{}²·s/rad]", f.responses[r].unit()),
+        )
+        .with_series(Series::line("frequency domain", pairs(&f.fd_spectra[r])))
+        .with_series(Series::line("time domain (Welch)", pairs(&f.td_spectra[r])));
+    }
+    fig.write_svg(path)
+}
+
+fn ratio_panel(f: &CompareFigure) -> Panel {
+    let big = f.fd_std.iter().copied().fold(0.0, f64::max);
+    let shown: Vec<usize> = (0..f.responses.len()).filter(|&r| f.fd_std[r] > 1e-9 * big).collect();
+    let pts: Vec<(f64, f64)> = shown.iter().map(|&r| (r as f64, f.td[r].std / f.fd_std[r])).collect();
+    let n = f.responses.len() as f64;
+    let mut panel = Panel::xy("std ratio time / frequency domain", "response index (stats.csv order)", "ratio [-]");
+    if shown.iter().any(|&r| f.sampling_error[r] > 0.0) {
+        let upper = shown.iter().map(|&r| (r as f64, 1.0 + 2.0 * f.sampling_error[r])).collect();
+        let lower = shown.iter().map(|&r| (r as f64, 1.0 - 2.0 * f.sampling_error[r])).collect();
+        panel = panel.with_series(Series::band("±2σ sampling", upper, lower));
+    }
+    panel.with_series(Series::line("1", vec![(0.0, 1.0), (n, 1.0)])).with_series(Series::markers("TD/FD", pts))
+}
