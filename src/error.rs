@@ -9,13 +9,32 @@ use std::path::PathBuf;
 pub enum Error {
     /// A value in an input file is invalid (unknown key, negative mass, out of range...).
     #[error("{file}: field `{field}`: {message}")]
-    Input { file: String, field: String, message: String },
+    Input {
+        /// Input file (or pseudo-input such as `response selection`) holding the bad value.
+        file: String,
+        /// Dotted path of the offending field, e.g. `pontoon_type.drag.cd.0`.
+        field: String,
+        /// What is wrong with the value.
+        message: String,
+    },
     /// A line of a text data file could not be parsed.
     #[error("{file}:{line}: {message}")]
-    Parse { file: String, line: usize, message: String },
+    Parse {
+        /// File being read.
+        file: String,
+        /// 1-based line number of the bad line (a CSV header is line 1).
+        line: usize,
+        /// Parser's description of the failure.
+        message: String,
+    },
     /// A requested value lies outside the data (frequency outside the hydrodynamic database...).
     #[error("{file}: {message}")]
-    OutOfRange { file: String, message: String },
+    OutOfRange {
+        /// Data file whose range was exceeded.
+        file: String,
+        /// The requested value and the available range.
+        message: String,
+    },
     /// A numerical failure (singular or non-positive-definite matrix, no convergence, NaN).
     #[error("numerical error: {0}")]
     Numerical(String),
@@ -24,7 +43,12 @@ pub enum Error {
     Usage(String),
     /// File-system error with the path involved.
     #[error("{path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        /// Path that was being read, written or created.
+        path: PathBuf,
+        /// Underlying I/O error.
+        source: std::io::Error,
+    },
 }
 
 impl Error {

@@ -4,7 +4,7 @@
 
 use nalgebra::{Matrix3, Matrix6, Vector3};
 
-/// Rotation by `psi` [rad] counter-clockwise about +z: v_global = R v_local.
+/// Rotation by `psi` \[rad\] counter-clockwise about +z: v_global = R v_local.
 pub fn rotation_z(psi: f64) -> Matrix3<f64> {
     let (s, c) = psi.sin_cos();
     Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)

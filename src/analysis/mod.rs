@@ -60,7 +60,7 @@ pub struct Analysis {
 pub struct Raos {
     /// The evaluated responses (rows of each matrix).
     pub responses: Vec<Response>,
-    /// ω [rad/s], directions [rad] and values.
+    /// ω [rad/s], directions \[rad\] and values.
     pub transfer: DirectionalTransfer,
 }
 
@@ -144,7 +144,7 @@ impl Analysis {
     }
 
     /// Standard deviation of every response of `base` (a [`Self::sea_response`] of `case`) for
-    /// each main-direction offset [deg], reusing its transfer functions: [offset][response].
+    /// each main-direction offset \[deg\], reusing its transfer functions: `[offset][response]`.
     pub fn sweep(&self, case: &str, base: &SeaResponse, offsets_deg: &[f64]) -> Result<Vec<Vec<f64>>> {
         sea_response::sweep(&self.bridge, &self.hydro, self.seas.case(case)?, base, offsets_deg)
     }

@@ -39,9 +39,9 @@ impl Responses {
 /// Options of [`Analysis::raos`](super::Analysis::raos).
 #[derive(Debug, Clone)]
 pub struct RaoOptions {
-    /// Wave periods [s] (ascending or not; each is solved).
+    /// Wave periods \[s\] (ascending or not; each is solved).
     pub periods: Vec<f64>,
-    /// Wave directions [deg]; the model's direction offset is added.
+    /// Wave directions \[deg\]; the model's direction offset is added.
     pub directions_deg: Vec<f64>,
     /// Quantities to evaluate.
     pub responses: Responses,
@@ -59,7 +59,7 @@ impl Default for RaoOptions {
 /// [`Analysis::sweep`](super::Analysis::sweep).
 #[derive(Debug, Clone, Default)]
 pub struct SeaOptions {
-    /// Offset added to the sea state's main direction [deg].
+    /// Offset added to the sea state's main direction \[deg\].
     pub direction_offset_deg: f64,
     /// Drag linearisation (on by default, as in the paper).
     pub drag: DragOptions,

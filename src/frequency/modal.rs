@@ -27,6 +27,7 @@ pub type RadiationFn<'a> = dyn Fn(f64) -> Result<(DMatrix<f64>, DMatrix<f64>)> +
 pub struct HydroAttachment<'a> {
     /// Node of each pontoon, in the order of the rows of the radiation matrices.
     pub nodes: Vec<usize>,
+    /// Added mass and radiation damping (A(ω), B(ω)) at ω [rad/s], see [`RadiationFn`].
     pub radiation: &'a RadiationFn<'a>,
     /// Infinite-frequency added mass (6P × 6P), if known.
     pub a_inf: Option<DMatrix<f64>>,
@@ -65,6 +66,7 @@ pub enum Dominant {
 }
 
 impl Dominant {
+    /// Short name used in mode labels: `"Y"`, `"Z"` or `"RX"`.
     pub fn name(&self) -> &'static str {
         match self {
             Dominant::Y => "Y",
@@ -84,13 +86,15 @@ impl Dominant {
 /// One mode of the hydroelastic system.
 #[derive(Debug, Clone)]
 pub struct Mode {
-    /// Undamped natural frequency with A(ω_n) [rad/s] and period [s].
+    /// Undamped natural frequency with A(ω_n) [rad/s].
     pub omega: f64,
+    /// Undamped natural period 2π/ω_n \[s\].
     pub period: f64,
-    /// Period with the starting added mass (A∞) [s].
+    /// Period with the starting added mass (A∞) \[s\].
     pub period_start: f64,
     /// Mode shape over all DOFs (girder frames), mass-normalised.
     pub shape: DVector<f64>,
+    /// Component with the largest share of the modal kinetic energy (see [`Mode::energy`]).
     pub dominant: Dominant,
     /// Number of half waves of the dominant component along the girder.
     pub half_waves: usize,
@@ -102,12 +106,13 @@ pub struct Mode {
     pub potential_damping_ratio: f64,
     /// Structural (Rayleigh) damping ratio.
     pub structural_damping_ratio: f64,
-    /// Damped pole: period 2π/ω_d [s] and damping ratio.
+    /// Damped period 2π/Im λ of the pole λ of the frequency-dependent system \[s\].
     pub damped_period: f64,
+    /// Total damping ratio of the pole, −Re λ / |λ| (potential plus structural).
     pub damping_ratio: f64,
     /// Added-mass iterations used.
     pub iterations: usize,
-    /// Period of the peak of the mode's forced response [s] (filled by
+    /// Period of the peak of the mode's forced response \[s\] (filled by
     /// [`analyse_bridge`] through the frequency-domain solver), if a peak exists.
     pub forced_peak_period: Option<f64>,
 }

@@ -14,24 +14,39 @@ use crate::error::{Error, Result};
 use crate::structure::Bridge;
 use std::f64::consts::PI;
 
-/// A response type in girder axes.
+/// A response type in girder axes X_G, Y_G, Z_G of its node: the six node DOFs in node-DOF order
+/// (three translations, three rotations), then the six section forces in the same order.
+/// `Quantity as usize` is the index in [`Quantity::ALL`]; `% 6` gives the node-DOF component.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Quantity {
+    /// Translation along X_G, the girder's tangent (increasing arc position s) \[m\].
     XG,
+    /// Translation along Y_G, horizontal and transverse to the girder \[m\].
     YG,
+    /// Translation along Z_G, vertical up \[m\].
     ZG,
+    /// Rotation about X_G (torsion of the girder) \[deg\].
     RXG,
+    /// Rotation about Y_G \[deg\].
     RYG,
+    /// Rotation about Z_G (horizontal bending) \[deg\].
     RZG,
+    /// Axial section force along X_G, positive in tension \[kN\].
     FXG,
+    /// Shear force along Y_G \[kN\].
     QYG,
+    /// Shear force along Z_G \[kN\].
     QZG,
+    /// Torsional moment about X_G \[kNm\].
     MXG,
+    /// Bending moment about Y_G (vertical bending) \[kNm\].
     MYG,
+    /// Bending moment about Z_G (horizontal bending) \[kNm\].
     MZG,
 }
 
 impl Quantity {
+    /// All twelve quantities in declaration order: displacements, rotations, forces, moments.
     pub const ALL: [Quantity; 12] = [
         Quantity::XG,
         Quantity::YG,
@@ -47,6 +62,7 @@ impl Quantity {
         Quantity::MZG,
     ];
 
+    /// Upper-case name as used in input selections and output headers (`"MZG"`).
     pub fn name(&self) -> &'static str {
         match self {
             Quantity::XG => "XG",
@@ -64,6 +80,7 @@ impl Quantity {
         }
     }
 
+    /// Quantity with name `s`, case-insensitive; `None` if there is none.
     pub fn parse(s: &str) -> Option<Quantity> {
         Quantity::ALL.iter().copied().find(|q| q.name().eq_ignore_ascii_case(s))
     }
@@ -83,6 +100,7 @@ impl Quantity {
         (*self as usize) % 6
     }
 
+    /// True for the six section forces and moments (FXG..MZG), false for DOF responses.
     pub fn is_force(&self) -> bool {
         (*self as usize) >= 6
     }
@@ -91,33 +109,41 @@ impl Quantity {
 /// Coefficient of one DOF in a response: value = Σ (k − ω² m + iω c) u_dof.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Term {
+    /// Global DOF index, 6·node + component, in the girder frame of that node.
     pub dof: usize,
+    /// Stiffness coefficient (for a displacement response: 1, or 180/π for a rotation in degrees).
     pub k: f64,
+    /// Mass coefficient, multiplied by −ω².
     pub m: f64,
+    /// Damping coefficient, multiplied by iω (Rayleigh μ m + λ k for section forces).
     pub c: f64,
 }
 
 /// One response quantity at one place.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Response {
+    /// What is measured.
     pub quantity: Quantity,
     /// Position name (`Pos1`, `End1`, `N17` for node 17).
     pub position: String,
+    /// Girder node the response is taken at.
     pub node: usize,
+    /// Sparse coefficients of the linear functional; each DOF appears at most once.
     pub terms: Vec<Term>,
 }
 
 impl Response {
-    /// Value for the DOF vector `u` at frequency ω.
+    /// Complex amplitude for the DOF vector `u` (convention e^{+iωt}) at frequency ω [rad/s].
     pub fn evaluate(&self, u: &[C64], omega: f64) -> C64 {
         self.terms.iter().map(|t| C64::new(t.k - omega * omega * t.m, omega * t.c) * u[t.dof]).sum()
     }
 
-    /// Static value.
+    /// Static value for a real DOF vector `u` (stiffness terms only).
     pub fn evaluate_static(&self, u: &[f64]) -> f64 {
         self.terms.iter().map(|t| t.k * u[t.dof]).sum()
     }
 
+    /// Unit of the value, that of its [`Quantity`].
     pub fn unit(&self) -> &'static str {
         self.quantity.unit()
     }

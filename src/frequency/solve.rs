@@ -20,8 +20,12 @@ use rayon::prelude::*;
 
 /// Everything a frequency-domain solve needs.
 pub struct System<'a> {
+    /// Structural model: M, C, K and the constrained DOFs.
     pub bridge: &'a Bridge,
+    /// Pontoon hydrodynamics: A(ω), B(ω), restoring and excitation per pontoon, and any
+    /// inter-pontoon coupling.
     pub hydro: &'a PontoonHydro,
+    /// Responses to recover; the rows of [`FrequencySolution::z`] follow this order.
     pub responses: &'a [Response],
     /// Additional linear damping on the pontoon DOFs (6P × 6P, node DOFs), e.g. linearised drag.
     pub extra_damping: Option<&'a DMatrix<f64>>,
@@ -43,6 +47,7 @@ impl Default for Workspace {
 /// The solution at one frequency.
 #[derive(Debug, Clone)]
 pub struct FrequencySolution {
+    /// Wave frequency ω [rad/s].
     pub omega: f64,
     /// Response per unit force at each pontoon DOF (n_resp × 6P).
     pub z: DMatrix<C64>,
@@ -53,7 +58,9 @@ pub struct FrequencySolution {
 /// Transfer functions per unit pontoon force over the frequency grid.
 #[derive(Debug, Clone)]
 pub struct TransferFunctions {
+    /// The responses, in the order of the rows of every [`FrequencySolution::z`].
     pub responses: Vec<Response>,
+    /// One solution per ω, in the order of the frequency grid solved.
     pub frequencies: Vec<FrequencySolution>,
 }
 
@@ -61,9 +68,13 @@ pub struct TransferFunctions {
 /// amplitudes per metre of wave amplitude.
 #[derive(Debug, Clone, Default)]
 pub struct DirectionalTransfer {
+    /// Frequency grid [rad/s].
     pub omegas: Vec<f64>,
-    /// Wave directions [rad].
+    /// Wave directions θ ("towards", counter-clockwise from global +X) \[rad\].
     pub directions: Vec<f64>,
+    /// Per ω (same index as [`DirectionalTransfer::omegas`]), the n_resp × n_dir matrix H(ω, θ)
+    /// of complex response amplitudes per metre of wave amplitude, e^{+iωt}, phase relative to
+    /// the crest at the global origin; units of each row those of its response per metre.
     pub values: Vec<DMatrix<C64>>,
 }
 
@@ -231,6 +242,7 @@ impl System<'_> {
 }
 
 impl TransferFunctions {
+    /// The frequency grid ω [rad/s] of [`TransferFunctions::frequencies`].
     pub fn omegas(&self) -> Vec<f64> {
         self.frequencies.iter().map(|f| f.omega).collect()
     }
@@ -280,7 +292,7 @@ impl TransferFunctions {
 
 /// Wave excitation of a fixed set of directions, evaluated one frequency at a time.
 pub trait DirectionalExcitation: Sync {
-    /// The wave directions θ [rad], one per column of [`Self::fill`].
+    /// The wave directions θ \[rad\], one per column of [`Self::fill`].
     fn directions(&self) -> &[f64];
     /// Writes the pontoon forces (6P node DOFs) per metre of wave amplitude at ω [rad/s] into the
     /// columns of `out` (6P × n_dir), overwriting every entry (the buffer is reused across
@@ -298,7 +310,7 @@ pub struct IncidentExcitation<'a> {
 }
 
 impl<'a> IncidentExcitation<'a> {
-    /// Directions θ [rad]; depth and g [m/s²] from the model's environment.
+    /// Directions θ \[rad\]; depth and g [m/s²] from the model's environment.
     pub fn new(hydro: &'a PontoonHydro, directions: &[f64], depth: crate::waves::Depth, g: f64) -> Result<Self> {
         Ok(IncidentExcitation { hydro, plan: hydro.direction_plan(directions)?, depth, g })
     }
@@ -333,7 +345,7 @@ pub fn check_frequencies(hydro: &PontoonHydro, omegas: &[f64]) -> Result<()> {
     }
 }
 
-/// RAOs of `responses` at wave periods `periods` [s] for directions `dirs_deg` [deg] (the model's
+/// RAOs of `responses` at wave periods `periods` \[s\] for directions `dirs_deg` \[deg\] (the model's
 /// direction offset added), without current.
 pub fn raos(bridge: &Bridge, responses: &[Response], periods: &[f64], dirs_deg: &[f64]) -> Result<DirectionalTransfer> {
     if periods.iter().any(|&t| !(t > 0.0 && t.is_finite())) {
@@ -352,7 +364,7 @@ pub fn raos(bridge: &Bridge, responses: &[Response], periods: &[f64], dirs_deg: 
 }
 
 impl System<'_> {
-    /// Period [s] of the peak of a mode's forced response: the modal coordinate φᵀM u under a
+    /// Period \[s\] of the peak of a mode's forced response: the modal coordinate φᵀM u under a
     /// harmonic force distributed like the mode's inertia, f = M φ, scanned over 0.75–1.3 ω_n and
     /// refined by a parabola through the highest three points. This is the model counterpart of
     /// a period read from a resonance peak (RAO or spectrum), damping and frequency-dependent

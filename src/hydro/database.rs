@@ -115,11 +115,12 @@ impl ExcitationTable {
         &self.omegas
     }
 
-    /// Tabulated headings, ascending in [0, 2π) [rad].
+    /// Tabulated headings, ascending in [0, 2π) \[rad\].
     pub fn headings(&self) -> &[f64] {
         self.headings.knots()
     }
 
+    /// Number of modes per heading and frequency, 6 per body.
     pub fn n_modes(&self) -> usize {
         self.n_modes
     }
@@ -130,7 +131,7 @@ impl ExcitationTable {
         self.headings.is_periodic()
     }
 
-    /// Covered arc of headings `(from, to)` [rad]; `to` may exceed 2π when the arc crosses 0.
+    /// Covered arc of headings `(from, to)` \[rad\]; `to` may exceed 2π when the arc crosses 0.
     pub fn heading_arc(&self) -> (f64, f64) {
         self.headings.arc()
     }
@@ -155,6 +156,7 @@ pub struct HydroData {
     pub added_mass_zero: Option<DMatrix<f64>>,
     /// A(ω = ∞), if the source has it.
     pub added_mass_inf: Option<DMatrix<f64>>,
+    /// Wave excitation X(ω, β) per metre of wave amplitude, body axes, e^{+iωt}.
     pub excitation: ExcitationTable,
     /// Hydrostatic restoring C [kN/m, kN, kN·m per rad], if known.
     pub hydrostatics: Option<DMatrix<f64>>,
@@ -269,6 +271,7 @@ impl HydroDatabase {
         self.data.hydrostatics.as_ref()
     }
 
+    /// The tabulated wave excitation, as sorted and validated on construction.
     pub fn excitation_table(&self) -> &ExcitationTable {
         &self.data.excitation
     }
@@ -340,7 +343,7 @@ impl HydroDatabase {
     }
 
     /// Excitation X(ω, β) per metre of wave amplitude [kN/m, kN·m/m] for the wave heading `beta`
-    /// [rad] relative to the body x axis ("towards", counter-clockwise), in body axes, phase
+    /// \[rad\] relative to the body x axis ("towards", counter-clockwise), in body axes, phase
     /// relative to the wave crest at the body-axes origin.
     pub fn excitation(&self, omega: f64, beta: f64) -> Result<DVector<C64>> {
         self.excitation_at(omega)?.heading(beta)
@@ -407,7 +410,9 @@ pub struct ExcitationAtOmega<'a> {
 /// Independent of the frequency, so it is computed once per heading and reused at every ω.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HeadingWeights {
+    /// Indices of the four heading knots, in the order of [`ExcitationTable::headings`].
     pub idx: [usize; 4],
+    /// Weight of each knot; the weights sum to 1.
     pub w: [f64; 4],
 }
 
@@ -436,7 +441,7 @@ impl HydroDatabase {
 }
 
 impl ExcitationAtOmega<'_> {
-    /// Periodic cubic interpolation in heading β [rad] (body axes).
+    /// Periodic cubic interpolation in heading β \[rad\] (body axes).
     pub fn heading(&self, beta: f64) -> Result<DVector<C64>> {
         let hw = self.db.heading_weights(beta)?;
         let mut x = DVector::zeros(self.db.n_modes);
@@ -449,7 +454,7 @@ impl ExcitationAtOmega<'_> {
         self.knots.len() / self.db.n_modes
     }
 
-    /// All modes at heading knot `ib` (the order of [`HydroDatabase::headings`]).
+    /// All modes at heading knot `ib` (the order of [`ExcitationTable::headings`]).
     pub fn knot(&self, ib: usize) -> &[C64] {
         let n = self.db.n_modes;
         &self.knots[ib * n..(ib + 1) * n]

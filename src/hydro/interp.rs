@@ -198,7 +198,7 @@ pub(crate) struct CircularAxis {
     start: usize,
 }
 
-/// Tolerance on headings at the ends of a non-periodic arc [rad].
+/// Tolerance on headings at the ends of a non-periodic arc \[rad\].
 const HEADING_TOL: f64 = 1e-9;
 
 impl CircularAxis {

@@ -12,32 +12,41 @@ use crate::error::{Error, Result};
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PontoonProps {
-    /// Draft [m].
+    /// Draft \[m\].
     pub draft_m: f64,
-    /// Submerged volume [m³].
+    /// Submerged volume \[m³\].
     pub volume_m3: f64,
-    /// Height of the centre of buoyancy relative to the mean water level [m] (negative).
+    /// Height of the centre of buoyancy relative to the mean water level \[m\] (negative).
     pub z_cob_m: f64,
-    /// Water-plane area [m²].
+    /// Water-plane area \[m²\].
     pub waterplane_area_m2: f64,
-    /// ∫ y² dA over the water plane (roll, about x) [m⁴].
+    /// ∫ y² dA over the water plane (roll, about x) \[m⁴\].
     pub ixx_wp_m4: f64,
-    /// ∫ x² dA over the water plane (pitch, about y) [m⁴].
+    /// ∫ x² dA over the water plane (pitch, about y) \[m⁴\].
     pub iyy_wp_m4: f64,
     /// Water density [t/m³].
     pub rho: f64,
     /// Gravity [m/s²].
     pub g: f64,
-    /// Displacement ρ·volume [t].
+    /// Displacement ρ·volume \[t\].
     pub displacement_t: f64,
+    /// Provenance of `draft_m` (where the value comes from), if given.
     pub draft_source: Option<String>,
+    /// Provenance of `volume_m3` (where the value comes from), if given.
     pub volume_source: Option<String>,
+    /// Provenance of `z_cob_m` (where the value comes from), if given.
     pub z_cob_source: Option<String>,
+    /// Provenance of `waterplane_area_m2` (where the value comes from), if given.
     pub waterplane_area_source: Option<String>,
+    /// Provenance of `ixx_wp_m4` (where the value comes from), if given.
     pub ixx_wp_source: Option<String>,
+    /// Provenance of `iyy_wp_m4` (where the value comes from), if given.
     pub iyy_wp_source: Option<String>,
+    /// Provenance of `rho` (where the value comes from), if given.
     pub rho_source: Option<String>,
+    /// Provenance of `g` (where the value comes from), if given.
     pub g_source: Option<String>,
+    /// Provenance of `displacement_t` (where the value comes from), if given.
     pub displacement_source: Option<String>,
 }
 

@@ -74,7 +74,7 @@ pub fn shift_vector(x: &DVector<C64>, r: &[Vector3<f64>]) -> Result<DVector<C64>
     Ok(apply(x, &tt))
 }
 
-/// Wave heading relative to a body, β = θ − ψ, wrapped into [0, 2π) [rad].
+/// Wave heading relative to a body, β = θ − ψ, wrapped into [0, 2π) \[rad\].
 pub fn relative_heading(theta: f64, psi: f64) -> f64 {
     wrap_angle(theta - psi)
 }
@@ -89,16 +89,16 @@ pub fn wave_phase(omega: f64, theta: f64, x: f64, y: f64, depth: Depth, g: f64) 
 /// Position and heading of a body (or of the frame of a multi-body database) in global axes.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct BodyPose {
-    /// Global x of the body-axes origin [m].
+    /// Global x of the body-axes origin \[m\].
     pub x: f64,
-    /// Global y of the body-axes origin [m].
+    /// Global y of the body-axes origin \[m\].
     pub y: f64,
-    /// Heading ψ of the body x axis, counter-clockwise from global +X [rad].
+    /// Heading ψ of the body x axis, counter-clockwise from global +X \[rad\].
     pub heading: f64,
 }
 
 /// Excitation per metre of wave amplitude of the body at `pose` in a wave travelling towards
-/// `theta` [rad], in global axes at the body's reference point, with the phase relative to the
+/// `theta` \[rad\], in global axes at the body's reference point, with the phase relative to the
 /// wave crest at the global origin: T(ψ) X(ω, θ − ψ) · exp(−i k (x cos θ + y sin θ)). For a
 /// multi-body database every body's block is rotated by the same ψ (the database frame).
 pub fn global_excitation(

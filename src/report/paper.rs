@@ -11,36 +11,57 @@ use std::path::Path;
 /// Table 5 row: SIMO-RIFLEX periods at f_EI = 1.00 and 1.16 and the measured period.
 #[derive(Debug, Clone, Deserialize)]
 pub struct Table5Row {
+    /// Mode number in the paper's table (1-based).
     pub n: usize,
+    /// Mode label with bending stiffness factor f_EI = 1.00, paper's style (`Y2`, `Z1`, `RX1`).
     pub shape_fei100: String,
+    /// SIMO-RIFLEX natural period with f_EI = 1.00 \[s\].
     pub period_fei100_s: f64,
+    /// Mode label with f_EI = 1.16.
     pub shape_fei116: String,
+    /// SIMO-RIFLEX natural period with f_EI = 1.16 \[s\].
     pub period_fei116_s: f64,
+    /// Period measured in the model test \[s\], if the mode was identified.
     pub measured_s: Option<f64>,
 }
 
 /// Table 6 row: test 532 std, measured and SIMO-RIFLEX at three directions.
 #[derive(Debug, Clone, Deserialize)]
 pub struct Table6Row {
+    /// Test identifier (`532`).
     pub test: String,
+    /// Response quantity name, as parsed by [`Quantity::parse`] (`YG`, `MZG`...).
     pub response: String,
+    /// Position name (`Pos1`, `End1`...).
     pub position: String,
+    /// Unit of the standard deviations (`m`, `deg`, `kN`, `kNm`).
     pub unit: String,
+    /// Measured standard deviation.
     pub measured: f64,
+    /// SIMO-RIFLEX standard deviation with main wave direction −89.0°.
     pub simo_riflex_m89p0: f64,
+    /// SIMO-RIFLEX standard deviation with main wave direction −89.5°.
     pub simo_riflex_m89p5: f64,
+    /// SIMO-RIFLEX standard deviation with main wave direction −90.0°.
     pub simo_riflex_m90p0: f64,
 }
 
 /// Table 8 row: std / Hs for tests 530 and 533.
 #[derive(Debug, Clone, Deserialize)]
 pub struct Table8Row {
+    /// Response quantity name, as parsed by [`Quantity::parse`].
     pub response: String,
+    /// Position name (`Pos1`...).
     pub position: String,
+    /// Unit of std / Hs (`m/m`, `deg/m`, `kN/m`, `kNm/m`).
     pub unit: String,
+    /// Measured std / Hs in test 530.
     pub measured_530: f64,
+    /// Measured std / Hs in test 533.
     pub measured_533: f64,
+    /// SIMO-RIFLEX std / Hs for test 530.
     pub simo_riflex_530: f64,
+    /// SIMO-RIFLEX std / Hs for test 533.
     pub simo_riflex_533: f64,
 }
 

@@ -18,7 +18,7 @@ pub fn spectral_moment(omegas: &[f64], density: &[f64], n: i32) -> Result<f64> {
 pub struct ResponseStats {
     /// Standard deviation √m0 [unit].
     pub std: f64,
-    /// Zero-up-crossing period Tz = 2π√(m0/m2) [s] (0 for a zero response).
+    /// Zero-up-crossing period Tz = 2π√(m0/m2) \[s\] (0 for a zero response).
     pub tz_s: f64,
     /// Expected largest value in the duration [unit] (0 for a zero response); see
     /// [`ResponseStats::from_spectrum`].
@@ -27,10 +27,10 @@ pub struct ResponseStats {
 
 impl ResponseStats {
     /// Statistics of a zero-mean Gaussian response with one-sided spectrum `density` [unit²·s/rad]
-    /// on the grid `omegas` [rad/s], over `duration_s` [s].
+    /// on the grid `omegas` [rad/s], over `duration_s` \[s\].
     ///
     /// Expected maximum: narrow-band Gaussian process, i.e. N = duration/Tz independent
-    /// Rayleigh-distributed peaks (N clamped to ≥ 1), E[max] = σ ∫₀^∞ [1 − (1 − e^{−x²/2})^N] dx,
+    /// Rayleigh-distributed peaks (N clamped to ≥ 1), E\[max\] = σ ∫₀^∞ [1 − (1 − e^{−x²/2})^N] dx,
     /// evaluated by quadrature (exact for any N; for large N it tends to the Cartwright &
     /// Longuet-Higgins asymptote σ(√(2 ln N) + 0.5772/√(2 ln N)), see [`expected_max_asymptotic`]).
     /// Bandwidth corrections are not applied (conservative for broad-band responses).

@@ -13,7 +13,7 @@ pub struct Section {
     pub mass: f64,
     /// Polar mass moment of inertia per length [t·m²/m].
     pub torsional_inertia: f64,
-    /// EA [kN].
+    /// EA \[kN\].
     pub ea: f64,
     /// EI about local y (bending in the x–z plane, the girder's weak axis) [kN·m²].
     pub ei_y: f64,
@@ -40,7 +40,7 @@ fn put2(k: &mut Mat12, i: usize, j: usize, block: [[f64; 2]; 2], scale: f64) {
     }
 }
 
-/// Local elastic stiffness of an element of length `l` [m].
+/// Local elastic stiffness of an element of length `l` \[m\].
 pub fn stiffness(sec: &Section, l: f64) -> Mat12 {
     let mut k = Mat12::zeros();
     put2(&mut k, 0, 6, [[1.0, -1.0], [-1.0, 1.0]], sec.ea / l);
@@ -65,7 +65,7 @@ pub fn stiffness(sec: &Section, l: f64) -> Mat12 {
     k
 }
 
-/// Local consistent mass of an element of length `l` [m] (translational inertia with cubic
+/// Local consistent mass of an element of length `l` \[m\] (translational inertia with cubic
 /// shape functions, torsional inertia with linear ones; rotary inertia of bending neglected).
 pub fn mass(sec: &Section, l: f64) -> Mat12 {
     let mut m = Mat12::zeros();

@@ -11,17 +11,18 @@ use nalgebra::{Matrix3, Vector3};
 /// The girder's centre line.
 #[derive(Debug, Clone, Copy)]
 pub struct Arc {
-    /// Horizontal radius [m].
+    /// Horizontal radius \[m\].
     pub radius: f64,
-    /// Half the arc length [m].
+    /// Half the arc length \[m\].
     pub half_length: f64,
-    /// Height of the centre line above the mean water level [m].
+    /// Height of the centre line above the mean water level \[m\].
     pub z: f64,
     /// +1 when the centre of curvature is on the negative-Y side, −1 otherwise.
     side: f64,
 }
 
 impl Arc {
+    /// Arc of the model's girder (radius, half length, height and side of the curvature centre).
     pub fn from_model(m: &BridgeModel) -> Arc {
         let side = match m.girder.curvature_centre {
             CurvatureSide::NegativeY => 1.0,
@@ -30,13 +31,13 @@ impl Arc {
         Arc { radius: m.girder.radius, half_length: m.half_length(), z: m.girder.z, side }
     }
 
-    /// Point on the centre line at arc position `s` [m], global axes.
+    /// Point on the centre line at arc position `s` \[m\], global axes.
     pub fn point(&self, s: f64) -> Vector3<f64> {
         let phi = s / self.radius;
         Vector3::new(self.radius * phi.sin(), -self.side * self.radius * (1.0 - phi.cos()), self.z)
     }
 
-    /// Direction of the tangent (X_G) at `s`, as an angle counter-clockwise from global X [rad].
+    /// Direction of the tangent (X_G) at `s`, as an angle counter-clockwise from global X \[rad\].
     pub fn tangent_angle(&self, s: f64) -> f64 {
         -self.side * s / self.radius
     }
@@ -48,7 +49,7 @@ impl Arc {
 }
 
 /// Arc positions of the nodes: every forced position (merged when closer than `merge_tol`) plus
-/// enough evenly spaced nodes between them that no element exceeds `target` [m].
+/// enough evenly spaced nodes between them that no element exceeds `target` \[m\].
 pub fn node_positions(half_length: f64, forced: &[f64], target: f64, merge_tol: f64) -> Vec<f64> {
     let mut pts: Vec<f64> = forced.iter().copied().filter(|s| s.abs() <= half_length).collect();
     pts.push(-half_length);

@@ -24,15 +24,15 @@ use geometry::Arc;
 use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3};
 use std::path::PathBuf;
 
-/// Nodes closer than this along the arc are merged [m].
+/// Nodes closer than this along the arc are merged \[m\].
 const MERGE_TOL: f64 = 0.05;
 
 /// A girder node.
 #[derive(Debug, Clone)]
 pub struct Node {
-    /// Arc position [m].
+    /// Arc position \[m\].
     pub s: f64,
-    /// Position on the centre line, global axes [m].
+    /// Position on the centre line, global axes \[m\].
     pub position: Vector3<f64>,
     /// Girder frame: columns X_G, Y_G, Z_G in global axes.
     pub frame: Matrix3<f64>,
@@ -41,8 +41,11 @@ pub struct Node {
 /// A beam element between consecutive nodes `i` and `i + 1`.
 #[derive(Debug, Clone)]
 pub struct Element {
+    /// Index of its first node `i`; its DOFs are 6·i .. 6·i + 12.
     pub first: usize,
+    /// Chord length between its two nodes \[m\].
     pub length: f64,
+    /// Cross-section properties used for this element.
     pub section: Section,
     /// Elastic stiffness in the node frames of its two nodes (12×12).
     pub stiffness: Mat12,
@@ -53,29 +56,35 @@ pub struct Element {
 /// Viscous drag data of a pontoon, pontoon axes.
 #[derive(Debug, Clone, Copy)]
 pub struct PontoonDragData {
+    /// Morison drag coefficients for flow along X_P, Y_P, Z_P [-].
     pub cd: [f64; 3],
+    /// Reference areas for flow along X_P, Y_P, Z_P \[m²\].
     pub area: [f64; 3],
 }
 
 /// A pontoon rigidly attached to a girder node.
 #[derive(Debug, Clone)]
 pub struct Pontoon {
+    /// Pontoon name from the model file.
     pub name: String,
+    /// Girder node it is rigidly linked to.
     pub node: usize,
-    /// Waterline centre (the hydrodynamic reference point), global axes [m].
+    /// Waterline centre (the hydrodynamic reference point), global axes \[m\].
     pub reference: Vector3<f64>,
-    /// Direction of X_P, counter-clockwise from global X [rad].
+    /// Direction of X_P, counter-clockwise from global X \[rad\].
     pub heading: f64,
     /// G: node DOFs (girder frame) → DOFs at the waterline centre in pontoon axes.
     pub link: Matrix6<f64>,
     /// Resolved WAMIT file stem of its hydrodynamic database.
     pub hydro: PathBuf,
+    /// Viscous drag coefficients and areas (applied at the centre of buoyancy).
     pub drag: PontoonDragData,
 }
 
 /// A named measurement position.
 #[derive(Debug, Clone)]
 pub struct Position {
+    /// Position name (`Pos1`, ...), as used in response selections.
     pub name: String,
     /// Node where displacements are taken.
     pub node: usize,
@@ -114,17 +123,25 @@ impl StructuralMatrices {
 /// The built structure.
 #[derive(Debug, Clone)]
 pub struct Bridge {
+    /// The model file it was built from (model and resolved paths).
     pub file: ModelFile,
+    /// Girder centre-line geometry.
     pub arc: Arc,
+    /// Girder nodes in increasing arc position s; node 0 is End 1, the last is End 2.
     pub nodes: Vec<Node>,
+    /// Beam elements; element i joins nodes i and i + 1.
     pub elements: Vec<Element>,
+    /// Pontoons in model-file order.
     pub pontoons: Vec<Pontoon>,
+    /// Named measurement positions in model-file order.
     pub positions: Vec<Position>,
     /// Constrained DOFs (global DOF indices 6·node + k).
     pub fixed: Vec<usize>,
+    /// Assembled structural matrices.
     pub matrices: StructuralMatrices,
-    /// Total structural (dry) mass [t] and total displaced mass [t].
+    /// Total structural (dry) mass: girder, point masses and pontoons \[t\].
     pub dry_mass: f64,
+    /// Total displaced mass of all pontoons \[t\].
     pub displacement: f64,
 }
 
@@ -181,10 +198,12 @@ impl Bridge {
         Ok(bridge)
     }
 
+    /// The bridge model of [`Bridge::file`].
     pub fn model(&self) -> &BridgeModel {
         &self.file.model
     }
 
+    /// Number of DOFs before constraints, 6 per node (order: x, y, z, rx, ry, rz in the node frame).
     pub fn n_dof(&self) -> usize {
         6 * self.nodes.len()
     }
@@ -239,7 +258,7 @@ impl Bridge {
         self.dry_mass += mass;
     }
 
-    /// Adds the load stiffness of a vertical dead force `fz` [kN] applied at `point` (global).
+    /// Adds the load stiffness of a vertical dead force `fz` \[kN\] applied at `point` (global).
     fn add_dead_load(&mut self, node: usize, fz: f64, point: Vector3<f64>) {
         let nd = &self.nodes[node];
         let kg = rigid::dead_load_stiffness(fz, &(point - nd.position));

@@ -20,7 +20,7 @@ pub fn to_node(g: &Matrix6<f64>, x: &Matrix6<f64>) -> Matrix6<f64> {
     g.transpose() * x * g
 }
 
-/// Load stiffness of a dead vertical force `fz` [kN] (weight < 0, buoyancy > 0) applied at
+/// Load stiffness of a dead vertical force `fz` \[kN\] (weight < 0, buoyancy > 0) applied at
 /// offset `r` from the node (global axes): the moment change under small rotations θ is
 /// (θ × r) × F = −K θ with K = (r·F) I − r Fᵀ. Returns the 6×6 node matrix in global axes
 /// (only the rotation block is non-zero). For weight this is the familiar −m g z_G term, for

@@ -12,16 +12,20 @@ pub const LOAD_COMPONENTS: [&str; 6] = ["FX", "FY", "FZ", "MX", "MY", "MZ"];
 /// Where a load acts: a named position (`Pos3`, `End1`) or an arc position (`s=12.0`).
 #[derive(Debug, Clone, PartialEq)]
 pub enum LoadPoint {
+    /// A measurement position name or `End1` / `End2` (exact, case-sensitive match).
     Named(String),
+    /// Arc position s \[m\] from the middle of the bridge; the load goes to the nearest node.
     Arc(f64),
 }
 
 /// A nodal point load in girder axes [kN or kN·m].
 #[derive(Debug, Clone, PartialEq)]
 pub struct StaticLoad {
+    /// Where the load acts.
     pub point: LoadPoint,
     /// 0..6: FX, FY, FZ, MX, MY, MZ.
     pub component: usize,
+    /// Magnitude [kN for forces, kN·m for moments], sign along the girder axis.
     pub value: f64,
 }
 
@@ -55,6 +59,7 @@ pub fn parse_load(spec: &str) -> Result<Vec<StaticLoad>> {
 /// constrained DOFs and springs.
 #[derive(Debug, Clone)]
 pub struct StaticSolution {
+    /// Displacements u, 6 per node in girder frames [m, rad]; zero at constrained DOFs.
     pub displacement: DVector<f64>,
     /// Force vector F applied.
     pub load: DVector<f64>,

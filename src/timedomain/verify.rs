@@ -61,15 +61,15 @@ pub enum Drag {
     None,
 }
 
-/// A regular wave: period [s], amplitude [m], direction [deg] (propagation, counter-clockwise
+/// A regular wave: period \[s\], amplitude \[m\], direction \[deg\] (propagation, counter-clockwise
 /// from X; the model's direction offset is added, as in the RAOs).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RegularWave {
-    /// Wave period [s].
+    /// Wave period \[s\].
     pub period: f64,
-    /// Wave amplitude [m].
+    /// Wave amplitude \[m\].
     pub amplitude: f64,
-    /// Direction of propagation [deg].
+    /// Direction of propagation \[deg\].
     pub direction_deg: f64,
     /// Drag: [`Drag::None`] or [`Drag::Nonlinear`].
     pub drag: Drag,
@@ -92,7 +92,7 @@ impl RegularRow {
         self.td.norm() / self.fd.norm()
     }
 
-    /// Phase of TD relative to FD [deg].
+    /// Phase of TD relative to FD \[deg\].
     pub fn phase_error_deg(&self) -> f64 {
         (self.td / self.fd).arg().to_degrees()
     }
@@ -109,7 +109,7 @@ pub struct RegularComparison {
     pub simulation: Simulation,
     /// Statistics of each simulated response.
     pub stats: Vec<SeriesStats>,
-    /// Wall time of the simulation [s].
+    /// Wall time of the simulation \[s\].
     pub wall_s: f64,
 }
 
@@ -168,7 +168,7 @@ pub struct SeaStateRun {
     /// Rayleigh-distributed component amplitudes (a Gaussian sea) instead of the paper's
     /// deterministic amplitudes.
     pub rayleigh: bool,
-    /// Offset added to the sea state's main direction [deg].
+    /// Offset added to the sea state's main direction \[deg\].
     pub direction_offset_deg: f64,
     /// Pontoon drag.
     pub drag: Drag,
@@ -195,9 +195,9 @@ pub struct SeaStateRow {
     pub fd_mean: f64,
     /// Time-domain mean.
     pub td_mean: f64,
-    /// Frequency-domain and time-domain mean zero-upcrossing periods [s].
+    /// Frequency-domain and time-domain mean zero-upcrossing periods \[s\].
     pub fd_tz_s: f64,
-    /// Time-domain mean zero-upcrossing period [s].
+    /// Time-domain mean zero-upcrossing period \[s\].
     pub td_tz_s: f64,
 }
 
@@ -228,7 +228,7 @@ pub struct SeaStateComparison {
     pub stats: Vec<SeriesStats>,
     /// Statistics of the simulated wave elevation at the global origin.
     pub elevation: SeriesStats,
-    /// Number of wave components and the repeat period of the synthesised sea [s].
+    /// Number of wave components and the repeat period of the synthesised sea \[s\].
     pub components: (usize, f64),
     /// Wall times [s]: frequency domain, wave synthesis, simulation.
     pub wall_s: [f64; 3],
@@ -317,14 +317,14 @@ pub struct DecayComparison {
     pub estimate: DecayEstimate,
     /// The simulated record (reduced-coordinate amplitude along the released shape).
     pub record: Output,
-    /// Simulated duration [s].
+    /// Simulated duration \[s\].
     pub duration: f64,
     /// Wall times [s]: modal analysis, simulation.
     pub wall_s: [f64; 2],
 }
 
 /// Decay check: release mode `key` (label such as `Y2`, or number in period order), simulate the
-/// free decay for `duration` [s] (default: 30 damped periods) at step `dt` [s], and compare with
+/// free decay for `duration` \[s\] (default: 30 damped periods) at step `dt` \[s\], and compare with
 /// the modal analysis of the modes well inside the hydrodynamic database.
 pub fn decay(m: Models, key: &str, duration: Option<f64>, dt: f64) -> Result<DecayComparison> {
     let (bridge, hydro, model) = (m.bridge, m.hydro, m.reduced);

@@ -31,14 +31,14 @@ use crate::C64;
 use crate::error::{Error, Result};
 use crate::waves::{Depth, wave_number};
 
-/// A uniform current: speed [m/s] and the direction it flows TOWARDS [deg], counter-clockwise
+/// A uniform current: speed [m/s] and the direction it flows TOWARDS \[deg\], counter-clockwise
 /// from global +X (same convention as the wave direction).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Current {
     /// Current speed U ≥ 0 [m/s].
     pub speed_m_s: f64,
-    /// Direction the current flows towards [deg].
+    /// Direction the current flows towards \[deg\].
     pub direction_deg: f64,
 }
 
@@ -94,7 +94,7 @@ pub fn intrinsic_frequency(omega: f64, k: f64, u_along: f64) -> f64 {
 }
 
 /// Paper §3.4 encounter frequency ω_e = ω0 + ω0² U cos β / g [rad/s], β = angle between current
-/// and wave propagation direction [rad] (β = 0: following current). For a fixed structure ω0 is
+/// and wave propagation direction \[rad\] (β = 0: following current). For a fixed structure ω0 is
 /// the intrinsic frequency σ and ω_e the earth-fixed ω; in deep water the formula is then exact
 /// (k = σ²/g). Used for reporting the paper's small-current criterion U ω_e / g ≤ 1/4.
 pub fn encounter_frequency(omega0: f64, speed: f64, beta: f64, g: f64) -> f64 {
@@ -102,8 +102,8 @@ pub fn encounter_frequency(omega0: f64, speed: f64, beta: f64, g: f64) -> f64 {
 }
 
 /// Complex water particle velocity amplitudes [u_x, u_y, u_z] [m/s] per metre of wave amplitude at
-/// the point (x, y, z) [m] (z ≤ 0 upwards from the mean water level, z ≥ −h), for the incident wave
-/// η = Re{exp(i(ωt − k x cosθ − k y sinθ))} of wave number k [rad/m] in direction θ [rad].
+/// the point (x, y, z) \[m\] (z ≤ 0 upwards from the mean water level, z ≥ −h), for the incident wave
+/// η = Re{exp(i(ωt − k x cosθ − k y sinθ))} of wave number k [rad/m] in direction θ \[rad\].
 /// `sigma` is the intrinsic frequency [rad/s] (= ω without current; see [`intrinsic_frequency`]).
 ///
 /// Linear theory: u_h = σ · cosh(k(z+h))/sinh(kh) · η̂ · (cosθ, sinθ), u_z = i σ · sinh(k(z+h))/sinh(kh) · η̂,

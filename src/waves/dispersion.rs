@@ -8,7 +8,7 @@ use crate::error::{Error, Result};
 pub enum Depth {
     /// Infinite depth: k = ω²/g.
     Deep,
-    /// Finite depth h > 0 [m].
+    /// Finite depth h > 0 \[m\].
     Finite(f64),
 }
 

@@ -2,11 +2,11 @@
 //!
 //! ```toml
 //! [case.532]
-//! hs = 1.32             # significant wave height [m]
-//! tp = 6.89             # peak period [s]
+//! hs = 1.32             # significant wave height \[m\]
+//! tp = 6.89             # peak period \[s\]
 //! gamma = 2.80          # JONSWAP peak enhancement [-]
-//! direction_deg = -90.0 # main propagation direction, towards, CCW from +X [deg]
-//! duration_s = 10800.0  # duration for expected maxima [s] (default 10800)
+//! direction_deg = -90.0 # main propagation direction, towards, CCW from +X \[deg\]
+//! duration_s = 10800.0  # duration for expected maxima \[s\] (default 10800)
 //! # optional: spectrum_csv = "measured.csv" (instead of hs/tp/gamma; relative to this file)
 //! # optional: [case.532.current]   speed_m_s, direction_deg (flowing towards)
 //! # optional: [case.532.spreading] s, n_directions (default 101)
@@ -24,7 +24,7 @@ use crate::waves::spreading::{DirectionWeight, Spreading};
 
 /// Default number of directions of a short-crested sea (paper §4.5: 101).
 pub const DEFAULT_N_DIRECTIONS: usize = 101;
-/// Default duration for expected maxima [s] (3 h, the paper's simulation length, §4.4).
+/// Default duration for expected maxima \[s\] (3 h, the paper's simulation length, §4.4).
 pub const DEFAULT_DURATION_S: f64 = 10800.0;
 
 /// Short-crestedness of a sea state: paper Eq. 4 exponent and number of discrete directions.
@@ -45,9 +45,9 @@ pub struct SeaState {
     pub spectrum: Spectrum,
     /// The CSV the spectrum was read from, if any.
     pub spectrum_csv: Option<PathBuf>,
-    /// Main propagation direction θ0 [deg], towards, counter-clockwise from global +X.
+    /// Main propagation direction θ0 \[deg\], towards, counter-clockwise from global +X.
     pub direction_deg: f64,
-    /// Duration [s] used for expected maxima.
+    /// Duration \[s\] used for expected maxima.
     pub duration_s: f64,
     /// Uniform current, if any.
     pub current: Option<Current>,
@@ -56,7 +56,7 @@ pub struct SeaState {
 }
 
 impl SeaState {
-    /// Significant wave height [m] (4√m0 of the spectrum).
+    /// Significant wave height \[m\] (4√m0 of the spectrum).
     pub fn hs(&self) -> f64 {
         self.spectrum.hs()
     }
@@ -69,7 +69,7 @@ impl SeaState {
         }
     }
 
-    /// Discrete directions [rad] and weights (summing to 1) about θ0 + `offset_deg` [deg]; see
+    /// Discrete directions \[rad\] and weights (summing to 1) about θ0 + `offset_deg` \[deg\]; see
     /// [`Spreading::discretise`]. The offset serves `--dir-offset` and direction sweeps.
     pub fn directions(&self, offset_deg: f64) -> Vec<DirectionWeight> {
         let n = self.spreading.map_or(1, |s| s.n_directions);

@@ -1,7 +1,7 @@
 //! Wave spectra: the 3-parameter JONSWAP spectrum and user-tabulated (measured) spectra.
 //!
 //! All densities are one-sided in angular frequency, S(ω) [m²·s/rad], with
-//! ∫₀^∞ S dω = m0 = Hs²/16 [m²].
+//! ∫₀^∞ S dω = m0 = Hs²/16 \[m²\].
 
 use std::path::Path;
 
@@ -22,15 +22,15 @@ pub enum Spectrum {
     /// r = exp(−(ω − ωp)² / (2 σ² ωp²)), σ = 0.07 for ω ≤ ωp and 0.09 above, ωp = 2π/Tp,
     /// A_γ = 1 − 0.287 ln γ. γ = 1 is Pierson–Moskowitz. Construct with [`Spectrum::jonswap`].
     Jonswap {
-        /// Significant wave height Hs [m].
+        /// Significant wave height Hs \[m\].
         hs: f64,
-        /// Peak period Tp [s].
+        /// Peak period Tp \[s\].
         tp: f64,
         /// Peak enhancement factor γ ≥ 1 [-].
         gamma: f64,
     },
     /// Tabulated density, linearly interpolated between points and zero outside
-    /// [omega[0], omega[last]]. `omega` strictly ascending, ≥ 0; `density` ≥ 0 with a positive
+    /// `[omega[0], omega[last]]`. `omega` strictly ascending, ≥ 0; `density` ≥ 0 with a positive
     /// integral. Construct with [`Spectrum::tabulated`] or [`Spectrum::from_csv`].
     Tabulated {
         /// Angular frequencies [rad/s].
@@ -41,7 +41,7 @@ pub enum Spectrum {
 }
 
 impl Spectrum {
-    /// Validated JONSWAP spectrum: Hs > 0 [m], Tp > 0 [s], 1 ≤ γ ≤ [`MAX_GAMMA`], all finite.
+    /// Validated JONSWAP spectrum: Hs > 0 \[m\], Tp > 0 \[s\], 1 ≤ γ ≤ [`MAX_GAMMA`], all finite.
     pub fn jonswap(hs: f64, tp: f64, gamma: f64) -> Result<Self> {
         let bad = |what: &str, v: f64| Error::Numerical(format!("JONSWAP: {what} = {v} is invalid"));
         if !(hs.is_finite() && hs > 0.0) {
@@ -136,7 +136,7 @@ impl Spectrum {
         }
     }
 
-    /// The zeroth moment [m²] that [`Spectrum::discretise`] reproduces exactly: Hs²/16 for JONSWAP,
+    /// The zeroth moment \[m²\] that [`Spectrum::discretise`] reproduces exactly: Hs²/16 for JONSWAP,
     /// the exact integral of the piecewise-linear table for a tabulated spectrum.
     pub fn target_m0(&self) -> f64 {
         match self {
@@ -147,7 +147,7 @@ impl Spectrum {
         }
     }
 
-    /// Significant wave height Hs = 4√m0 [m] (the input Hs for JONSWAP).
+    /// Significant wave height Hs = 4√m0 \[m\] (the input Hs for JONSWAP).
     pub fn hs(&self) -> f64 {
         4.0 * self.target_m0().sqrt()
     }

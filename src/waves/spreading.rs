@@ -6,11 +6,11 @@ use std::f64::consts::PI;
 
 use crate::error::{Error, Result};
 
-/// One discrete wave direction θ [rad] (propagation, counter-clockwise from +X) and its share of
+/// One discrete wave direction θ \[rad\] (propagation, counter-clockwise from +X) and its share of
 /// the wave energy (the weights of a direction set sum to 1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DirectionWeight {
-    /// Propagation direction [rad].
+    /// Propagation direction \[rad\].
     pub theta: f64,
     /// Energy fraction [-].
     pub weight: f64,
@@ -38,7 +38,7 @@ impl Spreading {
         }
     }
 
-    /// Continuous density D [1/rad] at offset Δ = θ − θ0 [rad] (any real Δ; wrapped to (−π, π]).
+    /// Continuous density D [1/rad] at offset Δ = θ − θ0 \[rad\] (any real Δ; wrapped to (−π, π]).
     /// For [`Spreading::LongCrested`] this is a Dirac delta and 0 is returned.
     pub fn density(&self, delta: f64) -> f64 {
         match *self {

@@ -13,16 +13,17 @@ use crate::timedomain::core::newmark::{NewmarkParams, Output, RunOptions};
 /// Time stepping and output of one simulation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RunConfig {
-    /// Time step [s].
+    /// Time step \[s\].
     pub dt: f64,
-    /// Simulated time before the analysed window (ramp and transient) [s].
+    /// Simulated time before the analysed window (ramp and transient) \[s\].
     pub lead_in: f64,
-    /// Length of the analysed window [s].
+    /// Length of the analysed window \[s\].
     pub duration: f64,
-    /// Load ramp [s].
+    /// Load ramp \[s\].
     pub ramp: f64,
-    /// Output sample step [s] (rounded to whole time steps).
+    /// Output sample step \[s\] (rounded to whole time steps).
     pub output_dt: f64,
+    /// Newmark-β parameters of the integrator.
     pub params: NewmarkParams,
     /// Corrector evaluations of the drag per step.
     pub corrector_iterations: usize,
@@ -77,13 +78,13 @@ impl RunConfig {
 /// Sampled responses of the analysed window.
 #[derive(Debug, Clone)]
 pub struct Simulation {
-    /// Sample times [s] (from the end of the lead-in).
+    /// Sample times \[s\] (from the end of the lead-in).
     pub time: Vec<f64>,
     /// values[(s, r)]: response r at time[s].
     pub values: DMatrix<f64>,
-    /// Incident wave elevation at the global origin [m].
+    /// Incident wave elevation at the global origin \[m\].
     pub elevation: Vec<f64>,
-    /// Sample step [s].
+    /// Sample step \[s\].
     pub sample_dt: f64,
 }
 
@@ -130,7 +131,7 @@ pub fn find_mode<'m>(modes: &'m [Mode], key: &str) -> Result<&'m Mode> {
 }
 
 /// Numerical decay test of the reduced model released from the full-DOF `shape` (scaled so that
-/// its largest translation is `amplitude` [m]), free motion for `duration` [s]. The record is
+/// its largest translation is `amplitude` \[m\]), free motion for `duration` \[s\]. The record is
 /// the reduced-coordinate amplitude along the released shape.
 pub fn decay(
     model: &ReducedBridge,

@@ -7,7 +7,7 @@
 //! above Ω, i.e. negative radiation damping there (−70 % of the peak heave damping at 4 rad/s
 //! was observed), and the undamped reduced bridge then gains energy. The continuation comes from
 //! the retardation function itself: k(t) = (2/π)∫B cos ωt dω with the power-law tail of B
-//! ([`super::retardation`]), and K(iω) = ∫₀^{t_max} k(t) e^{−iωt} dt (piecewise-linear Filon)
+//! ([`retardation`](crate::timedomain::core::retardation)), and K(iω) = ∫₀^{t_max} k(t) e^{−iωt} dt (piecewise-linear Filon)
 //! above Ω, which is causal and consistent with the data by construction.
 //!
 //! Why A∞ from Kramers–Kronig: the kernel transfer function K(iω) = B + iω(A − A∞) must vanish
@@ -62,6 +62,7 @@ pub struct FitDataOptions {
     pub tail_factor: f64,
     /// Number of continuation frequencies (geometric spacing).
     pub tail_points: usize,
+    /// Which A∞ the model uses.
     pub a_inf: AInfSource,
     /// Coupled databases: include the database's own values at its frequencies in the fit data
     /// (besides the causal completion elsewhere), see [`prepare_coupled`].

@@ -21,7 +21,7 @@ pub enum DragModel {
     Linearised(Vec<PontoonDragState>),
 }
 
-/// Wave excitation and drag on the pontoon bodies, for [`Simulator::run`].
+/// Wave excitation and drag on the pontoon bodies, for [`Simulator::run`](crate::timedomain::core::newmark::Simulator::run).
 pub struct BridgeLoads<'a> {
     waves: &'a WaveRecord,
     drag: &'a [DragPoint],
@@ -69,7 +69,7 @@ impl<'a> BridgeLoads<'a> {
 }
 
 impl BridgeLoads<'_> {
-    /// Incident wave elevation at the global origin at time `t` [m].
+    /// Incident wave elevation at the global origin at time `t` \[m\].
     pub fn elevation(&self, t: f64) -> f64 {
         self.waves.elevation(t)
     }

@@ -89,7 +89,7 @@ pub struct DragPoint {
     pub velocity_map: SMatrix<f64, 3, 6>,
     /// ½ρ C_j A_j per pontoon axis (model drag scale applied) [kN·s²/m²].
     pub coeff: [f64; 3],
-    /// COB in global axes [m].
+    /// COB in global axes \[m\].
     pub point: Vector3<f64>,
     /// Pontoon frame: columns X_P, Y_P, Z_P in global axes.
     pub frame: Matrix3<f64>,
@@ -298,7 +298,9 @@ fn prepared_a_inf(d: &FitData) -> Result<DMatrix<f64>> {
 /// Accuracy figures of the radiation memory of a [`ReducedBridge`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RadiationSummary {
+    /// Number of fitted memory kernels K_ij (terms not skipped as negligible).
     pub kernels: usize,
+    /// Total number of memory states over all kernels (or of the matrix model).
     pub states: usize,
     /// Largest normalised fit error ‖K_fit − K‖/‖K‖ of a kernel over all fitted frequencies.
     pub max_fit_error: f64,
@@ -311,19 +313,23 @@ pub struct RadiationSummary {
     pub kk_max_rel_error: f64,
     /// Largest |A∞_database − A∞_used| / A∞_used over the diagonal (0 without database A∞).
     pub a_inf_database_difference: f64,
-    /// Last database frequency and last fitted frequency [rad/s].
+    /// Last database frequency Ω [rad/s].
     pub omega_data_max: f64,
+    /// Last fitted frequency, end of the continuation [rad/s].
     pub omega_fit_max: f64,
     /// Common-pole matrix model (coupled database): matrix-norm errors over the database band
     /// and over all fitted frequencies, number of poles.
     pub matrix: Option<MatrixSummary>,
 }
 
-/// Accuracy of a common-pole matrix memory model ([`super::matrixfit`]).
+/// Accuracy of a common-pole matrix memory model ([`matrixfit`](crate::timedomain::core::matrixfit)).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MatrixSummary {
+    /// Number of common poles (a complex pair counts once).
     pub poles: usize,
+    /// Errors over the database band.
     pub band: MatrixFitError,
+    /// Errors over all fitted frequencies (band and continuation).
     pub all: MatrixFitError,
     /// The target of [`MatrixFitOptions::target_error`] (on `band.matrix`).
     pub target: f64,

@@ -47,14 +47,15 @@ pub enum Amplitudes {
 /// Options of the irregular-sea synthesis.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SynthesisOptions {
-    /// Time the record must cover without repeating [s].
+    /// Time the record must cover without repeating \[s\].
     pub length: f64,
-    /// Sample step of the stored record [s].
+    /// Sample step of the stored record \[s\].
     pub sample_dt: f64,
     /// Seed of the random phases.
     pub seed: u64,
-    /// Offset added to the sea state's direction (besides the model's) [deg].
+    /// Offset added to the sea state's direction (besides the model's) \[deg\].
     pub offset_deg: f64,
+    /// How the component amplitudes are drawn.
     pub amplitudes: Amplitudes,
 }
 
@@ -116,7 +117,7 @@ fn unit_component(
 }
 
 impl WaveRecord {
-    /// Regular wave of angular frequency `omega` [rad/s], amplitude [m] and direction θ [rad]
+    /// Regular wave of angular frequency `omega` [rad/s], amplitude \[m\] and direction θ \[rad\]
     /// (no current, as [`crate::frequency::solve::raos`]).
     pub fn regular(
         model: &ReducedBridge,
@@ -210,7 +211,7 @@ impl WaveRecord {
         self.n_components
     }
 
-    /// Repeat period of the record [s] (∞ for a regular wave: it is exactly periodic in 2π/ω).
+    /// Repeat period of the record \[s\] (∞ for a regular wave: it is exactly periodic in 2π/ω).
     pub fn repeat_period(&self) -> f64 {
         match &self.kind {
             Kind::Harmonic { .. } => f64::INFINITY,
@@ -228,7 +229,7 @@ impl WaveRecord {
         self.channels(t, 6 * self.n_pontoons, out);
     }
 
-    /// Incident wave elevation at the global origin [m].
+    /// Incident wave elevation at the global origin \[m\].
     pub fn elevation(&self, t: f64) -> f64 {
         let mut e = [0.0];
         self.channels(t, 9 * self.n_pontoons, &mut e);

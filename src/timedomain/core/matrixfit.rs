@@ -273,7 +273,7 @@ impl MatrixMemory {
         out
     }
 
-    /// Discrete-time memory for step `dt` [s] (first-order-hold exact).
+    /// Discrete-time memory for step `dt` \[s\] (first-order-hold exact).
     pub(crate) fn discretize(&self, dt: f64) -> DenseStepper {
         let n = self.n_dof;
         let n_s: usize = self.terms.iter().map(|t| t.input.nrows()).sum();

@@ -37,7 +37,9 @@ use crate::error::{Error, Result};
 /// algorithmic damping.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NewmarkParams {
+    /// β: weight of the new acceleration in the displacement update.
     pub beta: f64,
+    /// γ: weight of the new acceleration in the velocity update.
     pub gamma: f64,
 }
 
@@ -57,8 +59,11 @@ impl Default for NewmarkParams {
 /// The mass excludes the bodies' A∞; the stiffness includes hydrostatic restoring.
 #[derive(Debug, Clone)]
 pub struct StructuralSystem {
+    /// Mass matrix M (n × n), symmetric, without A∞ \[t, t·m, t·m²\].
     pub mass: DMatrix<f64>,
+    /// Linear damping matrix C (n × n), without radiation damping.
     pub damping: DMatrix<f64>,
+    /// Stiffness matrix K (n × n), elastic plus hydrostatic restoring.
     pub stiffness: DMatrix<f64>,
 }
 
@@ -66,7 +71,9 @@ pub struct StructuralSystem {
 /// radiation model of those n_b DOFs (none: loads only, no added mass or memory).
 #[derive(Debug, Clone)]
 pub struct Bodies {
+    /// Map from system DOFs to body DOFs (n_b × n); its transpose maps body loads back.
     pub map: DMatrix<f64>,
+    /// Radiation model of the n_b body DOFs (A∞ and the fitted memory); `None` for loads only.
     pub radiation: Option<RadiationModel>,
 }
 
@@ -135,6 +142,7 @@ pub struct RunOptions {
     pub corrector_iterations: usize,
     /// Initial displacement and velocity of the system DOFs (zero if `None`).
     pub initial_displacement: Option<DVector<f64>>,
+    /// Initial velocity of the system DOFs (zero if `None`).
     pub initial_velocity: Option<DVector<f64>>,
 }
 
@@ -154,16 +162,22 @@ impl Default for RunOptions {
 /// State of the system DOFs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct State {
+    /// Displacements u of the n system DOFs.
     pub u: DVector<f64>,
+    /// Velocities u̇.
     pub v: DVector<f64>,
+    /// Accelerations ü.
     pub a: DVector<f64>,
 }
 
 /// Sampled responses: `responses[(s, r)]` = (R u)_r at `time[s]`; columns are time series.
 #[derive(Debug, Clone)]
 pub struct Output {
+    /// Sample times \[s\], starting at 0, every `output_every` steps.
     pub time: Vec<f64>,
+    /// Sampled responses, one row per sample time and one column per response.
     pub responses: DMatrix<f64>,
+    /// State at the end of the run.
     pub final_state: State,
 }
 

@@ -36,7 +36,10 @@ pub enum Tail {
     /// B = 0 above Ω (a truncated cosine transform; k(t) rings at frequency Ω).
     Truncate,
     /// B(ω) = B(Ω) (Ω/ω)^n for ω > Ω with the given n > 1 for every term.
-    PowerLaw { exponent: f64 },
+    PowerLaw {
+        /// Decay exponent n > 1 of the tail.
+        exponent: f64,
+    },
     /// Power law with n estimated per term from the log–log slope of |B| over the top 20 % of the
     /// data points (clamped to [2, 8], rounded to 0.5; n = 2 when the slope is undefined).
     Auto,
@@ -235,7 +238,9 @@ fn power_tail_transforms(big_omega: f64, exponents: &[f64], time: &[f64]) -> Vec
 /// Kramers–Kronig consistency of one term (i, j).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KkTerm {
+    /// Row: body DOF receiving the force.
     pub i: usize,
+    /// Column: body DOF whose motion causes it.
     pub j: usize,
     /// A∞_ij used (given, or the least-squares estimate when none was given) [t, t·m, t·m²].
     pub a_inf: f64,

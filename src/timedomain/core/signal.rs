@@ -31,14 +31,14 @@ pub struct SeriesStats {
     pub mean: f64,
     /// Standard deviation about the mean (1/N normalisation) [unit].
     pub std: f64,
-    /// Mean zero-up-crossing period of x − mean: duration / number of up-crossings [s]
+    /// Mean zero-up-crossing period of x − mean: duration / number of up-crossings \[s\]
     /// (0 without crossings).
     pub tz_s: f64,
     /// Observed largest |x − mean| [unit].
     pub max_abs_dev: f64,
 }
 
-/// Statistics of a uniformly sampled record x with sample step `dt` [s].
+/// Statistics of a uniformly sampled record x with sample step `dt` \[s\].
 pub fn series_stats(x: &[f64], dt: f64) -> Result<SeriesStats> {
     if x.len() < 2 || !(dt.is_finite() && dt > 0.0) {
         return Err(Error::Numerical("record statistics need >= 2 samples and dt > 0".into()));
@@ -56,7 +56,9 @@ pub fn series_stats(x: &[f64], dt: f64) -> Result<SeriesStats> {
 /// A one-sided spectral estimate S(ω_k) at ω_k = k Δω, k = 1.. [rad/s; unit²·s/rad].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Spectrum1 {
+    /// Frequencies ω_k = k Δω, k = 1.. [rad/s].
     pub omega: Vec<f64>,
+    /// One-sided density S(ω_k) [unit²·s/rad]; ∫ S dω is the variance.
     pub density: Vec<f64>,
 }
 

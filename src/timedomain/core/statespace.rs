@@ -39,6 +39,7 @@ use crate::error::{Error, Result};
 pub struct FitOptions {
     /// Lowest and highest model order (number of states per kernel), 1 ≤ min ≤ max.
     pub min_order: usize,
+    /// Highest model order tried (see `min_order`).
     pub max_order: usize,
     /// Accept the lowest order whose normalised error ‖K_fit − K‖₂/‖K‖₂ is at most this.
     pub target_error: f64,
@@ -60,7 +61,9 @@ impl Default for FitOptions {
 /// velocity history of body DOF j.
 #[derive(Debug, Clone, PartialEq)]
 pub struct KernelFit {
+    /// Body DOF receiving the force.
     pub i: usize,
+    /// Body DOF whose velocity history causes it.
     pub j: usize,
     /// Number of states.
     pub order: usize,
