@@ -77,7 +77,7 @@ pub fn expected_max_asymptotic(n_peaks: f64) -> f64 {
 }
 
 /// Expected relative sampling error (standard deviation of σ̂/σ) of a standard deviation
-/// estimated from a Gaussian record of length `duration_s` [s]: √(π ∫S² dω / (2 T m0²)),
+/// estimated from a Gaussian record of length `duration_s` \[s\]: √(π ∫S² dω / (2 T m0²)),
 /// i.e. √(π/(2 T B_eff)) with the effective bandwidth B_eff = m0²/∫S² dω [rad/s]
 /// (= √(1/(4 T B_Hz)) for ideal band-limited noise of bandwidth B_Hz). Large-T approximation.
 pub fn relative_std_sampling_error(omegas: &[f64], density: &[f64], duration_s: f64) -> Result<f64> {

@@ -13,7 +13,7 @@
 //! 3. [`RadiationModel::fit`] → stable rational fits of K_ij(iω) = B_ij + iω(A_ij − A∞_ij),
 //!    discretised to a [`MemoryStepper`] in O(states) per step; for a coupled multi-body
 //!    database [`RadiationModel::fit_matrix`] instead fits the whole matrix K(iω) with common
-//!    poles ([`core::matrixfit`](crate::timedomain::core::matrixfit), data from
+//!    poles ([`core::matrixfit`], data from
 //!    [`fitdata::prepare_coupled`](crate::timedomain::bridge::fitdata::prepare_coupled)),
 //!    O(states × n_b) per step.
 //! 4. [`Simulator`] (Newmark-β, effective matrix factorised once) with body map, loads

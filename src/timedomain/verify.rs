@@ -230,7 +230,7 @@ pub struct SeaStateComparison {
     pub elevation: SeriesStats,
     /// Number of wave components and the repeat period of the synthesised sea \[s\].
     pub components: (usize, f64),
-    /// Wall times [s]: frequency domain, wave synthesis, simulation.
+    /// Wall times \[s\]: frequency domain, wave synthesis, simulation.
     pub wall_s: [f64; 3],
 }
 
@@ -319,7 +319,7 @@ pub struct DecayComparison {
     pub record: Output,
     /// Simulated duration \[s\].
     pub duration: f64,
-    /// Wall times [s]: modal analysis, simulation.
+    /// Wall times \[s\]: modal analysis, simulation.
     pub wall_s: [f64; 2],
 }
 

@@ -43,7 +43,7 @@ pub struct Current {
 }
 
 impl Current {
-    /// Current velocity component along the wave propagation direction θ [rad]: U cos(θ − θc) [m/s].
+    /// Current velocity component along the wave propagation direction θ \[rad\]: U cos(θ − θc) [m/s].
     pub fn along(&self, theta: f64) -> f64 {
         self.speed_m_s * (theta - self.direction_deg.to_radians()).cos()
     }

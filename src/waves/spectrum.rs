@@ -152,7 +152,7 @@ impl Spectrum {
         4.0 * self.target_m0().sqrt()
     }
 
-    /// Peak period Tp [s]: the input Tp for JONSWAP, 2π/ω at the largest tabulated density otherwise.
+    /// Peak period Tp \[s\]: the input Tp for JONSWAP, 2π/ω at the largest tabulated density otherwise.
     pub fn tp(&self) -> f64 {
         match self {
             Spectrum::Jonswap { tp, .. } => *tp,

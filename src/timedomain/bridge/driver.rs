@@ -80,7 +80,7 @@ impl RunConfig {
 pub struct Simulation {
     /// Sample times \[s\] (from the end of the lead-in).
     pub time: Vec<f64>,
-    /// values[(s, r)]: response r at time[s].
+    /// `values[(s, r)]`: response r at `time[s]`.
     pub values: DMatrix<f64>,
     /// Incident wave elevation at the global origin \[m\].
     pub elevation: Vec<f64>,

@@ -7,8 +7,9 @@
 //! above Ω, i.e. negative radiation damping there (−70 % of the peak heave damping at 4 rad/s
 //! was observed), and the undamped reduced bridge then gains energy. The continuation comes from
 //! the retardation function itself: k(t) = (2/π)∫B cos ωt dω with the power-law tail of B
-//! ([`retardation`](crate::timedomain::core::retardation)), and K(iω) = ∫₀^{t_max} k(t) e^{−iωt} dt (piecewise-linear Filon)
-//! above Ω, which is causal and consistent with the data by construction.
+//! ([`retardation`](crate::timedomain::core::retardation)), and
+//! K(iω) = ∫₀^{t_max} k(t) e^{−iωt} dt (piecewise-linear Filon) above Ω, which is causal and
+//! consistent with the data by construction.
 //!
 //! Why A∞ from Kramers–Kronig: the kernel transfer function K(iω) = B + iω(A − A∞) must vanish
 //! as ω → ∞; an A∞ off by ΔA adds −iωΔA, which no strictly proper fit can follow, so the fit

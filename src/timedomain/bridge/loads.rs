@@ -21,7 +21,8 @@ pub enum DragModel {
     Linearised(Vec<PontoonDragState>),
 }
 
-/// Wave excitation and drag on the pontoon bodies, for [`Simulator::run`](crate::timedomain::core::newmark::Simulator::run).
+/// Wave excitation and drag on the pontoon bodies, for
+/// [`Simulator::run`](crate::timedomain::core::newmark::Simulator::run).
 pub struct BridgeLoads<'a> {
     waves: &'a WaveRecord,
     drag: &'a [DragPoint],
