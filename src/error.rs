@@ -12,7 +12,8 @@ pub enum Error {
     Input {
         /// Input file (or pseudo-input such as `response selection`) holding the bad value.
         file: String,
-        /// Dotted path of the offending field, e.g. `pontoon_type.drag.cd.0`.
+        /// The offending field as a dotted path (`pontoon_type.drag.cd.0`), or the offending item
+        /// of a specification string (a static load, a response selection).
         field: String,
         /// What is wrong with the value.
         message: String,
