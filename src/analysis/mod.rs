@@ -8,7 +8,7 @@
 //! let bridge = Analysis::paper_bridge()?;
 //! let raos = bridge.raos(&RaoOptions { periods: vec![6.0, 8.0], ..Default::default() })?;
 //! let sea = bridge.sea_response("532", &SeaOptions::default())?;
-//! println!("{} RAO values, YG at Pos1: std {:.3} m", raos.values.len(), sea.stats[0].std);
+//! println!("{} frequencies, YG at Pos1: std {:.3} m", raos.transfer.values.len(), sea.stats[0].std);
 //! # Ok::<(), floatbridge::Error>(())
 //! ```
 //!
