@@ -16,7 +16,7 @@ pub enum Depth {
 /// solving ω² = g k tanh(k h) by Newton iteration (quadratically convergent from the deep-water
 /// or shallow-water guess, whichever is larger).
 pub fn wave_number(omega: f64, depth: Depth, g: f64) -> Result<f64> {
-    if !(omega.is_finite() && omega >= 0.0) || !(g.is_finite() && g > 0.0) {
+    if !(omega.is_finite() && omega >= 0.0 && g.is_finite() && g > 0.0) {
         return Err(Error::Numerical(format!("wave_number: invalid omega {omega} or g {g}")));
     }
     let k_deep = omega * omega / g;

@@ -2,6 +2,11 @@
 //! a Cody–Waite reduction to [−π/4, π/4] and the fdlibm sine and cosine kernels, accurate to
 //! about one ulp for |φ| up to 10⁵ rad (phases here are k·r ≤ a few thousand rad) and several
 //! times faster than the general libm `sincos`, whose argument reduction handles any magnitude.
+//!
+//! The constants are fdlibm's, written with all the digits fdlibm publishes (more than an f64
+//! holds; the compiler rounds them to the same doubles), so that they can be checked against
+//! the source digit by digit.
+#![allow(clippy::excessive_precision)]
 
 use crate::C64;
 

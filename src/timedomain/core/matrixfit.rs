@@ -469,7 +469,7 @@ fn relocate(s: &[C64], weight: &[f64], f: &DMatrix<C64>, poles: &[Pole], zero_dc
             let mut acc = DMatrix::<f64>::zeros(n + 1, n + 1);
             for i in 0..nq {
                 let yi = y.rows(i * (n + 1), n + 1);
-                acc += &yi * yi.transpose();
+                acc += yi * yi.transpose();
             }
             acc
         })
