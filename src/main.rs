@@ -57,6 +57,7 @@ fn run(cli: &Cli) -> floatbridge::Result<()> {
 }
 
 fn main() -> ExitCode {
+    floatbridge::report::interrupt::install();
     let cli = Cli::parse();
     match run(&cli) {
         Ok(()) => ExitCode::SUCCESS,

@@ -58,6 +58,11 @@ fn dense(b: &BlockTridiag<f64>) -> DMatrix<f64> {
 }
 
 pub fn run(args: &Args) -> Result<()> {
+    for &w in &args.omegas {
+        floatbridge::model::args::positive(w, "--omega")?;
+    }
+    floatbridge::model::args::directions(&args.dirs, "--dir")?;
+    floatbridge::model::args::output_dir(&args.out)?;
     let bridge = args.model.bridge()?;
     let m = &bridge.matrices;
     let out = &args.out;

@@ -63,6 +63,11 @@ pub fn write_csv(modes: &[Mode], path: &Path) -> Result<()> {
 }
 
 pub fn run(args: &Args) -> Result<()> {
+    if args.n == 0 {
+        return Err(floatbridge::Error::Usage("--n must be at least 1".into()));
+    }
+    floatbridge::model::limits::usage_count(args.n, floatbridge::model::limits::MAX_MODES, "--n")?;
+    floatbridge::model::args::output_dir(&args.out)?;
     let bridge = args.model.bridge()?;
     let modes = modal::analyse_bridge(&bridge, args.n, !args.a_inf_only)?;
     println!(

@@ -5,6 +5,7 @@ use floatbridge::frequency::response::{self, Quantity, Response};
 use floatbridge::frequency::solve::{self, DirectionalTransfer};
 use floatbridge::report::figures::RaoPoint;
 use floatbridge::report::output::{CsvTable, fmt_f64};
+use floatbridge::model::{args as check_args, limits};
 use floatbridge::{Error, Result};
 use std::path::PathBuf;
 
@@ -34,16 +35,10 @@ pub struct Args {
     pub out: PathBuf,
 }
 
-/// Parses START:STOP:STEP into an ascending list.
-pub fn parse_range(spec: &str, what: &str) -> Result<Vec<f64>> {
-    let bad = || Error::Usage(format!("{what} `{spec}`: expected START:STOP:STEP with STEP > 0"));
-    let v: Vec<f64> = spec.split(':').map(|x| x.trim().parse::<f64>().map_err(|_| bad())).collect::<Result<_>>()?;
-    let [a, b, h] = v[..] else { return Err(bad()) };
-    if !(h > 0.0 && b >= a && a.is_finite() && b.is_finite()) {
-        return Err(bad());
-    }
-    let n = ((b - a) / h + 1e-9).floor() as usize;
-    Ok((0..=n).map(|i| a + h * i as f64).collect())
+/// Parses START:STOP:STEP into an ascending list of at most `limit` values (see
+/// [`floatbridge::model::args::parse_range`]).
+pub fn parse_range(spec: &str, what: &str, limit: usize) -> Result<Vec<f64>> {
+    floatbridge::model::args::parse_range(spec, what, limit)
 }
 
 /// rao.csv rows.
@@ -79,8 +74,10 @@ pub fn table(responses: &[Response], rao: &DirectionalTransfer) -> CsvTable {
 }
 
 pub fn run(args: &Args) -> Result<()> {
+    let periods = parse_range(&args.periods, "--periods", limits::MAX_PERIODS)?;
+    check_args::directions(&args.dirs, "--dir")?;
+    check_args::output_dir(&args.out)?;
     let bridge = args.model.bridge()?;
-    let periods = parse_range(&args.periods, "--periods")?;
     let mut responses = response::standard_set(&bridge);
     for &n in &args.nodes {
         if n >= bridge.nodes.len() {

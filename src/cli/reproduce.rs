@@ -80,7 +80,7 @@ pub fn run(args: &Args) -> Result<()> {
 
     // RAOs.
     let resp = response::standard_set(&bridge);
-    let periods = super::rao::parse_range("3:16:0.05", "periods")?;
+    let periods = super::rao::parse_range("3:16:0.05", "periods", floatbridge::model::limits::MAX_PERIODS)?;
     let dirs = [-90.0, -89.5, -67.5];
     let rao = solve::raos(&bridge, &resp, &periods, &dirs)?;
     super::rao::table(&resp, &rao).write(&out.join("rao/rao.csv"))?;
@@ -155,7 +155,7 @@ pub fn run(args: &Args) -> Result<()> {
 
     // Direction sweep.
     let sea = seas.case("532")?;
-    let sdirs = super::rao::parse_range("-95:-85:0.1", "dirs")?;
+    let sdirs = super::rao::parse_range("-95:-85:0.1", "dirs", floatbridge::model::limits::MAX_DIRECTIONS)?;
     let base = get("532", -90.0);
     let ts = Instant::now();
     let stds = sea_response::sweep(

@@ -21,8 +21,9 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<()> {
-    let bridge = args.model.bridge()?;
     let loads: Vec<StaticLoad> = args.load.iter().map(|l| statics::parse_load(l)).collect::<Result<Vec<_>>>()?.concat();
+    floatbridge::model::args::output_dir(&args.out)?;
+    let bridge = args.model.bridge()?;
     let f = statics::load_vector(&bridge, &loads)?;
     let sol = statics::solve(&bridge, &f)?;
     let mut t = CsvTable::new(["position", "s_m", "xg_m", "yg_m", "zg_m", "rxg_deg", "ryg_deg", "rzg_deg"]);

@@ -2,6 +2,7 @@
 
 use super::ModelArgs;
 use floatbridge::Result;
+use floatbridge::model::{args as check_args, limits};
 use floatbridge::frequency::response::{self, Quantity};
 use floatbridge::hydro::PontoonHydro;
 use floatbridge::report::output::{CsvTable, fmt_f64};
@@ -104,6 +105,8 @@ pub fn stats_table() -> CsvTable {
 }
 
 pub fn run(args: &Args) -> Result<()> {
+    check_args::finite(args.dir_offset, "--dir-offset")?;
+    check_args::output_dir(&args.out)?;
     let (bridge, hydro, seas) = args.sea.load()?;
     let mut stats = stats_table();
     let mut spectra = CsvTable::new(["case", "response", "position", "omega_rad_s", "density"]);
@@ -170,9 +173,10 @@ pub struct SweepArgs {
 }
 
 pub fn run_sweep(args: &SweepArgs) -> Result<()> {
+    let dirs = super::rao::parse_range(&args.dirs, "--dirs", limits::MAX_DIRECTIONS)?;
+    check_args::output_dir(&args.out)?;
     let (bridge, hydro, seas) = args.sea.load()?;
     let sea = seas.case(&args.case)?;
-    let dirs = super::rao::parse_range(&args.dirs, "--dirs")?;
     let t0 = Instant::now();
     let base = analyse_case(&bridge, &hydro, &seas, &args.case, 0.0, &args.sea.drag())?;
     let t1 = Instant::now();

@@ -181,6 +181,8 @@ pub fn run(args: &Args) -> Result<()> {
             ));
         }
     }
+    check_time_sizes(args)?;
+    floatbridge::model::args::output_dir(&args.out)?;
     let seas = match &args.case {
         Some(_) => Some(SeaStates::load(args.seastates.clone().unwrap_or_else(default_seastates))?),
         None => None,
@@ -220,6 +222,38 @@ pub fn run(args: &Args) -> Result<()> {
         (None, None, Some(key)) => run_decay(args, &bridge, &hydro, &model, key),
         _ => Err(Error::Usage("give exactly one of --case, --regular-period and --decay".into())),
     }
+}
+
+/// Refuses runs whose step or sample count exceeds [`floatbridge::model::limits`] (a
+/// `--duration 1e12` would otherwise allocate or run for ever), with the default durations
+/// (3 h for a sea state, 20 periods for a regular wave; a decay test's depends on the mode).
+fn check_time_sizes(args: &Args) -> Result<()> {
+    use floatbridge::model::limits;
+    let default = match (&args.case, args.regular_period) {
+        (Some(_), _) => 10800.0,
+        (None, Some(t)) => 20.0 * t,
+        _ => 0.0,
+    };
+    let duration = args.duration.unwrap_or(default);
+    let steps = (args.lead_in + duration) / args.dt;
+    let samples = duration / args.output_dt;
+    if !(steps <= limits::MAX_TIME_STEPS as f64) {
+        return Err(Error::Usage(format!(
+            "--duration/--lead-in/--dt: {steps:.3e} time steps, more than the limit of {} (floatbridge::model::limits)",
+            limits::MAX_TIME_STEPS
+        )));
+    }
+    if !(samples <= limits::MAX_OUTPUT_SAMPLES as f64) {
+        return Err(Error::Usage(format!(
+            "--duration/--output-dt: {samples:.3e} output samples, more than the limit of {} (floatbridge::model::limits)",
+            limits::MAX_OUTPUT_SAMPLES
+        )));
+    }
+    if let Some(m) = args.modes {
+        limits::usage_count(m, limits::MAX_MODES, "--modes")?;
+    }
+    limits::usage_count(args.fit_poles, 500, "--fit-poles")?;
+    limits::usage_count(args.fit_order, 200, "--fit-order")
 }
 
 fn report_model(model: &ReducedBridge, seconds: f64) {

@@ -505,7 +505,7 @@ impl HydroDatabase {
         conv.validate()?;
         let write = |ext: &str, text: String| {
             let path = with_suffix(stem, ext);
-            std::fs::write(&path, text).map_err(|e| Error::io(path, e))
+            crate::report::output::write_text_atomic(&path, &text)
         };
         write("1", self.format_1(conv))?;
         write("3", self.format_3(conv))?;

@@ -6,6 +6,9 @@
 //! error naming the file and the key. Any field can be overridden from the command line with
 //! `--set path.to.field=value` (array elements by index, e.g. `pontoons.3.mass=1353`).
 
+pub mod args;
+pub mod limits;
+
 use crate::error::{Error, Result};
 use crate::waves::Depth;
 use serde::{Deserialize, Serialize};
@@ -327,7 +330,7 @@ pub struct ModelFile {
 impl ModelFile {
     /// Reads a model file, applies `--set` overrides and validates it.
     pub fn load(path: &Path, overrides: &[String]) -> Result<ModelFile> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let text = limits::read_text(path)?;
         let file = path.display().to_string();
         let mut table: toml::Table =
             text.parse().map_err(|e: toml::de::Error| Error::input(&file, "(syntax)", e.to_string()))?;
@@ -415,6 +418,7 @@ impl BridgeModel {
         positive(gd.arc_length, file, "girder.arc_length")?;
         check(gd.z.is_finite(), file, "girder.z", "must be finite")?;
         positive(gd.element_length, file, "girder.element_length")?;
+        self.validate_sizes(file)?;
         positive(gd.f_ei, file, "girder.f_ei")?;
         positive(gd.f_gj, file, "girder.f_gj")?;
         check(
@@ -433,6 +437,35 @@ impl BridgeModel {
         self.validate_pontoons(file)?;
         self.validate_masses(file)?;
         self.validate_analysis(file)
+    }
+
+    /// Counts that set the size of the problem, against [`limits`] (before anything is built).
+    fn validate_sizes(&self, file: &str) -> Result<()> {
+        let gd = &self.girder;
+        let elements = (gd.arc_length / gd.element_length).ceil();
+        let forced = self.pontoons.len() + self.point_masses.len() + 2 * self.gauges.len() + 2 * self.positions.len();
+        let nodes = if elements.is_finite() { elements + 1.0 + forced as f64 } else { f64::INFINITY };
+        check(
+            nodes <= limits::MAX_NODES as f64,
+            file,
+            "girder.element_length",
+            &format!(
+                "{} m on a {} m arc gives about {nodes:.3e} girder nodes, more than the limit of {} (floatbridge::model::limits)",
+                gd.element_length,
+                gd.arc_length,
+                limits::MAX_NODES
+            ),
+        )?;
+        for (field, n) in [
+            ("pontoons", self.pontoons.len()),
+            ("point_masses", self.point_masses.len()),
+            ("gauges", self.gauges.len()),
+            ("positions", self.positions.len()),
+            ("girder.sections", gd.sections.len()),
+        ] {
+            limits::count(n, limits::MAX_ITEMS, "entries").map_err(|m| Error::input(file, field, m))?;
+        }
+        Ok(())
     }
 
     fn on_arc(&self, s: f64) -> bool {
@@ -591,6 +624,8 @@ impl BridgeModel {
             "must be [low, high] with 0 < low < high",
         )?;
         check(a.n_omega >= 2, file, "analysis.n_omega", "must be at least 2")?;
+        limits::count(a.n_omega, limits::MAX_N_OMEGA, "frequencies of the analysis grid")
+            .map_err(|m| Error::input(file, "analysis.n_omega", m))?;
         check(a.direction_offset.is_finite(), file, "analysis.direction_offset", "must be finite")?;
         if let Some(s) = a.residual_spreading {
             positive(s, file, "analysis.residual_spreading")?;

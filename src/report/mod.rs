@@ -1,8 +1,10 @@
-//! Reports: result files written atomically ([`output`]), the SVG plotting layer ([`plot`]), the
+//! Reports: result files written atomically ([`output`]; temporary files removed on SIGINT/SIGTERM
+//! by [`interrupt`]), the SVG plotting layer ([`plot`]), the
 //! figures built from results ([`figures`]) and the Markdown comparisons with the paper
 //! ([`paper`]).
 
 pub mod figures;
+pub mod interrupt;
 pub mod output;
 pub mod paper;
 pub mod plot;

@@ -35,11 +35,13 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
 
     let (tmp_path, file) = create_temp(dir, &file_name.to_string_lossy())?;
+    let registration = crate::report::interrupt::register(&tmp_path);
     let result = fill_and_rename(file, &tmp_path, path, bytes);
     if result.is_err() {
         // Best effort: the original error is what the caller needs to see.
         let _ = fs::remove_file(&tmp_path);
     }
+    drop(registration);
     result.map_err(|e| Error::io(path, e))?;
     sync_dir(dir);
     Ok(())
