@@ -145,7 +145,7 @@ impl System<'_> {
     pub fn solve_frequency_in(&self, ws: &mut Workspace, omega: f64) -> Result<FrequencySolution> {
         let rad = self.hydro.radiation(omega)?;
         let (s, off) = self.assemble(omega, &rad);
-        self.unit_load_planar_into(s, &mut ws.g)?;
+        self.unit_load_planar_into(s, &mut ws.g).map_err(|e| at_frequency(e, omega))?;
         let g = &ws.g;
         let dofs = self.pontoon_dofs();
         let np6 = dofs.len();
@@ -193,7 +193,7 @@ impl System<'_> {
         for &d in &self.bridge.fixed {
             rhs[d] = C64::new(0.0, 0.0);
         }
-        let lu = BlockLu::factor(&s)?;
+        let lu = BlockLu::factor(&s).map_err(|e| at_frequency(e, omega))?;
         let u0 = lu.solve(&rhs);
         let Some(h) = off else { return Ok(u0) };
         // Woodbury: u = u0 − G y with (I + H G_p) y = H u0_p.
@@ -258,6 +258,9 @@ impl TransferFunctions {
     ) -> Result<()> {
         let directions = excitation.directions();
         let nd = directions.len();
+        let values = self.frequencies.len().saturating_mul(self.responses.len()).saturating_mul(nd);
+        crate::model::limits::count(values, crate::model::limits::MAX_TRANSFER_VALUES, "frequencies × responses × directions")
+            .map_err(Error::Usage)?;
         out.values.resize_with(self.frequencies.len(), || DMatrix::zeros(0, 0));
         out.values.par_iter_mut().zip(self.frequencies.par_iter()).try_for_each_init(
             || DMatrix::<C64>::zeros(0, 0),
@@ -270,10 +273,8 @@ impl TransferFunctions {
                     *h = DMatrix::zeros(nr, nd);
                 }
                 excitation.fill(fs.omega, f)?;
-                let z = faer::MatRef::from_column_major_slice(fs.z.as_slice(), nr, np6);
-                let fm = faer::MatRef::from_column_major_slice(f.as_slice(), np6, nd);
-                let hm = faer::MatMut::from_column_major_slice_mut(h.as_mut_slice(), nr, nd);
-                faer::linalg::matmul::matmul(hm, faer::Accum::Replace, z, fm, C64::new(1.0, 0.0), faer::Par::Seq);
+                // Fixed summation order: the same bits on every CPU (see numeric::simd).
+                crate::numeric::cgemm::matmul(h, &fs.z, f);
                 Ok(())
             },
         )?;
@@ -388,6 +389,17 @@ impl System<'_> {
             let w = if d < 0.0 { grid[k] + 0.5 * h * (y0 - y2) / d } else { grid[k] };
             2.0 * std::f64::consts::PI / w
         }))
+    }
+}
+
+/// Adds the frequency to a numerical error of the solve at ω [rad/s].
+fn at_frequency(e: Error, omega: f64) -> Error {
+    match e {
+        Error::Numerical(m) => Error::Numerical(format!(
+            "at ω = {omega:.6} rad/s (period {:.4} s): {m}",
+            2.0 * std::f64::consts::PI / omega
+        )),
+        other => other,
     }
 }
 

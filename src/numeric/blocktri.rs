@@ -11,13 +11,14 @@ use crate::C64;
 use crate::error::{Error, Result};
 use nalgebra::{ComplexField, DMatrix, DVector, Matrix6};
 
-/// True when the CPU runs the AVX2 + FMA builds of the kernels here and in the excitation
-/// assembly (`#[target_feature(enable = "avx2,fma")]` functions, the same plain loops compiled
-/// four-wide). The result is cached by the standard library.
+/// True when the AVX2 + FMA builds of the kernels here and in the excitation assembly run
+/// (`#[target_feature(enable = "avx2,fma")]` functions, the same plain loops compiled four-wide):
+/// the CPU has the features and [`crate::numeric::simd::force`] does not cap them. Every build
+/// gives the same bits (see [`crate::numeric::simd`]).
 #[cfg(target_arch = "x86_64")]
 #[inline]
 pub(crate) fn has_avx2_fma() -> bool {
-    std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+    crate::numeric::simd::level() >= crate::numeric::simd::Level::Avx2
 }
 
 /// Square block-tridiagonal matrix of `n` nodes × 6 DOFs.
@@ -180,6 +181,8 @@ pub struct BlockLu<T: ComplexField + Copy> {
     lower: Vec<Matrix6<T>>,
     /// Φ_i.
     phi: Vec<Matrix6<T>>,
+    /// Largest scaled condition number of a pivot block (see [`MAX_PIVOT_CONDITION`]).
+    condition: f64,
 }
 
 impl<T: ComplexField + Copy> BlockLu<T> {
@@ -209,19 +212,34 @@ impl<T: ComplexField + Copy> BlockLu<T> {
     fn factor_kernel(a: BlockTridiag<T>) -> Result<Self> {
         let BlockTridiag { diag: mut dinv, lower, upper: mut phi } = a;
         let n = dinv.len();
+        let mut worst = 0.0f64;
         for i in 0..n {
             let inv = inverse6(&dinv[i]).ok_or_else(|| {
                 Error::Numerical(format!(
                     "singular pivot block at node {i}: the system matrix is singular (mechanism or missing support?)"
                 ))
             })?;
+            let cond = scaled_condition(&dinv[i], &inv);
+            if !(cond <= MAX_PIVOT_CONDITION) {
+                return Err(Error::Numerical(format!(
+                    "ill-conditioned pivot block at node {i} (scaled 1-norm condition {cond:.2e} > {MAX_PIVOT_CONDITION:.0e}): \
+                     the system matrix is nearly singular (a mechanism, a missing support, or an undamped resonance)"
+                )));
+            }
+            worst = worst.max(cond);
             dinv[i] = inv;
             if i + 1 < n {
                 phi[i] = mul6(&inv, &phi[i]);
                 dinv[i + 1] -= mul6(&lower[i], &phi[i]);
             }
         }
-        Ok(BlockLu { dinv, lower, phi })
+        Ok(BlockLu { dinv, lower, phi, condition: worst })
+    }
+
+    /// Largest scaled 1-norm condition number of the pivot blocks met in the factorisation
+    /// (always ≤ [`MAX_PIVOT_CONDITION`], otherwise the factorisation fails).
+    pub fn pivot_condition(&self) -> f64 {
+        self.condition
     }
 
     pub fn n_dof(&self) -> usize {
@@ -255,6 +273,41 @@ impl<T: ComplexField + Copy> BlockLu<T> {
         self.solve_in_place(&mut m);
         DVector::from_column_slice(m.as_slice())
     }
+}
+
+/// Largest accepted condition number of a (diagonally scaled) pivot block: beyond it fewer than
+/// four of the sixteen significant digits of a double survive the inversion, and the result is
+/// numerical noise rather than a response (e.g. an undamped resonance exactly on the frequency
+/// grid, or a free-free structure at ω → 0).
+pub const MAX_PIVOT_CONDITION: f64 = 1e12;
+
+/// 1-norm condition number ‖D_s‖₁‖D_s⁻¹‖₁ of the pivot block after symmetric diagonal scaling
+/// D_s = S D S, S = diag(|d_ii|^{-1/2}) (independent of the units of the DOFs: a translational
+/// and a rotational DOF differ by ~10⁴ in stiffness without any ill-conditioning). A zero or
+/// non-finite diagonal entry is left unscaled. Non-finite input gives an infinite condition.
+#[inline(always)]
+fn scaled_condition<T: ComplexField + Copy>(d: &Matrix6<T>, inv: &Matrix6<T>) -> f64 {
+    let s: [f64; 6] = std::array::from_fn(|i| {
+        let a = real(d[(i, i)].norm1());
+        if a > 0.0 && a.is_finite() { 1.0 / a.sqrt() } else { 1.0 }
+    });
+    let (mut na, mut ni) = (0.0f64, 0.0f64);
+    for c in 0..6 {
+        let (mut ca, mut ci) = (0.0, 0.0);
+        for r in 0..6 {
+            ca += real(d[(r, c)].norm1()) * s[r] * s[c];
+            ci += real(inv[(r, c)].norm1()) / (s[r] * s[c]);
+        }
+        na = if ca.is_nan() { f64::INFINITY } else { na.max(ca) };
+        ni = if ci.is_nan() { f64::INFINITY } else { ni.max(ci) };
+    }
+    na * ni
+}
+
+/// A real scalar of the block type as f64 (NaN if it has no f64 value).
+#[inline(always)]
+fn real<R: nalgebra::RealField>(x: R) -> f64 {
+    nalgebra::try_convert::<R, f64>(x).unwrap_or(f64::NAN)
 }
 
 /// a·b for 6×6 blocks, as plain loops over the column-major storage (vectorised when inlined
@@ -447,12 +500,15 @@ fn planar_gemm<const LANES: usize>(
         }
         j += LANES;
     }
+    // The remainder with exactly the operations of the blocks above, so that a column gives the
+    // same bits whichever loop (block width) handles it (see numeric::simd).
     for jj in j..active {
         for r in 0..6 {
             let (mut ar, mut ai) = (yr[r * k + jj], yi[r * k + jj]);
             for c in 0..6 {
-                ar += lr[r][c] * xr[c * k + jj] - li[r][c] * xi[c * k + jj];
-                ai += lr[r][c] * xi[c * k + jj] + li[r][c] * xr[c * k + jj];
+                let (p, q) = (lr[r][c], li[r][c]);
+                ar = p.mul_add(xr[c * k + jj], ar) - q * xi[c * k + jj];
+                ai = p.mul_add(xi[c * k + jj], ai) + q * xr[c * k + jj];
             }
             yr[r * k + jj] = ar;
             yi[r * k + jj] = ai;
@@ -467,7 +523,7 @@ impl BlockLu<C64> {
     /// columns that are still zero.
     pub fn solve_planar(&self, b: &mut PlanarRhs, leading_zero: Option<&[usize]>) {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx512f") {
+        if crate::numeric::simd::level() == crate::numeric::simd::Level::Avx512 {
             // SAFETY: the CPU supports the features the function is compiled for (checked above).
             unsafe { self.solve_planar_avx512(b, leading_zero) };
             return;

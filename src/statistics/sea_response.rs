@@ -382,6 +382,7 @@ pub fn analyse(
     let stats =
         spectra.iter().map(|s| ResponseStats::from_spectrum(omegas, s, sea.duration_s)).collect::<Result<Vec<_>>>()?;
     let mean = mean_response(bridge, responses, &drag, &report.pontoons)?;
+    check_finite(&sea.id, responses, &spectra, &stats, &mean)?;
     Ok(SeaResponse {
         case: sea.id.clone(),
         omegas: omegas.to_vec(),
@@ -394,6 +395,33 @@ pub fn analyse(
         transfer: tf,
         wave_spectrum: wave,
     })
+}
+
+/// No NaN or infinity leaves the analysis: a non-finite spectrum value or statistic is a
+/// numerical error naming the case and the response.
+fn check_finite(
+    case: &str,
+    responses: &[Response],
+    spectra: &[Vec<f64>],
+    stats: &[ResponseStats],
+    mean: &[f64],
+) -> Result<()> {
+    for (i, r) in responses.iter().enumerate() {
+        let st = &stats[i];
+        let ok = spectra[i].iter().all(|v| v.is_finite())
+            && st.std.is_finite()
+            && st.tz_s.is_finite()
+            && st.expected_max.is_finite()
+            && mean[i].is_finite();
+        if !ok {
+            return Err(Error::Numerical(format!(
+                "case {case}: non-finite spectrum or statistic of {} at {}",
+                r.quantity.name(),
+                r.position
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Static response to the mean drag forces.
@@ -456,5 +484,12 @@ pub fn sweep(
             }
         }
     }
-    Ok(out.into_iter().map(|v| v.into_iter().map(f64::sqrt).collect()).collect())
+    let stds: Vec<Vec<f64>> = out.into_iter().map(|v| v.into_iter().map(f64::sqrt).collect()).collect();
+    if let Some(o) = stds.iter().position(|row| row.iter().any(|v| !v.is_finite())) {
+        return Err(Error::Numerical(format!(
+            "case {}: non-finite standard deviation in the sweep at direction offset {} deg",
+            sea.id, offsets_deg[o]
+        )));
+    }
+    Ok(stds)
 }

@@ -1,0 +1,76 @@
+//! Which instruction-set build of the hand-vectorised kernels runs, and why the choice does not
+//! change any result.
+//!
+//! The kernels (block LU and planar solves in [`crate::numeric::blocktri`], the excitation
+//! assembly in `hydro::pontoons`, the complex products in [`crate::numeric::cgemm`]) are plain
+//! loops compiled several times: for AVX-512, for AVX2 + FMA, and without target features. The
+//! fastest build the CPU supports is chosen at run time.
+//!
+//! **Determinism across machines.** Results are bit-identical for every build, so outputs do not
+//! churn between an AVX-512 and an AVX2 machine (or a scalar one):
+//! - every output element is computed by the same sequence of floating-point operations in every
+//!   build: the vector width only decides how many elements run side by side, never the order in
+//!   which one element's terms are summed (no horizontal reductions, no split accumulators);
+//! - fused multiply-adds appear only as explicit `f64::mul_add`, which is exactly rounded on
+//!   every target (hardware FMA, or the correctly rounded software routine without it), and Rust
+//!   never contracts a plain `a * b + c` into an FMA, so builds with and without FMA agree;
+//! - remainder loops (columns left over after the full vector blocks) use the same per-element
+//!   formula as the blocks, so a different block width moves elements between the two loops
+//!   without changing them.
+//!
+//! The alternative, rounding the written values to a "meaningful" accuracy, was rejected: a
+//! symmetric zero such as QZG at Pos3 under head seas is pure rounding noise (5e-9 against
+//! O(1e3)), which no number of significant digits makes stable, and a rounding boundary always
+//! catches some values. The tests force each build with [`force`] and compare bit for bit.
+//!
+//! Not covered: the standard library's transcendental functions (`sin`, `exp`, ...) come from
+//! the platform's libm, which may differ in the last bit between libm versions.
+
+use std::sync::atomic::{AtomicU8, Ordering};
+
+/// A build of the kernels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Level {
+    /// No target features (plain scalar or baseline SSE2 code).
+    Scalar = 0,
+    /// AVX2 + FMA.
+    Avx2 = 1,
+    /// AVX-512F (with AVX2 + FMA).
+    Avx512 = 2,
+}
+
+/// u8::MAX: not forced.
+static FORCED: AtomicU8 = AtomicU8::new(u8::MAX);
+
+/// Caps the build used from now on at `level` (None: the best the CPU has). For tests and for
+/// checking a result on the scalar path; the results are the same either way.
+pub fn force(level: Option<Level>) {
+    FORCED.store(level.map_or(u8::MAX, |l| l as u8), Ordering::Relaxed);
+}
+
+/// The best build the CPU supports.
+pub fn detected() -> Level {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let avx2 = std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma");
+        if avx2 && std::arch::is_x86_feature_detected!("avx512f") {
+            return Level::Avx512;
+        }
+        if avx2 {
+            return Level::Avx2;
+        }
+    }
+    Level::Scalar
+}
+
+/// The build the kernels use now: the detected one, capped by [`force`].
+#[inline]
+pub fn level() -> Level {
+    let d = detected();
+    match FORCED.load(Ordering::Relaxed) {
+        0 => Level::Scalar,
+        1 => d.min(Level::Avx2),
+        2 => d,
+        _ => d,
+    }
+}
