@@ -6,6 +6,7 @@ mod calibrate;
 mod cli;
 mod frequency;
 mod hydro;
+mod reliability;
 mod report;
 mod statistics;
 mod structure;

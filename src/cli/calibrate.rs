@@ -97,7 +97,11 @@ fn run_convert(args: &Args, dir: &std::path::Path) -> Result<()> {
 
 pub fn run(args: &Args) -> Result<()> {
     floatbridge::model::args::output_dir(&args.out)?;
-    floatbridge::model::limits::usage_count(args.fit_n_omega, floatbridge::model::limits::MAX_N_OMEGA, "--fit-n-omega")?;
+    floatbridge::model::limits::usage_count(
+        args.fit_n_omega,
+        floatbridge::model::limits::MAX_N_OMEGA,
+        "--fit-n-omega",
+    )?;
     floatbridge::model::limits::usage_count(args.n_modes, floatbridge::model::limits::MAX_MODES, "--n-modes")?;
     if !args.summarize.is_empty() {
         return run_summary(args);

@@ -3,9 +3,9 @@
 use super::ModelArgs;
 use floatbridge::frequency::response::{self, Quantity, Response};
 use floatbridge::frequency::solve::{self, DirectionalTransfer};
+use floatbridge::model::{args as check_args, limits};
 use floatbridge::report::figures::RaoPoint;
 use floatbridge::report::output::{CsvTable, fmt_f64};
-use floatbridge::model::{args as check_args, limits};
 use floatbridge::{Error, Result};
 use std::path::PathBuf;
 

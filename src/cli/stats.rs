@@ -2,9 +2,9 @@
 
 use super::ModelArgs;
 use floatbridge::Result;
-use floatbridge::model::{args as check_args, limits};
 use floatbridge::frequency::response::{self, Quantity};
 use floatbridge::hydro::PontoonHydro;
+use floatbridge::model::{args as check_args, limits};
 use floatbridge::report::output::{CsvTable, fmt_f64};
 use floatbridge::statistics::sea_response::{self, DragOptions, SeaResponse};
 use floatbridge::structure::Bridge;

@@ -237,13 +237,13 @@ fn check_time_sizes(args: &Args) -> Result<()> {
     let duration = args.duration.unwrap_or(default);
     let steps = (args.lead_in + duration) / args.dt;
     let samples = duration / args.output_dt;
-    if !(steps <= limits::MAX_TIME_STEPS as f64) {
+    if steps.is_nan() || steps > limits::MAX_TIME_STEPS as f64 {
         return Err(Error::Usage(format!(
             "--duration/--lead-in/--dt: {steps:.3e} time steps, more than the limit of {} (floatbridge::model::limits)",
             limits::MAX_TIME_STEPS
         )));
     }
-    if !(samples <= limits::MAX_OUTPUT_SAMPLES as f64) {
+    if samples.is_nan() || samples > limits::MAX_OUTPUT_SAMPLES as f64 {
         return Err(Error::Usage(format!(
             "--duration/--output-dt: {samples:.3e} output samples, more than the limit of {} (floatbridge::model::limits)",
             limits::MAX_OUTPUT_SAMPLES

@@ -263,7 +263,26 @@ pub fn analyse(bridge: &Bridge, hydro: &HydroAttachment, opts: &ModalOptions) ->
         });
     }
     modes.sort_by(|a, b| b.period.total_cmp(&a.period));
+    unique_labels(&mut modes);
     Ok(modes)
+}
+
+/// Makes the labels unique: when several modes share a dominant direction and half-wave count
+/// (e.g. two `Y5` on a long bridge), the one with the longest period keeps the plain label and
+/// the others get a letter suffix in order of decreasing period: `Y5`, `Y5b`, `Y5c`, ...
+/// (after `z`: `Y5_27`, ...). `modes` must be sorted by decreasing period.
+pub fn unique_labels(modes: &mut [Mode]) {
+    let mut seen: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
+    for m in modes.iter_mut() {
+        let base = format!("{}{}", m.dominant.name(), m.half_waves);
+        let n = seen.entry(base.clone()).or_insert(0);
+        *n += 1;
+        m.label = match *n {
+            1 => base,
+            k if k <= 26 => format!("{base}{}", (b'a' + (k - 1) as u8) as char),
+            k => format!("{base}_{k}"),
+        };
+    }
 }
 
 fn shape_free(sys: &FreeSystem, shape: &DVector<f64>) -> DVector<f64> {

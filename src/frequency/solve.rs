@@ -259,8 +259,12 @@ impl TransferFunctions {
         let directions = excitation.directions();
         let nd = directions.len();
         let values = self.frequencies.len().saturating_mul(self.responses.len()).saturating_mul(nd);
-        crate::model::limits::count(values, crate::model::limits::MAX_TRANSFER_VALUES, "frequencies × responses × directions")
-            .map_err(Error::Usage)?;
+        crate::model::limits::count(
+            values,
+            crate::model::limits::MAX_TRANSFER_VALUES,
+            "frequencies × responses × directions",
+        )
+        .map_err(Error::Usage)?;
         out.values.resize_with(self.frequencies.len(), || DMatrix::zeros(0, 0));
         out.values.par_iter_mut().zip(self.frequencies.par_iter()).try_for_each_init(
             || DMatrix::<C64>::zeros(0, 0),

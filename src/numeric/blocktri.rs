@@ -213,16 +213,22 @@ impl<T: ComplexField + Copy> BlockLu<T> {
         let BlockTridiag { diag: mut dinv, lower, upper: mut phi } = a;
         let n = dinv.len();
         let mut worst = 0.0f64;
+        // Scaling and scaled norm of the next diagonal block before its Schur update.
+        let mut original = dinv.first().map(block_scale);
         for i in 0..n {
+            let (scale, norm) = original.take().unwrap_or(([1.0; 6], 1.0));
+            if i + 1 < n {
+                original = Some(block_scale(&dinv[i + 1]));
+            }
             let inv = inverse6(&dinv[i]).ok_or_else(|| {
                 Error::Numerical(format!(
                     "singular pivot block at node {i}: the system matrix is singular (mechanism or missing support?)"
                 ))
             })?;
-            let cond = scaled_condition(&dinv[i], &inv);
-            if !(cond <= MAX_PIVOT_CONDITION) {
+            let cond = norm * scaled_inverse_norm(&inv, &scale);
+            if cond.is_nan() || cond > MAX_PIVOT_CONDITION {
                 return Err(Error::Numerical(format!(
-                    "ill-conditioned pivot block at node {i} (scaled 1-norm condition {cond:.2e} > {MAX_PIVOT_CONDITION:.0e}): \
+                    "ill-conditioned pivot block at node {i} (1-norm condition relative to the original block {cond:.2e} > {MAX_PIVOT_CONDITION:.0e}): \
                      the system matrix is nearly singular (a mechanism, a missing support, or an undamped resonance)"
                 )));
             }
@@ -236,7 +242,8 @@ impl<T: ComplexField + Copy> BlockLu<T> {
         Ok(BlockLu { dinv, lower, phi, condition: worst })
     }
 
-    /// Largest scaled 1-norm condition number of the pivot blocks met in the factorisation
+    /// Largest condition number (relative to the original diagonal block, see
+    /// [`MAX_PIVOT_CONDITION`]) of the pivot blocks met in the factorisation
     /// (always ≤ [`MAX_PIVOT_CONDITION`], otherwise the factorisation fails).
     pub fn pivot_condition(&self) -> f64 {
         self.condition
@@ -281,27 +288,37 @@ impl<T: ComplexField + Copy> BlockLu<T> {
 /// grid, or a free-free structure at ω → 0).
 pub const MAX_PIVOT_CONDITION: f64 = 1e12;
 
-/// 1-norm condition number ‖D_s‖₁‖D_s⁻¹‖₁ of the pivot block after symmetric diagonal scaling
-/// D_s = S D S, S = diag(|d_ii|^{-1/2}) (independent of the units of the DOFs: a translational
-/// and a rotational DOF differ by ~10⁴ in stiffness without any ill-conditioning). A zero or
-/// non-finite diagonal entry is left unscaled. Non-finite input gives an infinite condition.
+/// Symmetric diagonal scaling S = diag(|d_ii|^{-1/2}) of an (original, not yet updated) diagonal
+/// block D and the 1-norm of S D S. The scaling makes the measure independent of the units of
+/// the DOFs (a translational and a rotational DOF differ by ~10⁴ in stiffness without any
+/// ill-conditioning); a zero or non-finite diagonal entry is left unscaled.
 #[inline(always)]
-fn scaled_condition<T: ComplexField + Copy>(d: &Matrix6<T>, inv: &Matrix6<T>) -> f64 {
+fn block_scale<T: ComplexField + Copy>(d: &Matrix6<T>) -> ([f64; 6], f64) {
     let s: [f64; 6] = std::array::from_fn(|i| {
         let a = real(d[(i, i)].norm1());
         if a > 0.0 && a.is_finite() { 1.0 / a.sqrt() } else { 1.0 }
     });
-    let (mut na, mut ni) = (0.0f64, 0.0f64);
+    let mut norm = 0.0f64;
     for c in 0..6 {
-        let (mut ca, mut ci) = (0.0, 0.0);
-        for r in 0..6 {
-            ca += real(d[(r, c)].norm1()) * s[r] * s[c];
-            ci += real(inv[(r, c)].norm1()) / (s[r] * s[c]);
-        }
-        na = if ca.is_nan() { f64::INFINITY } else { na.max(ca) };
-        ni = if ci.is_nan() { f64::INFINITY } else { ni.max(ci) };
+        let col: f64 = (0..6).map(|r| real(d[(r, c)].norm1()) * s[r] * s[c]).sum();
+        norm = if col.is_nan() { f64::INFINITY } else { norm.max(col) };
     }
-    na * ni
+    (s, norm)
+}
+
+/// ‖S⁻¹ D'⁻¹ S⁻¹‖₁ = ‖(S D' S)⁻¹‖₁ for the pivot D' (the Schur complement of the original block
+/// D scaled by `s`): with ‖S D S‖₁ it is the condition of the pivot relative to the original
+/// block, large both when D' is ill-conditioned itself and when the elimination cancelled most
+/// of D (a nearly singular system: a mechanism, a free-free structure at ω → 0, an undamped
+/// resonance). Non-finite entries give infinity.
+#[inline(always)]
+fn scaled_inverse_norm<T: ComplexField + Copy>(inv: &Matrix6<T>, s: &[f64; 6]) -> f64 {
+    let mut norm = 0.0f64;
+    for c in 0..6 {
+        let col: f64 = (0..6).map(|r| real(inv[(r, c)].norm1()) / (s[r] * s[c])).sum();
+        norm = if col.is_nan() { f64::INFINITY } else { norm.max(col) };
+    }
+    norm
 }
 
 /// A real scalar of the block type as f64 (NaN if it has no f64 value).

@@ -139,8 +139,11 @@ mod tests {
             let scale = reference.iter().map(|v| v.norm()).fold(0.0, f64::max);
             assert!((&outs[0] - &reference).iter().all(|v| v.norm() <= 1e-12 * scale * k as f64), "{m}x{k}x{n}");
             for o in &outs[1..] {
-                assert!(o.iter().zip(outs[0].iter()).all(|(x, y)| x.re.to_bits() == y.re.to_bits()
-                    && x.im.to_bits() == y.im.to_bits()));
+                assert!(
+                    o.iter()
+                        .zip(outs[0].iter())
+                        .all(|(x, y)| x.re.to_bits() == y.re.to_bits() && x.im.to_bits() == y.im.to_bits())
+                );
             }
         }
     }

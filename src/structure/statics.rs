@@ -30,7 +30,13 @@ pub fn parse_load(spec: &str) -> Result<Vec<StaticLoad>> {
     let bad = |m: &str| Error::Usage(format!("--load `{spec}`: {m} (expected e.g. Pos3:FZ=-6396 or s=12.0:FY=-6101)"));
     let (at, comps) = spec.split_once(':').ok_or_else(|| bad("missing ':'"))?;
     let point = match at.strip_prefix("s=") {
-        Some(v) => LoadPoint::Arc(v.trim().parse().map_err(|_| bad("arc position is not a number"))?),
+        Some(v) => LoadPoint::Arc(
+            v.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|s| s.is_finite())
+                .ok_or_else(|| bad("arc position is not a finite number"))?,
+        ),
         None => LoadPoint::Named(at.trim().to_string()),
     };
     comps
