@@ -153,7 +153,7 @@ pub const HEADER: [&str; 10] =
 
 /// Reads a measured-data CSV. Every error names the file and the line.
 pub fn read(path: &Path) -> Result<Vec<Observation>> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let text = crate::model::limits::read_text(path)?;
     parse(&text, &path.display().to_string())
 }
 

@@ -201,8 +201,14 @@ fn number(file: &str, line: usize, tok: &str, what: &str) -> Result<f64> {
 }
 
 fn mode(file: &str, line: usize, tok: &str, what: &str) -> Result<usize> {
+    use crate::model::limits::MAX_WAMIT_MODES;
     match tok.parse::<usize>() {
-        Ok(m) if m >= 1 => Ok(m - 1),
+        Ok(m) if (1..=MAX_WAMIT_MODES).contains(&m) => Ok(m - 1),
+        Ok(m) if m > MAX_WAMIT_MODES => Err(parse_error(
+            file,
+            line,
+            format!("{what}: mode index {m} exceeds the limit of {MAX_WAMIT_MODES} (floatbridge::model::limits)"),
+        )),
         _ => Err(parse_error(file, line, format!("{what}: `{tok}` is not a mode index >= 1"))),
     }
 }

@@ -35,6 +35,10 @@ pub const MAX_NODES: usize = 2000;
 /// / 3 / 5). The coupled hydrodynamics are dense in 6P: 6 × 200 DOFs is still small.
 pub const MAX_ITEMS: usize = 200;
 
+/// Mode (DOF) index in a WAMIT file: the matrices are dense n × n in the largest index, so an
+/// index of 10⁹ would ask for 10¹⁸ values; 6 DOFs of [`MAX_ITEMS`] bodies.
+pub const MAX_WAMIT_MODES: usize = 6 * MAX_ITEMS;
+
 /// Modes of a modal analysis (`modes --n`, `time --modes`): each is one Ritz iteration with
 /// its own hydrodynamic coefficients; a thousand modes reach far above the wave band.
 pub const MAX_MODES: usize = 1000;

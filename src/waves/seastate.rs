@@ -115,7 +115,7 @@ impl SeaStates {
     /// (e.g. `case.533.hs`) or the line (syntax, unknown or missing keys).
     pub fn load(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let text = crate::model::limits::read_text(path)?;
         Self::parse(&text, path)
     }
 
@@ -220,6 +220,8 @@ fn validate(file: &str, base: &Path, id: String, raw: RawCase) -> Result<SeaStat
             if n_directions == 0 {
                 return Err(Error::input(file, field("spreading.n_directions"), "must be >= 1"));
             }
+            crate::model::limits::count(n_directions, crate::model::limits::MAX_DIRECTIONS, "spreading directions")
+                .map_err(|m| Error::input(file, field("spreading.n_directions"), m))?;
             Some(SpreadingSpec { s: sp.s, n_directions })
         }
     };

@@ -49,3 +49,26 @@ fn every_corpus_case_is_an_error_naming_its_input() {
         }
     }
 }
+
+#[test]
+fn a_huge_wamit_mode_index_is_refused_with_file_and_line() {
+    use floatbridge::hydro::{HydroDatabase, WamitConvention};
+    let dir = crate::support::hydro::scratch("corpus_wamit_mode");
+    let conv = WamitConvention::nondimensional(1.025, 9.81, 1.0);
+    let db = crate::support::hydro::database(6, &crate::support::hydro::omegas(3, 0.4, 1.6), &[0.0, 180.0], true, false);
+    db.write_wamit(&dir.join("p"), &conv).unwrap();
+    let path = dir.join("p.1");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let last = lines.len() - 1;
+    let toks: Vec<&str> = lines[last].split_whitespace().collect();
+    let edited = format!("{} 1000000000 {}", toks[0], toks[2..].join(" "));
+    lines[last] = edited;
+    std::fs::write(&path, lines.join("\n")).unwrap();
+    match HydroDatabase::read_wamit(&dir.join("p"), &conv) {
+        Err(floatbridge::Error::Parse { file, line, message }) => {
+            assert!(file.ends_with("p.1") && line == last + 1 && message.contains("limit"), "{file}:{line}: {message}");
+        }
+        other => panic!("expected a parse error, got {other:?}"),
+    }
+}

@@ -6,4 +6,5 @@ mod corpus;
 mod determinism;
 mod fuzz;
 mod interrupt;
+mod modes;
 mod numerical;
