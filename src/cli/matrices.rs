@@ -70,7 +70,10 @@ pub fn run(args: &Args) -> Result<()> {
         &out.join("M.mtx"),
         &mm_real(&dense(&m.mass), "structural mass [t, t·m, t·m²], girder-frame node DOFs"),
     )?;
-    write_text_atomic(&out.join("C.mtx"), &mm_real(&dense(&m.damping), "Rayleigh damping [kN·s/m ...]"))?;
+    write_text_atomic(
+        &out.join("C.mtx"),
+        &mm_real(&m.damping_dense(), "structural damping (Rayleigh, plus modal if structural_ratio) [kN·s/m ...]"),
+    )?;
     write_text_atomic(
         &out.join("K.mtx"),
         &mm_real(&dense(&m.stiffness()), "stiffness: elastic + water-plane + dead-load restoring [kN/m ...]"),

@@ -5,3 +5,4 @@
 pub mod modal;
 pub mod response;
 pub mod solve;
+pub mod structural_modal;

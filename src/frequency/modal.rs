@@ -124,13 +124,12 @@ impl FreeSystem {
     fn new(bridge: &Bridge) -> FreeSystem {
         let n = bridge.n_dof();
         let free: Vec<usize> = (0..n).filter(|d| !bridge.fixed.contains(d)).collect();
-        let pick = |bt: &BlockTridiag<f64>| {
-            let d = bt.to_dense();
-            DMatrix::from_fn(free.len(), free.len(), |i, j| d[(free[i], free[j])])
-        };
+        let pick_dense = |d: &DMatrix<f64>| DMatrix::from_fn(free.len(), free.len(), |i, j| d[(free[i], free[j])]);
+        let pick = |bt: &BlockTridiag<f64>| pick_dense(&bt.to_dense());
         let mut k = pick(&bridge.matrices.stiffness());
         k = (&k + k.transpose()) * 0.5;
-        FreeSystem { k, m: pick(&bridge.matrices.mass), c: pick(&bridge.matrices.damping), free }
+        let c = pick_dense(&bridge.matrices.damping_dense());
+        FreeSystem { k, m: pick(&bridge.matrices.mass), c, free }
     }
 
     /// Adds a 6P×6P pontoon matrix into a free-DOF matrix.

@@ -106,13 +106,13 @@ impl System<'_> {
     }
 
     /// G = S⁻¹P (n × 6P), zero at constrained DOFs.
-    fn unit_load_solution(&self, s: &BlockTridiag<C64>) -> Result<DMatrix<C64>> {
-        let g = self.unit_load_planar(s)?;
+    fn unit_load_solution(&self, s: &BlockTridiag<C64>, omega: f64) -> Result<DMatrix<C64>> {
+        let g = self.unit_load_planar(s, omega)?;
         Ok(DMatrix::from_fn(s.n_dof(), g.k, |d, j| g.get(d, j)))
     }
 
     /// G = S⁻¹P in planar storage (see [`PlanarRhs`]), written into `g`.
-    fn unit_load_planar_into(&self, s: BlockTridiag<C64>, g: &mut PlanarRhs) -> Result<()> {
+    fn unit_load_planar_into(&self, s: BlockTridiag<C64>, omega: f64, g: &mut PlanarRhs) -> Result<()> {
         let lu = BlockLu::factor_owned(s)?;
         let dofs = self.pontoon_dofs();
         g.reset(lu.n_dof(), dofs.len());
@@ -126,13 +126,16 @@ impl System<'_> {
         let first: Vec<usize> = dofs.iter().map(|d| d / 6).collect();
         let sorted = first.windows(2).all(|w| w[0] <= w[1]);
         lu.solve_planar(g, sorted.then_some(&first[..]));
+        if let Some(md) = &self.bridge.matrices.modal_damping {
+            crate::frequency::structural_modal::correct(&lu, md, omega, g)?;
+        }
         Ok(())
     }
 
     /// G = S⁻¹P in planar storage (see [`PlanarRhs`]).
-    fn unit_load_planar(&self, s: &BlockTridiag<C64>) -> Result<PlanarRhs> {
+    fn unit_load_planar(&self, s: &BlockTridiag<C64>, omega: f64) -> Result<PlanarRhs> {
         let mut g = PlanarRhs::zeros(0, 0);
-        self.unit_load_planar_into(s.clone(), &mut g)?;
+        self.unit_load_planar_into(s.clone(), omega, &mut g)?;
         Ok(g)
     }
 
@@ -145,7 +148,7 @@ impl System<'_> {
     pub fn solve_frequency_in(&self, ws: &mut Workspace, omega: f64) -> Result<FrequencySolution> {
         let rad = self.hydro.radiation(omega)?;
         let (s, off) = self.assemble(omega, &rad);
-        self.unit_load_planar_into(s, &mut ws.g).map_err(|e| at_frequency(e, omega))?;
+        self.unit_load_planar_into(s, omega, &mut ws.g).map_err(|e| at_frequency(e, omega))?;
         let g = &ws.g;
         let dofs = self.pontoon_dofs();
         let np6 = dofs.len();
@@ -194,10 +197,18 @@ impl System<'_> {
             rhs[d] = C64::new(0.0, 0.0);
         }
         let lu = BlockLu::factor(&s).map_err(|e| at_frequency(e, omega))?;
-        let u0 = lu.solve(&rhs);
+        let mut u0 = lu.solve(&rhs);
+        if let Some(md) = &self.bridge.matrices.modal_damping {
+            let mut p = PlanarRhs::zeros(u0.len(), 1);
+            for (d, v) in u0.iter().enumerate() {
+                p.set(d, 0, *v);
+            }
+            crate::frequency::structural_modal::correct(&lu, md, omega, &mut p).map_err(|e| at_frequency(e, omega))?;
+            u0 = DVector::from_iterator(u0.len(), (0..u0.len()).map(|d| p.get(d, 0)));
+        }
         let Some(h) = off else { return Ok(u0) };
         // Woodbury: u = u0 − G y with (I + H G_p) y = H u0_p.
-        let g = self.unit_load_solution(&s)?;
+        let g = self.unit_load_solution(&s, omega)?;
         let dofs = self.pontoon_dofs();
         let gp = DMatrix::from_fn(dofs.len(), dofs.len(), |r, c| g[(dofs[r], c)]);
         let u0p = DVector::from_iterator(dofs.len(), dofs.iter().map(|&d| u0[d]));
@@ -215,6 +226,16 @@ impl System<'_> {
         let rad = self.hydro.radiation(omega)?;
         let (s, off) = self.assemble(omega, &rad);
         let mut a = s.to_dense();
+        if let Some(md) = &self.bridge.matrices.modal_damping {
+            let c = md.dense();
+            for r in 0..a.nrows() {
+                for col in 0..a.ncols() {
+                    if !self.bridge.fixed.contains(&r) && !self.bridge.fixed.contains(&col) {
+                        a[(r, col)] += C64::new(0.0, omega * c[(r, col)]);
+                    }
+                }
+            }
+        }
         let dofs = self.pontoon_dofs();
         if let Some(h) = off {
             for (r, &dr) in dofs.iter().enumerate() {

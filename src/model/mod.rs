@@ -111,8 +111,10 @@ pub struct Ends {
     pub f_bc: f64,
 }
 
-/// Rayleigh damping C = μ M + λ K of the structure (girder, point masses, pontoon bodies; K is
-/// the elastic stiffness of the girder and end springs, not the hydrostatics).
+/// Structural damping: either Rayleigh, C = μ M + λ K (girder, point masses, pontoon bodies; K
+/// is the elastic stiffness of the girder and end springs, not the hydrostatics), or a constant
+/// modal damping ratio ζ on the structural modes (`structural_ratio`, with μ = λ = 0), see
+/// [`crate::structure::modal_damping`].
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Damping {
@@ -120,7 +122,18 @@ pub struct Damping {
     pub mass_coefficient: f64,
     /// Stiffness-proportional coefficient λ [s].
     pub stiffness_coefficient: f64,
+    /// Constant damping ratio ζ [-] of each of the first `structural_modes` structural modes
+    /// (instead of Rayleigh damping: the two coefficients must then be 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub structural_ratio: Option<f64>,
+    /// Number of structural modes (lowest first) that get `structural_ratio`; higher modes get
+    /// no structural damping. Default 60.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub structural_modes: Option<usize>,
 }
+
+/// Default number of structural modes damped by `damping.structural_ratio`.
+pub const DEFAULT_STRUCTURAL_MODES: usize = 60;
 
 /// Properties shared by all pontoons unless overridden per pontoon.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -434,6 +447,7 @@ impl BridgeModel {
         positive(ends.f_bc, file, "ends.f_bc")?;
         non_negative(self.damping.mass_coefficient, file, "damping.mass_coefficient")?;
         non_negative(self.damping.stiffness_coefficient, file, "damping.stiffness_coefficient")?;
+        self.validate_modal_damping(file)?;
         self.validate_pontoons(file)?;
         self.validate_masses(file)?;
         self.validate_analysis(file)
@@ -464,6 +478,31 @@ impl BridgeModel {
             ("girder.sections", gd.sections.len()),
         ] {
             limits::count(n, limits::MAX_ITEMS, "entries").map_err(|m| Error::input(file, field, m))?;
+        }
+        Ok(())
+    }
+
+    fn validate_modal_damping(&self, file: &str) -> Result<()> {
+        let d = &self.damping;
+        if let Some(z) = d.structural_ratio {
+            check(
+                z.is_finite() && (0.0..1.0).contains(&z),
+                file,
+                "damping.structural_ratio",
+                &format!("must be a damping ratio in [0, 1), got {z}"),
+            )?;
+            check(
+                d.mass_coefficient == 0.0 && d.stiffness_coefficient == 0.0,
+                file,
+                "damping.structural_ratio",
+                "is an alternative to Rayleigh damping: set damping.mass_coefficient and damping.stiffness_coefficient to 0",
+            )?;
+        }
+        if let Some(n) = d.structural_modes {
+            check(d.structural_ratio.is_some(), file, "damping.structural_modes", "needs damping.structural_ratio")?;
+            check(n >= 1, file, "damping.structural_modes", "must be at least 1")?;
+            limits::count(n, limits::MAX_MODES, "structural modes")
+                .map_err(|m| Error::input(file, "damping.structural_modes", m))?;
         }
         Ok(())
     }

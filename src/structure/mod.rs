@@ -12,6 +12,7 @@
 pub mod beam;
 pub mod geometry;
 pub mod layout;
+pub mod modal_damping;
 pub mod rigid;
 pub mod statics;
 
@@ -94,9 +95,20 @@ pub struct StructuralMatrices {
     pub restoring: BlockTridiag<f64>,
     /// Rayleigh damping μ M + λ K_elastic.
     pub damping: BlockTridiag<f64>,
+    /// Constant-ratio modal damping (`damping.structural_ratio`), added to `damping`.
+    pub modal_damping: Option<modal_damping::ModalDamping>,
 }
 
 impl StructuralMatrices {
+    /// The whole structural damping as a dense matrix: Rayleigh plus the modal part, if any.
+    pub fn damping_dense(&self) -> nalgebra::DMatrix<f64> {
+        let c = self.damping.to_dense();
+        match &self.modal_damping {
+            Some(md) => c + md.dense(),
+            None => c,
+        }
+    }
+
     /// Total stiffness K = K_elastic + K_restoring.
     pub fn stiffness(&self) -> BlockTridiag<f64> {
         let mut k = self.elastic.clone();
@@ -144,6 +156,7 @@ impl Bridge {
             elastic: BlockTridiag::zeros(n),
             restoring: BlockTridiag::zeros(n),
             damping: BlockTridiag::zeros(n),
+            modal_damping: None,
         };
         for e in &elements {
             mats.elastic.add_element(e.first, &e.stiffness);
@@ -178,6 +191,12 @@ impl Bridge {
                 + bridge.matrices.elastic.upper[i] * d.stiffness_coefficient;
         }
         bridge.matrices.damping = c;
+        if let Some(ratio) = d.structural_ratio {
+            let n_modes = d.structural_modes.unwrap_or(crate::model::DEFAULT_STRUCTURAL_MODES);
+            let k = bridge.matrices.stiffness();
+            bridge.matrices.modal_damping =
+                modal_damping::ModalDamping::build(&k, &bridge.matrices.mass, &bridge.fixed, ratio, n_modes)?;
+        }
         Ok(bridge)
     }
 

@@ -55,7 +55,8 @@ fn a_huge_wamit_mode_index_is_refused_with_file_and_line() {
     use floatbridge::hydro::{HydroDatabase, WamitConvention};
     let dir = crate::support::hydro::scratch("corpus_wamit_mode");
     let conv = WamitConvention::nondimensional(1.025, 9.81, 1.0);
-    let db = crate::support::hydro::database(6, &crate::support::hydro::omegas(3, 0.4, 1.6), &[0.0, 180.0], true, false);
+    let db =
+        crate::support::hydro::database(6, &crate::support::hydro::omegas(3, 0.4, 1.6), &[0.0, 180.0], true, false);
     db.write_wamit(&dir.join("p"), &conv).unwrap();
     let path = dir.join("p.1");
     let text = std::fs::read_to_string(&path).unwrap();

@@ -6,5 +6,6 @@ mod corpus;
 mod determinism;
 mod fuzz;
 mod interrupt;
+mod modal_damping;
 mod modes;
 mod numerical;

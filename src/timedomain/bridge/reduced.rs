@@ -208,7 +208,7 @@ impl ReducedBridge {
         };
         let system = StructuralSystem {
             mass: project(&bridge.matrices.mass.to_dense()),
-            damping: project(&bridge.matrices.damping.to_dense()),
+            damping: project(&bridge.matrices.damping_dense()),
             stiffness: project(&basis.stiffness),
         };
         let map = &g * DMatrix::from_fn(dofs.len(), phi.ncols(), |r, j| phi[(dofs[r], j)]);
