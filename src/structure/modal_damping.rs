@@ -5,8 +5,9 @@
 //! modes stay uncoupled by it (φ_mᵀ C_ζ φ_n = 0), and the modes above N get no structural
 //! damping. The structural modes are those of the structure without hydrodynamics: K = elastic +
 //! hydrostatic and dead-load restoring, M = structural mass (free DOFs, dense generalised
-//! symmetric eigenproblem by Cholesky of M). The wet modes (added mass) then have a ratio close
-//! to ζ, not exactly ζ (`modes` reports it as `structural_damping_ratio`).
+//! symmetric eigenproblem by Cholesky of M). The wet modes (with added mass) have a lower
+//! structural ratio, roughly ζ times the structure's share of the modal mass (`modes` reports
+//! it as `structural_damping_ratio`: 0.010–0.019 for ζ = 0.02 on the default bridge).
 //!
 //! C_ζ is dense but of rank N, so it is kept as U diag(d) Uᵀ with U = M Φ (n_dof × N, zero at
 //! the constrained DOFs) and d = 2ζω_n; the frequency-domain solver adds it exactly with the
