@@ -129,13 +129,12 @@ impl FreeSystem {
     fn new(bridge: &Bridge) -> FreeSystem {
         let n = bridge.n_dof();
         let free: Vec<usize> = (0..n).filter(|d| !bridge.fixed.contains(d)).collect();
-        let pick = |bt: &BlockTridiag<f64>| {
-            let d = bt.to_dense();
-            DMatrix::from_fn(free.len(), free.len(), |i, j| d[(free[i], free[j])])
-        };
+        let pick_dense = |d: &DMatrix<f64>| DMatrix::from_fn(free.len(), free.len(), |i, j| d[(free[i], free[j])]);
+        let pick = |bt: &BlockTridiag<f64>| pick_dense(&bt.to_dense());
         let mut k = pick(&bridge.matrices.stiffness());
         k = (&k + k.transpose()) * 0.5;
-        FreeSystem { k, m: pick(&bridge.matrices.mass), c: pick(&bridge.matrices.damping), free }
+        let c = pick_dense(&bridge.matrices.damping_dense());
+        FreeSystem { k, m: pick(&bridge.matrices.mass), c, free }
     }
 
     /// Adds a 6P×6P pontoon matrix into a free-DOF matrix.
@@ -268,7 +267,26 @@ pub fn analyse(bridge: &Bridge, hydro: &HydroAttachment, opts: &ModalOptions) ->
         });
     }
     modes.sort_by(|a, b| b.period.total_cmp(&a.period));
+    unique_labels(&mut modes);
     Ok(modes)
+}
+
+/// Makes the labels unique: when several modes share a dominant direction and half-wave count
+/// (e.g. two `Y5` on a long bridge), the one with the longest period keeps the plain label and
+/// the others get a letter suffix in order of decreasing period: `Y5`, `Y5b`, `Y5c`, ...
+/// (after `z`: `Y5_27`, ...). `modes` must be sorted by decreasing period.
+pub fn unique_labels(modes: &mut [Mode]) {
+    let mut seen: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
+    for m in modes.iter_mut() {
+        let base = format!("{}{}", m.dominant.name(), m.half_waves);
+        let n = seen.entry(base.clone()).or_insert(0);
+        *n += 1;
+        m.label = match *n {
+            1 => base,
+            k if k <= 26 => format!("{base}{}", (b'a' + (k - 1) as u8) as char),
+            k => format!("{base}_{k}"),
+        };
+    }
 }
 
 fn shape_free(sys: &FreeSystem, shape: &DVector<f64>) -> DVector<f64> {

@@ -117,13 +117,13 @@ impl System<'_> {
     }
 
     /// G = S⁻¹P (n × 6P), zero at constrained DOFs.
-    fn unit_load_solution(&self, s: &BlockTridiag<C64>) -> Result<DMatrix<C64>> {
-        let g = self.unit_load_planar(s)?;
+    fn unit_load_solution(&self, s: &BlockTridiag<C64>, omega: f64) -> Result<DMatrix<C64>> {
+        let g = self.unit_load_planar(s, omega)?;
         Ok(DMatrix::from_fn(s.n_dof(), g.k, |d, j| g.get(d, j)))
     }
 
     /// G = S⁻¹P in planar storage (see [`PlanarRhs`]), written into `g`.
-    fn unit_load_planar_into(&self, s: BlockTridiag<C64>, g: &mut PlanarRhs) -> Result<()> {
+    fn unit_load_planar_into(&self, s: BlockTridiag<C64>, omega: f64, g: &mut PlanarRhs) -> Result<()> {
         let lu = BlockLu::factor_owned(s)?;
         let dofs = self.pontoon_dofs();
         g.reset(lu.n_dof(), dofs.len());
@@ -137,13 +137,16 @@ impl System<'_> {
         let first: Vec<usize> = dofs.iter().map(|d| d / 6).collect();
         let sorted = first.windows(2).all(|w| w[0] <= w[1]);
         lu.solve_planar(g, sorted.then_some(&first[..]));
+        if let Some(md) = &self.bridge.matrices.modal_damping {
+            crate::frequency::structural_modal::correct(&lu, md, omega, g)?;
+        }
         Ok(())
     }
 
     /// G = S⁻¹P in planar storage (see [`PlanarRhs`]).
-    fn unit_load_planar(&self, s: &BlockTridiag<C64>) -> Result<PlanarRhs> {
+    fn unit_load_planar(&self, s: &BlockTridiag<C64>, omega: f64) -> Result<PlanarRhs> {
         let mut g = PlanarRhs::zeros(0, 0);
-        self.unit_load_planar_into(s.clone(), &mut g)?;
+        self.unit_load_planar_into(s.clone(), omega, &mut g)?;
         Ok(g)
     }
 
@@ -151,7 +154,7 @@ impl System<'_> {
     pub fn solve_frequency_in(&self, ws: &mut Workspace, omega: f64) -> Result<FrequencySolution> {
         let rad = self.hydro.radiation(omega)?;
         let (s, off) = self.assemble(omega, &rad);
-        self.unit_load_planar_into(s, &mut ws.g)?;
+        self.unit_load_planar_into(s, omega, &mut ws.g).map_err(|e| at_frequency(e, omega))?;
         let g = &ws.g;
         let dofs = self.pontoon_dofs();
         let np6 = dofs.len();
@@ -199,11 +202,19 @@ impl System<'_> {
         for &d in &self.bridge.fixed {
             rhs[d] = C64::new(0.0, 0.0);
         }
-        let lu = BlockLu::factor(&s)?;
-        let u0 = lu.solve(&rhs);
+        let lu = BlockLu::factor(&s).map_err(|e| at_frequency(e, omega))?;
+        let mut u0 = lu.solve(&rhs);
+        if let Some(md) = &self.bridge.matrices.modal_damping {
+            let mut p = PlanarRhs::zeros(u0.len(), 1);
+            for (d, v) in u0.iter().enumerate() {
+                p.set(d, 0, *v);
+            }
+            crate::frequency::structural_modal::correct(&lu, md, omega, &mut p).map_err(|e| at_frequency(e, omega))?;
+            u0 = DVector::from_iterator(u0.len(), (0..u0.len()).map(|d| p.get(d, 0)));
+        }
         let Some(h) = off else { return Ok(u0) };
         // Woodbury: u = u0 − G y with (I + H G_p) y = H u0_p.
-        let g = self.unit_load_solution(&s)?;
+        let g = self.unit_load_solution(&s, omega)?;
         let dofs = self.pontoon_dofs();
         let gp = DMatrix::from_fn(dofs.len(), dofs.len(), |r, c| g[(dofs[r], c)]);
         let u0p = DVector::from_iterator(dofs.len(), dofs.iter().map(|&d| u0[d]));
@@ -221,6 +232,16 @@ impl System<'_> {
         let rad = self.hydro.radiation(omega)?;
         let (s, off) = self.assemble(omega, &rad);
         let mut a = s.to_dense();
+        if let Some(md) = &self.bridge.matrices.modal_damping {
+            let c = md.dense();
+            for r in 0..a.nrows() {
+                for col in 0..a.ncols() {
+                    if !self.bridge.fixed.contains(&r) && !self.bridge.fixed.contains(&col) {
+                        a[(r, col)] += C64::new(0.0, omega * c[(r, col)]);
+                    }
+                }
+            }
+        }
         let dofs = self.pontoon_dofs();
         if let Some(h) = off {
             for (r, &dr) in dofs.iter().enumerate() {
@@ -265,6 +286,13 @@ impl TransferFunctions {
     ) -> Result<()> {
         let directions = excitation.directions();
         let nd = directions.len();
+        let values = self.frequencies.len().saturating_mul(self.responses.len()).saturating_mul(nd);
+        crate::model::limits::count(
+            values,
+            crate::model::limits::MAX_TRANSFER_VALUES,
+            "frequencies × responses × directions",
+        )
+        .map_err(Error::Usage)?;
         out.values.resize_with(self.frequencies.len(), || DMatrix::zeros(0, 0));
         out.values.par_iter_mut().zip(self.frequencies.par_iter()).try_for_each_init(
             || DMatrix::<C64>::zeros(0, 0),
@@ -277,10 +305,8 @@ impl TransferFunctions {
                     *h = DMatrix::zeros(nr, nd);
                 }
                 excitation.fill(fs.omega, f)?;
-                let z = faer::MatRef::from_column_major_slice(fs.z.as_slice(), nr, np6);
-                let fm = faer::MatRef::from_column_major_slice(f.as_slice(), np6, nd);
-                let hm = faer::MatMut::from_column_major_slice_mut(h.as_mut_slice(), nr, nd);
-                faer::linalg::matmul::matmul(hm, faer::Accum::Replace, z, fm, C64::new(1.0, 0.0), faer::Par::Seq);
+                // Fixed summation order: the same bits on every CPU (see numeric::simd).
+                crate::numeric::cgemm::matmul(h, &fs.z, f);
                 Ok(())
             },
         )?;
@@ -395,6 +421,17 @@ impl System<'_> {
             let w = if d < 0.0 { grid[k] + 0.5 * h * (y0 - y2) / d } else { grid[k] };
             2.0 * std::f64::consts::PI / w
         }))
+    }
+}
+
+/// Adds the frequency to a numerical error of the solve at ω [rad/s].
+fn at_frequency(e: Error, omega: f64) -> Error {
+    match e {
+        Error::Numerical(m) => Error::Numerical(format!(
+            "at ω = {omega:.6} rad/s (period {:.4} s): {m}",
+            2.0 * std::f64::consts::PI / omega
+        )),
+        other => other,
     }
 }
 
