@@ -150,6 +150,12 @@ impl System<'_> {
         Ok(g)
     }
 
+    /// Solves one frequency ω [rad/s] (fresh scratch storage; use [`Self::solve_frequency_in`]
+    /// in a loop over frequencies).
+    pub fn solve_frequency(&self, omega: f64) -> Result<FrequencySolution> {
+        self.solve_frequency_in(&mut Workspace::default(), omega)
+    }
+
     /// Solves one frequency using the scratch storage `ws` (reused across frequencies).
     pub fn solve_frequency_in(&self, ws: &mut Workspace, omega: f64) -> Result<FrequencySolution> {
         let rad = self.hydro.radiation(omega)?;
