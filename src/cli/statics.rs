@@ -21,7 +21,12 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<()> {
-    let loads: Vec<StaticLoad> = args.load.iter().map(|l| statics::parse_load(l)).collect::<Result<Vec<_>>>()?.concat();
+    let loads: Vec<StaticLoad> = args
+        .load
+        .iter()
+        .map(|l| statics::parse_load(l).map_err(|e| floatbridge::Error::Usage(format!("--load: {e}"))))
+        .collect::<Result<Vec<_>>>()?
+        .concat();
     floatbridge::model::args::output_dir(&args.out)?;
     let bridge = args.model.bridge()?;
     let f = statics::load_vector(&bridge, &loads)?;
