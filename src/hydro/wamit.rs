@@ -8,8 +8,8 @@
 //! - `.3`: `PER BETA I |X̄| arg(X̄) Re(X̄) Im(X̄)` with BETA in degrees; Re and Im are used.
 //! - `.hst`: `I J C̄(I,J)`.
 //!
-//! First column: the period T = 2π/ω [s] (WAMIT default, IPEROUT = 1) or, as an option, ω
-//! [rad/s] itself. The limits use WAMIT's codes in either case: a negative value (WAMIT writes
+//! First column: the period T = 2π/ω \[s\] (WAMIT default, IPEROUT = 1) or, as an option, ω
+//! \[rad/s\] itself. The limits use WAMIT's codes in either case: a negative value (WAMIT writes
 //! −1) is the zero frequency (infinite period), 0 the infinite frequency (zero period). (HAMS
 //! files written with a frequency column use the reverse codes; they are not supported.)
 //! Limit rows in a `.3` file are ignored: X(0) follows from the hydrostatics, X(∞) = 0.
@@ -42,9 +42,9 @@ use crate::error::{Error, Result};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FirstColumn {
-    /// Wave period T [s] (WAMIT default, IPEROUT = 1).
+    /// Wave period T \[s\] (WAMIT default, IPEROUT = 1).
     Period,
-    /// Angular frequency ω [rad/s] (IPEROUT = 2).
+    /// Angular frequency ω \[rad/s\] (IPEROUT = 2).
     AngularFrequency,
 }
 
@@ -52,9 +52,15 @@ pub enum FirstColumn {
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Scaling {
-    /// WAMIT non-dimensional values with water density `rho` [t/m³], gravity `g` [m/s²] and
-    /// length scale `ulen` [m].
-    NonDimensional { rho: f64, g: f64, ulen: f64 },
+    /// WAMIT non-dimensional values, made dimensional with the factors in the module doc.
+    NonDimensional {
+        /// Water density ρ \[t/m³\].
+        rho: f64,
+        /// Acceleration of gravity g \[m/s²\].
+        g: f64,
+        /// WAMIT length scale L = ULEN \[m\].
+        ulen: f64,
+    },
     /// Values already in t, kN, m, s.
     Dimensional,
 }
@@ -62,7 +68,9 @@ pub enum Scaling {
 /// How to interpret (or write) a set of WAMIT files.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct WamitConvention {
+    /// Non-dimensional (with ρ, g, ULEN) or dimensional values.
     pub scaling: Scaling,
+    /// Whether the first column of `.1` and `.3` files is the period or ω.
     pub first_column: FirstColumn,
 }
 
@@ -301,7 +309,7 @@ fn parse_1(text: &str, file: &str, conv: &WamitConvention) -> Result<(Vec<Group1
 struct Group3 {
     omega: f64,
     first_line: usize,
-    /// heading key → (heading [deg], mode → X̄).
+    /// heading key → (heading \[deg\], mode → X̄).
     headings: HashMap<u64, (f64, HashMap<usize, C64>)>,
 }
 

@@ -18,20 +18,31 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BridgeModel {
+    /// Water density, gravity and depth (`[environment]`).
     pub environment: Environment,
+    /// Geometry and cross-sections of the curved girder (`[girder]`).
     pub girder: Girder,
+    /// Boundary conditions at the two girder ends (`[ends]`).
     pub ends: Ends,
+    /// Structural damping, Rayleigh or modal (`[damping]`).
     pub damping: Damping,
+    /// Properties shared by every pontoon unless a [`PontoonEntry`] overrides them.
     pub pontoon_type: PontoonType,
+    /// The pontoons, in file order (the index is the `pontoons.i` of `--set` overrides).
     #[serde(default)]
     pub pontoons: Vec<PontoonEntry>,
+    /// Point masses attached to girder nodes (ballast, instruments).
     #[serde(default)]
     pub point_masses: Vec<PointMassEntry>,
+    /// Force gauges: box masses with a stiffened girder length.
     #[serde(default)]
     pub gauges: Vec<GaugeEntry>,
+    /// Named measurement positions at which responses are reported; at least one.
     pub positions: Vec<PositionEntry>,
+    /// Hydrodynamic database options (defaults: single-body, unscaled).
     #[serde(default)]
     pub hydrodynamics: Hydrodynamics,
+    /// Frequency grid and sea/loading modifiers (defaults: see [`Analysis`]).
     #[serde(default)]
     pub analysis: Analysis,
 }
@@ -40,9 +51,9 @@ pub struct BridgeModel {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Environment {
-    /// Water density [t/m³].
+    /// Water density \[t/m³\].
     pub rho: f64,
-    /// Acceleration of gravity [m/s²].
+    /// Acceleration of gravity \[m/s²\].
     pub g: f64,
     /// Water depth (`"deep"` or `{ finite = h }`).
     pub depth: Depth,
@@ -52,15 +63,15 @@ pub struct Environment {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Girder {
-    /// Horizontal radius of the arc [m].
+    /// Horizontal radius of the arc \[m\].
     pub radius: f64,
-    /// Arc length between the two ends [m].
+    /// Arc length between the two ends \[m\].
     pub arc_length: f64,
-    /// Height of the girder centre line above the mean water level [m].
+    /// Height of the girder centre line above the mean water level \[m\].
     pub z: f64,
     /// Side of the centre of curvature: "negative_y" (the middle bulges towards +Y) or "positive_y".
     pub curvature_centre: CurvatureSide,
-    /// Target element length [m]; nodes are also forced at every pontoon, mass, gauge and position.
+    /// Target element length \[m\]; nodes are also forced at every pontoon, mass, gauge and position.
     pub element_length: f64,
     /// Modifier on both bending stiffnesses (paper's f_EI).
     pub f_ei: f64,
@@ -75,7 +86,9 @@ pub struct Girder {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CurvatureSide {
+    /// The centre of curvature lies on −Y (`"negative_y"`): the middle of the arc bulges towards +Y.
     NegativeY,
+    /// The centre of curvature lies on +Y (`"positive_y"`): the middle of the arc bulges towards −Y.
     PositiveY,
 }
 
@@ -83,19 +96,21 @@ pub enum CurvatureSide {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SectionEntry {
+    /// Arc position where the segment starts \[m\] (from the middle of the bridge, negative towards End 1).
     pub s_from: f64,
+    /// Arc position where the segment ends \[m\]; `s_from < s_to`.
     pub s_to: f64,
-    /// Mass per length [t/m].
+    /// Mass per length \[t/m\].
     pub mass: f64,
-    /// Torsional (polar) mass moment of inertia per length [t·m²/m].
+    /// Torsional (polar) mass moment of inertia per length \[t·m²/m\].
     pub torsional_inertia: f64,
-    /// Axial stiffness EA [kN].
+    /// Axial stiffness EA \[kN\].
     pub ea: f64,
-    /// Weak-axis bending stiffness EI about Y_G (vertical bending) [kN·m²].
+    /// Weak-axis bending stiffness EI about Y_G (vertical bending) \[kN·m²\].
     pub ei_weak: f64,
-    /// Strong-axis bending stiffness EI about Z_G (horizontal bending) [kN·m²].
+    /// Strong-axis bending stiffness EI about Z_G (horizontal bending) \[kN·m²\].
     pub ei_strong: f64,
-    /// Torsional stiffness GJ [kN·m²/rad].
+    /// Torsional stiffness GJ \[kN·m²/rad\].
     pub gj: f64,
 }
 
@@ -103,9 +118,9 @@ pub struct SectionEntry {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Ends {
-    /// Rotational spring about Y_G [kN·m/deg].
+    /// Rotational spring about Y_G \[kN·m/deg\].
     pub spring_y: f64,
-    /// Rotational spring about Z_G [kN·m/deg].
+    /// Rotational spring about Z_G \[kN·m/deg\].
     pub spring_z: f64,
     /// Modifier on both springs (paper's f_BC).
     pub f_bc: f64,
@@ -118,11 +133,11 @@ pub struct Ends {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Damping {
-    /// Mass-proportional coefficient μ [1/s].
+    /// Mass-proportional coefficient μ \[1/s\].
     pub mass_coefficient: f64,
-    /// Stiffness-proportional coefficient λ [s].
+    /// Stiffness-proportional coefficient λ \[s\].
     pub stiffness_coefficient: f64,
-    /// Constant damping ratio ζ [-] of each of the first `structural_modes` structural modes
+    /// Constant damping ratio ζ \[-\] of each of the first `structural_modes` structural modes
     /// (instead of Rayleigh damping: the two coefficients must then be 0).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub structural_ratio: Option<f64>,
@@ -141,23 +156,23 @@ pub const DEFAULT_STRUCTURAL_MODES: usize = 60;
 pub struct PontoonType {
     /// WAMIT file stem (without .1/.3/.hst), relative to the model file.
     pub hydro: String,
-    /// Mass incl. attachment frame, without ballast [t].
+    /// Mass incl. attachment frame, without ballast \[t\].
     pub mass: f64,
-    /// Mass moments of inertia about the COG in pontoon axes: [roll (X_P), pitch (Y_P), yaw] [t·m²].
+    /// Mass moments of inertia about the COG in pontoon axes: [roll (X_P), pitch (Y_P), yaw] \[t·m²\].
     pub inertia: [f64; 3],
-    /// Height of the COG above the keel [m].
+    /// Height of the COG above the keel \[m\].
     pub cog_above_keel: f64,
-    /// Draft [m].
+    /// Draft \[m\].
     pub draft: f64,
-    /// Displaced mass [t].
+    /// Displaced mass \[t\].
     pub displacement: f64,
-    /// Depth of the centre of buoyancy below the waterline [m].
+    /// Depth of the centre of buoyancy below the waterline \[m\].
     pub cob_below_waterline: f64,
-    /// Heave water-plane stiffness ρ g A_wp [kN/m].
+    /// Heave water-plane stiffness ρ g A_wp \[kN/m\].
     pub heave_stiffness: f64,
-    /// Roll water-plane stiffness ρ g I_xx (about X_P) [kN·m/rad].
+    /// Roll water-plane stiffness ρ g I_xx (about X_P) \[kN·m/rad\].
     pub roll_stiffness: f64,
-    /// Pitch water-plane stiffness ρ g I_yy (about Y_P) [kN·m/rad].
+    /// Pitch water-plane stiffness ρ g I_yy (about Y_P) \[kN·m/rad\].
     pub pitch_stiffness: f64,
     /// Viscous drag (paper Eq. 5) in pontoon axes.
     pub drag: DragEntry,
@@ -167,8 +182,9 @@ pub struct PontoonType {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DragEntry {
+    /// Drag coefficients C_D \[-\] for flow along X_P, Y_P and Z_P.
     pub cd: [f64; 3],
-    /// Reference areas [m²] for flow along X_P, Y_P and Z_P.
+    /// Reference areas \[m²\] for flow along X_P, Y_P and Z_P.
     pub area: [f64; 3],
 }
 
@@ -176,22 +192,30 @@ pub struct DragEntry {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PontoonEntry {
+    /// Name used in reports and error messages.
     pub name: String,
-    /// Arc position [m].
+    /// Arc position \[m\].
     pub s: f64,
-    /// Rotation of X_P from the girder tangent, counter-clockwise [deg] (0: X_P along the girder).
+    /// Rotation of X_P from the girder tangent, counter-clockwise \[deg\] (0: X_P along the girder).
     #[serde(default)]
     pub heading_offset: f64,
+    /// WAMIT file stem overriding [`PontoonType::hydro`], relative to the model file.
     #[serde(default)]
     pub hydro: Option<String>,
+    /// Mass without ballast overriding [`PontoonType::mass`] \[t\].
     #[serde(default)]
     pub mass: Option<f64>,
+    /// Moments of inertia about the COG in pontoon axes (roll, pitch, yaw) overriding
+    /// [`PontoonType::inertia`] \[t·m²\].
     #[serde(default)]
     pub inertia: Option<[f64; 3]>,
+    /// Heave water-plane stiffness overriding [`PontoonType::heave_stiffness`] \[kN/m\].
     #[serde(default)]
     pub heave_stiffness: Option<f64>,
+    /// Roll water-plane stiffness overriding [`PontoonType::roll_stiffness`] \[kN·m/rad\].
     #[serde(default)]
     pub roll_stiffness: Option<f64>,
+    /// Pitch water-plane stiffness overriding [`PontoonType::pitch_stiffness`] \[kN·m/rad\].
     #[serde(default)]
     pub pitch_stiffness: Option<f64>,
 }
@@ -200,14 +224,15 @@ pub struct PontoonEntry {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PointMassEntry {
+    /// Name used in reports and error messages.
     pub name: String,
-    /// Arc position [m].
+    /// Arc position \[m\].
     pub s: f64,
-    /// Height of its centre of gravity above the mean water level [m].
+    /// Height of its centre of gravity above the mean water level \[m\].
     pub z: f64,
-    /// Mass [t].
+    /// Mass \[t\].
     pub mass: f64,
-    /// Mass moments of inertia about its COG in girder axes [t·m²].
+    /// Mass moments of inertia about its COG in girder axes \[t·m²\].
     #[serde(default)]
     pub inertia: [f64; 3],
     /// The mass stands on the pontoon at the same arc position (its weight is carried by that
@@ -220,12 +245,13 @@ pub struct PointMassEntry {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GaugeEntry {
+    /// Name used in reports and error messages.
     pub name: String,
-    /// Arc position of its centre [m].
+    /// Arc position of its centre \[m\].
     pub s: f64,
-    /// Mass [t].
+    /// Mass \[t\].
     pub mass: f64,
-    /// Box dimensions L (along the girder) × W × H [m].
+    /// Box dimensions L (along the girder) × W × H \[m\].
     pub size: [f64; 3],
     /// Multiplier on the girder's bending and torsional stiffness over the gauge length.
     pub stiffness_factor: f64,
@@ -235,10 +261,11 @@ pub struct GaugeEntry {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PositionEntry {
+    /// Name used in reports, CSV headers and measured-data files.
     pub name: String,
-    /// Arc position where displacements are measured [m].
+    /// Arc position where displacements are measured \[m\].
     pub s: f64,
-    /// Arc position where section forces are measured (the force gauge), if any [m].
+    /// Arc position where section forces are measured (the force gauge), if any \[m\].
     #[serde(default)]
     pub force_s: Option<f64>,
 }
@@ -284,13 +311,13 @@ impl Default for Hydrodynamics {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Analysis {
-    /// Lowest and highest wave frequency of the analysis grid [rad/s].
+    /// Lowest and highest wave frequency of the analysis grid \[rad/s\].
     #[serde(default = "default_omega_range")]
     pub omega_range: [f64; 2],
     /// Number of frequencies on the grid.
     #[serde(default = "default_n_omega")]
     pub n_omega: usize,
-    /// Offset added to every sea state's wave direction [deg].
+    /// Offset added to every sea state's wave direction \[deg\].
     #[serde(default)]
     pub direction_offset: f64,
     /// Residual short-crestedness of nominally long-crested seas: cos-s exponent (None: none).
@@ -336,7 +363,10 @@ fn default_n_omega() -> usize {
 /// A loaded model with the file it came from (for error messages and relative paths).
 #[derive(Debug, Clone)]
 pub struct ModelFile {
+    /// Path the model was read from; relative paths inside the model are resolved against its
+    /// directory (see [`ModelFile::resolve`]).
     pub path: PathBuf,
+    /// The parsed model, with `--set` overrides applied and validated.
     pub model: BridgeModel,
 }
 

@@ -43,10 +43,12 @@ impl<T: ComplexField + Copy> BlockTridiag<T> {
         }
     }
 
+    /// Number of nodes, i.e. of 6 × 6 diagonal blocks.
     pub fn n_nodes(&self) -> usize {
         self.diag.len()
     }
 
+    /// Number of unknowns, 6 per node (node-major: DOF 6 i + d is DOF d of node i).
     pub fn n_dof(&self) -> usize {
         6 * self.diag.len()
     }
@@ -249,6 +251,7 @@ impl<T: ComplexField + Copy> BlockLu<T> {
         self.condition
     }
 
+    /// Number of unknowns of the factored matrix, 6 per node.
     pub fn n_dof(&self) -> usize {
         6 * self.dinv.len()
     }
@@ -441,12 +444,16 @@ mod tests {
 /// values (vectorised).
 #[derive(Debug, Clone)]
 pub struct PlanarRhs {
+    /// Number of right-hand sides (columns).
     pub k: usize,
+    /// Real parts, n_dof × k row-major: entry (DOF d, column j) at `d * k + j`.
     pub re: Vec<f64>,
+    /// Imaginary parts, same layout and length as `re`.
     pub im: Vec<f64>,
 }
 
 impl PlanarRhs {
+    /// All-zero right-hand sides: `n_dof` rows, `k` columns.
     pub fn zeros(n_dof: usize, k: usize) -> Self {
         PlanarRhs { k, re: vec![0.0; n_dof * k], im: vec![0.0; n_dof * k] }
     }
@@ -466,6 +473,7 @@ impl PlanarRhs {
         C64::new(self.re[d * self.k + j], self.im[d * self.k + j])
     }
 
+    /// Sets entry (DOF d, column j) to `v`.
     pub fn set(&mut self, d: usize, j: usize, v: C64) {
         self.re[d * self.k + j] = v.re;
         self.im[d * self.k + j] = v.im;
