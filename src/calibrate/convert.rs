@@ -65,8 +65,12 @@ pub fn sampling_errors(setup: &Setup, obs: &[Observation]) -> Result<Vec<f64>> {
 /// A converted file: name, observations and provenance comments.
 #[derive(Debug, Clone)]
 pub struct Converted {
+    /// File name without directory (e.g. `table5_periods.csv`); the caller chooses the directory.
     pub file_name: String,
+    /// The converted observations, with their uncertainties set by the rules above.
     pub observations: Vec<Observation>,
+    /// Provenance lines (source table, assumptions), written as `#` comments at the top of the
+    /// CSV (without the `# `).
     pub comments: Vec<String>,
 }
 

@@ -25,6 +25,7 @@ pub enum Transform {
 }
 
 impl Transform {
+    /// The fitted variable x for a physical value `p` (`Log` needs p > 0, `Reciprocal` p ≠ 0).
     pub fn to_internal(&self, p: f64) -> f64 {
         match self {
             Transform::Identity => p,
@@ -33,6 +34,7 @@ impl Transform {
         }
     }
 
+    /// The physical value p for a fitted variable `x`; the inverse of [`Transform::to_internal`].
     pub fn to_physical(&self, x: f64) -> f64 {
         match self {
             Transform::Identity => x,
@@ -50,6 +52,7 @@ impl Transform {
         }
     }
 
+    /// The fitted variable written in terms of p (`"p"`, `"ln p"`, `"1/p"`), for reports.
     pub fn name(&self) -> &'static str {
         match self {
             Transform::Identity => "p",
@@ -62,15 +65,20 @@ impl Transform {
 /// One continuous parameter of an effect.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Parameter {
+    /// Parameter name in reports and in the fitted-parameter map (`f_ei`, `offset_deg`, ...).
     pub name: String,
+    /// Unit of the physical value (`"-"` for a dimensionless factor, `"deg"`, `"t"`).
     pub unit: String,
-    /// Value in the input model (the effect is off there) [physical].
+    /// Value in the input model (the effect is off there) \[physical\].
     pub nominal: f64,
-    /// Physical bounds.
+    /// Lower physical bound; the fit is clamped to `lower..=upper` (in x, see
+    /// [`Parameter::internal_bounds`]).
     pub lower: f64,
+    /// Upper physical bound.
     pub upper: f64,
     /// Prior: x ~ N(x(nominal), prior_sigma²) in the internal variable.
     pub prior_sigma: f64,
+    /// Map from the physical value p to the fitted variable x.
     pub transform: Transform,
     /// Finite-difference step in the internal variable.
     pub step: f64,
@@ -86,6 +94,8 @@ impl Parameter {
         (a.min(b), a.max(b))
     }
 
+    /// The nominal (input-model) value in the internal variable: the prior's mean and the
+    /// fit's starting point.
     pub fn internal_nominal(&self) -> f64 {
         self.transform.to_internal(self.nominal)
     }
@@ -100,38 +110,61 @@ impl Parameter {
 /// What an effect is, i.e. which overrides it writes.
 #[derive(Debug, Clone, PartialEq)]
 pub enum EffectKind {
+    /// Factor on both girder bending stiffnesses (`girder.f_ei`).
     GirderBending,
+    /// Stiffness factor of every force gauge (`gauges.*.stiffness_factor`), one shared value.
     GaugeStiffness {
+        /// Number of gauges in the model (one override is written for each).
         gauges: usize,
     },
+    /// Factor on both end rotational springs (`ends.f_bc`).
     EndSprings,
+    /// Factor on the girder torsional stiffness GJ (`girder.f_gj`).
     Torsion,
+    /// Offset of the wave direction of every test (`analysis.direction_offset`), parameter in
+    /// degrees.
     DirectionOffset,
+    /// Residual cos-s spreading; the parameter is the spreading angle in degrees, written as
+    /// the exponent s (`analysis.residual_spreading`, see [`spreading_exponent`]).
     Spreading,
+    /// Multiplier on all pontoon drag coefficients (`analysis.drag_scale`).
     DragScale,
+    /// One multiplier on both Rayleigh coefficients, applied to the input model's values.
     StructuralDamping {
+        /// Input model's mass-proportional coefficient μ \[1/s\].
         mass_coefficient: f64,
+        /// Input model's stiffness-proportional coefficient λ \[s\].
         stiffness_coefficient: f64,
     },
     /// Pontoon added mass of one DOF in pontoon axes (0 surge … 5 yaw).
     AddedMass {
+        /// DOF index in pontoon axes, 0..6 (`hydrodynamics.added_mass_scale.{dof}`).
         dof: usize,
     },
+    /// Multiplier on the pontoons' heave water-plane stiffness
+    /// (`hydrodynamics.heave_stiffness_scale`).
     HeaveStiffness,
     /// Coupled multi-body database; the analysis grid is restricted to its frequency range.
     Interaction {
+        /// Setting written to `hydrodynamics.interaction` (the opposite of the input model's).
         on: bool,
+        /// Analysis grid `[lowest, highest]` \[rad/s\] written with `on = true`: the model's
+        /// grid clipped strictly inside the coupled database's range.
         omega_range: [f64; 2],
     },
     /// Constant A∞ (off) or A(ω) at each pole (on) in the modal analysis.
     FrequencyDependentAddedMass {
+        /// A(ω) at each pole (true) or constant A∞ (false).
         on: bool,
     },
+    /// Doppler change of the wave number by the current (`analysis.current_wave_interaction`).
     CurrentWaveInteraction {
+        /// Setting written (the opposite of the input model's).
         on: bool,
     },
-    /// Mass of pontoon `index` [t].
+    /// Mass of pontoon `index` \[t\].
     PontoonMass {
+        /// Index into [`BridgeModel::pontoons`] (`pontoons.{index}.mass`).
         index: usize,
     },
 }
@@ -139,8 +172,11 @@ pub enum EffectKind {
 /// Which observation groups an effect can change (the others are not re-evaluated).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Influence {
+    /// Natural periods (modal analysis).
     pub modal: bool,
+    /// Static load tests.
     pub statics: bool,
+    /// Regular-wave response amplitudes (RAOs).
     pub rao: bool,
     /// Irregular-sea tests without current.
     pub std_still: bool,
@@ -158,11 +194,16 @@ impl Influence {
 /// A named effect of the library.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Effect {
+    /// Unique name (`girder_bending_stiffness`, `pontoon_added_mass.heave`, ...); a group's
+    /// members share the prefix before the dot (see [`choose`]).
     pub name: String,
+    /// One-line description for reports, naming the model-file keys it overrides.
     pub description: String,
+    /// Which overrides the effect writes.
     pub kind: EffectKind,
     /// Continuous parameters; empty for a switch.
     pub params: Vec<Parameter>,
+    /// Observation groups the effect can change.
     pub influence: Influence,
     /// Can be written into a model file (otherwise reported as a diagnostic only).
     pub writable: bool,

@@ -6,13 +6,13 @@
 //!
 //! | kind | case | response / position | label | direction_deg | period_s | value [unit] |
 //! |---|---|---|---|---|---|---|
-//! | `period` | test it was read from (empty: decay test) | — | mode label (`Y2`, `Z1`, `RX1`) | — | — | natural period [s] |
+//! | `period` | test it was read from (empty: decay test) | — | mode label (`Y2`, `Z1`, `RX1`) | — | — | natural period \[s\] |
 //! | `std` | test number in the sea-state file | e.g. `YG`, `Pos1` | — | declared main wave direction | — | standard deviation [m, deg, kN, kNm] |
 //! | `rao` | test number (optional) | e.g. `ZG`, `Pos3` | — | wave direction | wave period | amplitude per m of wave amplitude [m/m, deg/m, kN/m, kNm/m] |
-//! | `static` | load spec, e.g. `Pos3:FZ=-6396` | e.g. `ZG`, `Pos1` | — | — | — | displacement [m] or rotation [deg] |
+//! | `static` | load spec, e.g. `Pos3:FZ=-6396` | e.g. `ZG`, `Pos1` | — | — | — | displacement \[m\] or rotation \[deg\] |
 //!
 //! `uncertainty` is one standard deviation in the unit of `value`. Lines starting with `#` are
-//! comments. Directions are the propagation direction ("towards"), counter-clockwise from +X [deg].
+//! comments. Directions are the propagation direction ("towards"), counter-clockwise from +X \[deg\].
 
 use crate::error::{Error, Result};
 use crate::frequency::response::Quantity;
@@ -21,7 +21,7 @@ use std::path::Path;
 /// The kind of a measurement, which decides how the model reproduces it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Kind {
-    /// Natural period of a labelled mode [s].
+    /// Natural period of a labelled mode \[s\].
     Period,
     /// Standard deviation of a response in an irregular-sea test.
     Std,
@@ -32,6 +32,7 @@ pub enum Kind {
 }
 
 impl Kind {
+    /// The name in the CSV's `kind` column (`period`, `std`, `rao`, `static`).
     pub fn name(&self) -> &'static str {
         match self {
             Kind::Period => "period",
@@ -41,6 +42,7 @@ impl Kind {
         }
     }
 
+    /// The kind named `s` (surrounding whitespace ignored, case-sensitive); `None` if unknown.
     pub fn parse(s: &str) -> Option<Kind> {
         [Kind::Period, Kind::Std, Kind::Rao, Kind::Static].into_iter().find(|k| k.name() == s.trim())
     }
@@ -54,6 +56,7 @@ impl Kind {
 /// One measured value with its uncertainty and where it came from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Observation {
+    /// What was measured; decides which of the other fields are used.
     pub kind: Kind,
     /// Test number, static load spec, or empty.
     pub case: String,
@@ -63,13 +66,16 @@ pub struct Observation {
     pub position: String,
     /// Mode label (period).
     pub label: String,
-    /// Declared wave direction [deg] (std, rao).
+    /// Declared wave direction \[deg\] (std, rao).
     pub direction_deg: Option<f64>,
-    /// Wave period [s] (rao).
+    /// Wave period \[s\] (rao).
     pub period_s: Option<f64>,
+    /// Measured value in `unit`; > 0 for the log-scale kinds (see [`Kind::log_scale`]).
     pub value: f64,
     /// One standard deviation, unit of `value`.
     pub uncertainty: f64,
+    /// Unit of `value` and `uncertainty`; must equal [`expected_unit`] of the kind and response
+    /// (e.g. `s`, `m`, `deg/m`, `kN`).
     pub unit: String,
     /// File and line it was read from (for messages).
     pub source: String,
@@ -326,6 +332,8 @@ pub struct Filter {
 }
 
 impl Filter {
+    /// Parses `KEY=V1|V2` or `KEY~TEXT` (KEY one of kind, case, response, position, label,
+    /// unit); a usage error if the key is unknown or no value is given.
     pub fn parse(spec: &str) -> Result<Filter> {
         let bad = |m: &str| {
             Error::Usage(format!(
@@ -348,6 +356,8 @@ impl Filter {
         Ok(Filter { key, values, contains })
     }
 
+    /// True if the observation's field equals one of the values (ASCII case-insensitive) or,
+    /// for `~`, contains the text (case-sensitive).
     pub fn matches(&self, o: &Observation) -> bool {
         let Some(v) = o.field(&self.key) else { return false };
         self.values.iter().any(|x| if self.contains { v.contains(x.as_str()) } else { v.eq_ignore_ascii_case(x) })
