@@ -333,7 +333,8 @@ pub struct Filter {
 
 impl Filter {
     /// Parses `KEY=V1|V2` or `KEY~TEXT` (KEY one of kind, case, response, position, label,
-    /// unit); a usage error if the key is unknown or no value is given.
+    /// unit; values separated by `|`, blanks trimmed); a usage error if `=`/`~` is missing, the
+    /// key is unknown or no value is given.
     pub fn parse(spec: &str) -> Result<Filter> {
         let bad = |m: &str| {
             Error::Usage(format!(

@@ -37,7 +37,7 @@ pub struct BridgeModel {
     /// Force gauges: box masses with a stiffened girder length.
     #[serde(default)]
     pub gauges: Vec<GaugeEntry>,
-    /// Named measurement positions at which responses are reported; at least one.
+    /// Named measurement positions at which responses are reported and measured data are matched.
     pub positions: Vec<PositionEntry>,
     /// Hydrodynamic database options (defaults: single-body, unscaled).
     #[serde(default)]
