@@ -286,7 +286,7 @@ pub struct Hydrodynamics {
     /// Multiplier on the pontoons' heave water-plane stiffness.
     #[serde(default = "one")]
     pub heave_stiffness_scale: f64,
-    /// WAMIT length scale ULEN of the database files [m].
+    /// WAMIT length scale ULEN of the database files \[m\].
     #[serde(default = "one")]
     pub ulen: f64,
     /// The database files are dimensional (t, kN, m, s) rather than WAMIT non-dimensional.
