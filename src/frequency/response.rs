@@ -10,27 +10,43 @@
 //! positive in tension). At End 1 and End 2 it is the force in the girder next to the support.
 
 use crate::C64;
+use crate::error::{Error, Result};
 use crate::structure::Bridge;
 use std::f64::consts::PI;
 
-/// A response type in girder axes.
+/// A response type in girder axes X_G, Y_G, Z_G of its node: the six node DOFs in node-DOF order
+/// (three translations, three rotations), then the six section forces in the same order.
+/// `Quantity as usize` is the index in [`Quantity::ALL`]; `% 6` gives the node-DOF component.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Quantity {
+    /// Translation along X_G, the girder's tangent (increasing arc position s) \[m\].
     XG,
+    /// Translation along Y_G, horizontal and transverse to the girder \[m\].
     YG,
+    /// Translation along Z_G, vertical up \[m\].
     ZG,
+    /// Rotation about X_G (torsion of the girder) \[deg\].
     RXG,
+    /// Rotation about Y_G \[deg\].
     RYG,
+    /// Rotation about Z_G (horizontal bending) \[deg\].
     RZG,
+    /// Axial section force along X_G, positive in tension \[kN\].
     FXG,
+    /// Shear force along Y_G \[kN\].
     QYG,
+    /// Shear force along Z_G \[kN\].
     QZG,
+    /// Torsional moment about X_G \[kNm\].
     MXG,
+    /// Bending moment about Y_G (vertical bending) \[kNm\].
     MYG,
+    /// Bending moment about Z_G (horizontal bending) \[kNm\].
     MZG,
 }
 
 impl Quantity {
+    /// All twelve quantities in declaration order: displacements, rotations, forces, moments.
     pub const ALL: [Quantity; 12] = [
         Quantity::XG,
         Quantity::YG,
@@ -46,6 +62,7 @@ impl Quantity {
         Quantity::MZG,
     ];
 
+    /// Upper-case name as used in input selections and output headers (`"MZG"`).
     pub fn name(&self) -> &'static str {
         match self {
             Quantity::XG => "XG",
@@ -63,6 +80,7 @@ impl Quantity {
         }
     }
 
+    /// Quantity with name `s`, case-insensitive; `None` if there is none.
     pub fn parse(s: &str) -> Option<Quantity> {
         Quantity::ALL.iter().copied().find(|q| q.name().eq_ignore_ascii_case(s))
     }
@@ -82,6 +100,7 @@ impl Quantity {
         (*self as usize) % 6
     }
 
+    /// True for the six section forces and moments (FXG..MZG), false for DOF responses.
     pub fn is_force(&self) -> bool {
         (*self as usize) >= 6
     }
@@ -90,33 +109,41 @@ impl Quantity {
 /// Coefficient of one DOF in a response: value = Σ (k − ω² m + iω c) u_dof.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Term {
+    /// Global DOF index, 6·node + component, in the girder frame of that node.
     pub dof: usize,
+    /// Stiffness coefficient (for a displacement response: 1, or 180/π for a rotation in degrees).
     pub k: f64,
+    /// Mass coefficient, multiplied by −ω².
     pub m: f64,
+    /// Damping coefficient, multiplied by iω (Rayleigh μ m + λ k for section forces).
     pub c: f64,
 }
 
 /// One response quantity at one place.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Response {
+    /// What is measured.
     pub quantity: Quantity,
     /// Position name (`Pos1`, `End1`, `N17` for node 17).
     pub position: String,
+    /// Girder node the response is taken at.
     pub node: usize,
+    /// Sparse coefficients of the linear functional; each DOF appears at most once.
     pub terms: Vec<Term>,
 }
 
 impl Response {
-    /// Value for the DOF vector `u` at frequency ω.
+    /// Complex amplitude for the DOF vector `u` (convention e^{+iωt}) at frequency ω [rad/s].
     pub fn evaluate(&self, u: &[C64], omega: f64) -> C64 {
         self.terms.iter().map(|t| C64::new(t.k - omega * omega * t.m, omega * t.c) * u[t.dof]).sum()
     }
 
-    /// Static value.
+    /// Static value for a real DOF vector `u` (stiffness terms only).
     pub fn evaluate_static(&self, u: &[f64]) -> f64 {
         self.terms.iter().map(|t| t.k * u[t.dof]).sum()
     }
 
+    /// Unit of the value, that of its [`Quantity`].
     pub fn unit(&self) -> &'static str {
         self.quantity.unit()
     }
@@ -210,4 +237,38 @@ pub fn at_node(bridge: &Bridge, node: usize) -> Vec<Response> {
         .iter()
         .map(|&q| if q.is_force() { section_force(bridge, q, &name, node) } else { displacement(q, &name, node) })
         .collect()
+}
+
+/// Indices into `resp` of the responses selected by `spec`: comma-separated items, each a
+/// position (all responses there, e.g. `Pos3`), `QUANTITY:POSITION` (e.g. `MZG:Pos1`) or `all`;
+/// case-insensitive, duplicates removed, in the order given. An item that selects nothing is an
+/// error naming it and the known positions.
+pub fn select(spec: &str, resp: &[Response]) -> Result<Vec<usize>> {
+    let mut out: Vec<usize> = Vec::new();
+    for item in spec.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        let hits: Vec<usize> = if item.eq_ignore_ascii_case("all") {
+            (0..resp.len()).collect()
+        } else if let Some((q, pos)) = item.split_once(':') {
+            let q = Quantity::parse(q)
+                .ok_or_else(|| Error::input("response selection", item, format!("unknown quantity `{q}`")))?;
+            resp.iter()
+                .enumerate()
+                .filter(|(_, r)| r.quantity == q && r.position.eq_ignore_ascii_case(pos))
+                .map(|(i, _)| i)
+                .collect()
+        } else {
+            resp.iter().enumerate().filter(|(_, r)| r.position.eq_ignore_ascii_case(item)).map(|(i, _)| i).collect()
+        };
+        if hits.is_empty() {
+            let positions: std::collections::BTreeSet<&str> = resp.iter().map(|r| r.position.as_str()).collect();
+            let known = positions.into_iter().collect::<Vec<_>>().join(", ");
+            return Err(Error::input("response selection", item, format!("no such response; positions: {known}")));
+        }
+        for h in hits {
+            if !out.contains(&h) {
+                out.push(h);
+            }
+        }
+    }
+    Ok(out)
 }

@@ -54,7 +54,14 @@ pub enum FirstColumn {
 pub enum Scaling {
     /// WAMIT non-dimensional values with water density `rho` [t/m³], gravity `g` [m/s²] and
     /// length scale `ulen` [m].
-    NonDimensional { rho: f64, g: f64, ulen: f64 },
+    NonDimensional {
+        /// Water density [t/m³].
+        rho: f64,
+        /// Acceleration of gravity [m/s²].
+        g: f64,
+        /// WAMIT length scale ULEN [m].
+        ulen: f64,
+    },
     /// Values already in t, kN, m, s.
     Dimensional,
 }
@@ -62,7 +69,9 @@ pub enum Scaling {
 /// How to interpret (or write) a set of WAMIT files.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct WamitConvention {
+    /// Non-dimensional or dimensional values.
     pub scaling: Scaling,
+    /// What the first column of each row holds (period or frequency).
     pub first_column: FirstColumn,
 }
 

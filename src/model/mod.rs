@@ -18,21 +18,32 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BridgeModel {
+    /// Water and gravity.
     pub environment: Environment,
+    /// The curved girder.
     pub girder: Girder,
+    /// End supports.
     pub ends: Ends,
+    /// Structural damping.
     pub damping: Damping,
+    /// Properties shared by all pontoons.
     pub pontoon_type: PontoonType,
     #[serde(default)]
+    /// The pontoons along the arc.
     pub pontoons: Vec<PontoonEntry>,
     #[serde(default)]
+    /// Point masses (ballast, instruments) on the girder.
     pub point_masses: Vec<PointMassEntry>,
     #[serde(default)]
+    /// Force gauges (box masses, stiffened girder lengths).
     pub gauges: Vec<GaugeEntry>,
+    /// Named measurement positions.
     pub positions: Vec<PositionEntry>,
     #[serde(default)]
+    /// Hydrodynamic options.
     pub hydrodynamics: Hydrodynamics,
     #[serde(default)]
+    /// Analysis settings (frequency grid, direction offset, drag scale...).
     pub analysis: Analysis,
 }
 
@@ -75,7 +86,9 @@ pub struct Girder {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CurvatureSide {
+    /// Centre of curvature on the −Y side: the middle of the arc bulges towards +Y.
     NegativeY,
+    /// Centre of curvature on the +Y side.
     PositiveY,
 }
 
@@ -83,7 +96,9 @@ pub enum CurvatureSide {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SectionEntry {
+    /// Start of the segment (arc length) [m].
     pub s_from: f64,
+    /// End of the segment (arc length) [m].
     pub s_to: f64,
     /// Mass per length [t/m].
     pub mass: f64,
@@ -167,6 +182,7 @@ pub struct PontoonType {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DragEntry {
+    /// Drag coefficients C_D for flow along X_P, Y_P, Z_P [-].
     pub cd: [f64; 3],
     /// Reference areas [m²] for flow along X_P, Y_P and Z_P.
     pub area: [f64; 3],
@@ -176,6 +192,7 @@ pub struct DragEntry {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PontoonEntry {
+    /// Name (used in messages and outputs).
     pub name: String,
     /// Arc position [m].
     pub s: f64,
@@ -183,16 +200,22 @@ pub struct PontoonEntry {
     #[serde(default)]
     pub heading_offset: f64,
     #[serde(default)]
+    /// WAMIT file stem overriding the type's.
     pub hydro: Option<String>,
     #[serde(default)]
+    /// Mass overriding the type's [t].
     pub mass: Option<f64>,
     #[serde(default)]
+    /// Inertia overriding the type's [t·m²].
     pub inertia: Option<[f64; 3]>,
     #[serde(default)]
+    /// Heave water-plane stiffness overriding the type's [kN/m].
     pub heave_stiffness: Option<f64>,
     #[serde(default)]
+    /// Roll water-plane stiffness overriding the type's [kN·m/rad].
     pub roll_stiffness: Option<f64>,
     #[serde(default)]
+    /// Pitch water-plane stiffness overriding the type's [kN·m/rad].
     pub pitch_stiffness: Option<f64>,
 }
 
@@ -200,6 +223,7 @@ pub struct PontoonEntry {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PointMassEntry {
+    /// Name (used in messages and outputs).
     pub name: String,
     /// Arc position [m].
     pub s: f64,
@@ -220,6 +244,7 @@ pub struct PointMassEntry {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GaugeEntry {
+    /// Name (used in messages and outputs).
     pub name: String,
     /// Arc position of its centre [m].
     pub s: f64,
@@ -235,6 +260,7 @@ pub struct GaugeEntry {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PositionEntry {
+    /// Name (used in messages and outputs, e.g. Pos3).
     pub name: String,
     /// Arc position where displacements are measured [m].
     pub s: f64,
@@ -336,7 +362,9 @@ fn default_n_omega() -> usize {
 /// A loaded model with the file it came from (for error messages and relative paths).
 #[derive(Debug, Clone)]
 pub struct ModelFile {
+    /// The model file's path (messages, relative paths).
     pub path: PathBuf,
+    /// The model read from it, overrides applied, validated.
     pub model: BridgeModel,
 }
 

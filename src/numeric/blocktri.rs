@@ -43,10 +43,12 @@ impl<T: ComplexField + Copy> BlockTridiag<T> {
         }
     }
 
+    /// Number of nodes (6×6 diagonal blocks).
     pub fn n_nodes(&self) -> usize {
         self.diag.len()
     }
 
+    /// Number of DOFs, 6 per node.
     pub fn n_dof(&self) -> usize {
         6 * self.diag.len()
     }
@@ -249,6 +251,7 @@ impl<T: ComplexField + Copy> BlockLu<T> {
         self.condition
     }
 
+    /// Number of DOFs of the factorised matrix.
     pub fn n_dof(&self) -> usize {
         6 * self.dinv.len()
     }
@@ -441,12 +444,16 @@ mod tests {
 /// values (vectorised).
 #[derive(Debug, Clone)]
 pub struct PlanarRhs {
+    /// Number of right-hand sides (columns).
     pub k: usize,
+    /// Real parts, node-major: node i's 6 × k block row-major.
     pub re: Vec<f64>,
+    /// Imaginary parts, same layout.
     pub im: Vec<f64>,
 }
 
 impl PlanarRhs {
+    /// All-zero right-hand sides, n_dof × k.
     pub fn zeros(n_dof: usize, k: usize) -> Self {
         PlanarRhs { k, re: vec![0.0; n_dof * k], im: vec![0.0; n_dof * k] }
     }
@@ -466,6 +473,7 @@ impl PlanarRhs {
         C64::new(self.re[d * self.k + j], self.im[d * self.k + j])
     }
 
+    /// Sets entry (DOF d, column j).
     pub fn set(&mut self, d: usize, j: usize, v: C64) {
         self.re[d * self.k + j] = v.re;
         self.im[d * self.k + j] = v.im;
@@ -477,6 +485,7 @@ impl PlanarRhs {
 /// columns the six rows of x are loaded once and each row of y is accumulated over all six
 /// columns of A before it is stored.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)] // the planes and the shape of one register-blocked kernel
 fn planar_gemm<const LANES: usize>(
     a: &Matrix6<C64>,
     alpha: f64,

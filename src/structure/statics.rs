@@ -12,22 +12,27 @@ pub const LOAD_COMPONENTS: [&str; 6] = ["FX", "FY", "FZ", "MX", "MY", "MZ"];
 /// Where a load acts: a named position (`Pos3`, `End1`) or an arc position (`s=12.0`).
 #[derive(Debug, Clone, PartialEq)]
 pub enum LoadPoint {
+    /// A measurement position name or `End1` / `End2` (exact, case-sensitive match).
     Named(String),
+    /// Arc position s \[m\] from the middle of the bridge; the load goes to the nearest node.
     Arc(f64),
 }
 
 /// A nodal point load in girder axes [kN or kN·m].
 #[derive(Debug, Clone, PartialEq)]
 pub struct StaticLoad {
+    /// Where the load acts.
     pub point: LoadPoint,
     /// 0..6: FX, FY, FZ, MX, MY, MZ.
     pub component: usize,
+    /// Magnitude [kN for forces, kN·m for moments], sign along the girder axis.
     pub value: f64,
 }
 
 /// Parses `Pos3:FZ=-6396` or `s=12:FY=-6101,FZ=-10` into loads.
 pub fn parse_load(spec: &str) -> Result<Vec<StaticLoad>> {
-    let bad = |m: &str| Error::Usage(format!("--load `{spec}`: {m} (expected e.g. Pos3:FZ=-6396 or s=12.0:FY=-6101)"));
+    let bad =
+        |m: &str| Error::input("static load", spec, format!("{m} (expected e.g. Pos3:FZ=-6396 or s=12.0:FY=-6101)"));
     let (at, comps) = spec.split_once(':').ok_or_else(|| bad("missing ':'"))?;
     let point = match at.strip_prefix("s=") {
         Some(v) => LoadPoint::Arc(
@@ -60,6 +65,7 @@ pub fn parse_load(spec: &str) -> Result<Vec<StaticLoad>> {
 /// constrained DOFs and springs.
 #[derive(Debug, Clone)]
 pub struct StaticSolution {
+    /// Displacements u, 6 per node in girder frames [m, rad]; zero at constrained DOFs.
     pub displacement: DVector<f64>,
     /// Force vector F applied.
     pub load: DVector<f64>,
@@ -73,10 +79,8 @@ pub fn load_vector(bridge: &Bridge, loads: &[StaticLoad]) -> Result<DVector<f64>
     for l in loads {
         let node = match &l.point {
             LoadPoint::Named(n) => bridge.named_node(n).ok_or_else(|| {
-                Error::Usage(format!(
-                    "--load: unknown position `{n}` (known: End1, End2, {})",
-                    bridge.positions.iter().map(|p| p.name.as_str()).collect::<Vec<_>>().join(", ")
-                ))
+                let known = bridge.positions.iter().map(|p| p.name.as_str()).collect::<Vec<_>>().join(", ");
+                Error::input("static load", n.as_str(), format!("unknown position (known: End1, End2, {known})"))
             })?,
             LoadPoint::Arc(s) => nearest_node(bridge, *s),
         };
