@@ -68,7 +68,7 @@ fn huge_sizes_are_refused_with_the_limit_named() {
     refused(&["rao", "--dir", "-90", "--periods", "3:16:1e-9", "--out", &o], &["--periods", "limit"]);
     refused(&["modes", "--n", "1000000", "--out", &o], &["--n", "limit"]);
     refused(&["modes", "--set", "girder.element_length=1e-6", "--out", &o], &["girder.element_length", "limit"]);
-    refused(&["static", "--load", "s=nan:FZ=1", "--out", &o], &["--load"]);
+    refused(&["static", "--load", "s=nan:FZ=1", "--out", &o], &["s=nan", "arc position"]);
 }
 
 #[test]

@@ -5,7 +5,7 @@
 use crate::support::common;
 use floatbridge::C64;
 use floatbridge::frequency::modal::generalized_symmetric;
-use floatbridge::frequency::solve::System;
+use floatbridge::frequency::solve::{System, Workspace};
 use floatbridge::hydro::PontoonHydro;
 use floatbridge::model::ModelFile;
 use nalgebra::{DMatrix, DVector};
@@ -48,7 +48,7 @@ fn the_fast_solve_with_modal_damping_equals_the_dense_solve() {
     let hydro = PontoonHydro::load(&bridge).unwrap();
     let sys = System { bridge: &bridge, hydro: &hydro, responses: &[], extra_damping: None };
     let omega = 0.6;
-    let sol = sys.solve_frequency(omega).unwrap();
+    let sol = sys.solve_frequency_in(&mut Workspace::default(), omega).unwrap();
     let np6 = sol.pontoon.nrows();
     let f = DVector::<C64>::from_fn(np6, |r, _| C64::new(1.0 + (r % 7) as f64, 0.3 * (r % 3) as f64) * 1e3);
     let fast = &sol.pontoon * &f;
@@ -59,7 +59,7 @@ fn the_fast_solve_with_modal_damping_equals_the_dense_solve() {
     // And the damping matters: without it the response differs.
     let plain = common::default_bridge(&MODAL[..2]);
     let sys0 = System { bridge: &plain, hydro: &hydro, responses: &[], extra_damping: None };
-    let u0 = &sys0.solve_frequency(omega).unwrap().pontoon * &f;
+    let u0 = &sys0.solve_frequency_in(&mut Workspace::default(), omega).unwrap().pontoon * &f;
     assert!((&u0 - &fast).norm() > 1e-6 * fast.norm());
 }
 
