@@ -8,8 +8,8 @@
 //! - `.3`: `PER BETA I |X̄| arg(X̄) Re(X̄) Im(X̄)` with BETA in degrees; Re and Im are used.
 //! - `.hst`: `I J C̄(I,J)`.
 //!
-//! First column: the period T = 2π/ω [s] (WAMIT default, IPEROUT = 1) or, as an option, ω
-//! [rad/s] itself. The limits use WAMIT's codes in either case: a negative value (WAMIT writes
+//! First column: the period T = 2π/ω \[s\] (WAMIT default, IPEROUT = 1) or, as an option, ω
+//! \[rad/s\] itself. The limits use WAMIT's codes in either case: a negative value (WAMIT writes
 //! −1) is the zero frequency (infinite period), 0 the infinite frequency (zero period). (HAMS
 //! files written with a frequency column use the reverse codes; they are not supported.)
 //! Limit rows in a `.3` file are ignored: X(0) follows from the hydrostatics, X(∞) = 0.
@@ -22,7 +22,7 @@
 //! Non-dimensional convention (WAMIT, length scale L = ULEN, dof d = (I − 1) mod 6 + 1):
 //! A = Ā ρ L^k, B = B̄ ρ ω L^k with k = 3 (both d ≤ 3), 4 (one rotational), 5 (both rotational);
 //! X = X̄ ρ g a L^m per wave amplitude a = 1 m, m = 2 (d ≤ 3), 3 (d ≥ 4);
-//! C = C̄ ρ g L^k with k = 2 + [d_I ≥ 4] + [d_J ≥ 4] (2 for C33, 3 for C34, C35, 4 for C44, ...).
+//! C = C̄ ρ g L^k with k = 2 + \[d_I ≥ 4\] + \[d_J ≥ 4\] (2 for C33, 3 for C34, C35, 4 for C44, ...).
 //! With ρ in t/m³ and g in m/s² the results are in t, kN, m, s. The dimensional option reads the
 //! values as they are, already in t, kN, m, s (B itself, not B/ω).
 
@@ -42,9 +42,9 @@ use crate::error::{Error, Result};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FirstColumn {
-    /// Wave period T [s] (WAMIT default, IPEROUT = 1).
+    /// Wave period T \[s\] (WAMIT default, IPEROUT = 1).
     Period,
-    /// Angular frequency ω [rad/s] (IPEROUT = 2).
+    /// Angular frequency ω \[rad/s\] (IPEROUT = 2).
     AngularFrequency,
 }
 
@@ -52,14 +52,14 @@ pub enum FirstColumn {
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Scaling {
-    /// WAMIT non-dimensional values with water density `rho` [t/m³], gravity `g` [m/s²] and
-    /// length scale `ulen` [m].
+    /// WAMIT non-dimensional values with water density `rho` \[t/m³\], gravity `g` \[m/s²\] and
+    /// length scale `ulen` \[m\].
     NonDimensional {
-        /// Water density [t/m³].
+        /// Water density \[t/m³\].
         rho: f64,
-        /// Acceleration of gravity [m/s²].
+        /// Acceleration of gravity \[m/s²\].
         g: f64,
-        /// WAMIT length scale ULEN [m].
+        /// WAMIT length scale ULEN \[m\].
         ulen: f64,
     },
     /// Values already in t, kN, m, s.
@@ -310,7 +310,7 @@ fn parse_1(text: &str, file: &str, conv: &WamitConvention) -> Result<(Vec<Group1
 struct Group3 {
     omega: f64,
     first_line: usize,
-    /// heading key → (heading [deg], mode → X̄).
+    /// heading key → (heading \[deg\], mode → X̄).
     headings: HashMap<u64, (f64, HashMap<usize, C64>)>,
 }
 

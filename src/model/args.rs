@@ -35,7 +35,7 @@ pub fn positive(v: f64, what: &str) -> Result<f64> {
     }
 }
 
-/// Wave directions [deg]: each finite, at most [`limits::MAX_DIRECTIONS`] of them.
+/// Wave directions \[deg\]: each finite, at most [`limits::MAX_DIRECTIONS`] of them.
 pub fn directions(dirs: &[f64], what: &str) -> Result<()> {
     limits::usage_count(dirs.len(), limits::MAX_DIRECTIONS, what)?;
     for &d in dirs {

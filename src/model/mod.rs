@@ -51,9 +51,9 @@ pub struct BridgeModel {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Environment {
-    /// Water density [t/m³].
+    /// Water density \[t/m³\].
     pub rho: f64,
-    /// Acceleration of gravity [m/s²].
+    /// Acceleration of gravity \[m/s²\].
     pub g: f64,
     /// Water depth (`"deep"` or `{ finite = h }`).
     pub depth: Depth,
@@ -63,15 +63,15 @@ pub struct Environment {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Girder {
-    /// Horizontal radius of the arc [m].
+    /// Horizontal radius of the arc \[m\].
     pub radius: f64,
-    /// Arc length between the two ends [m].
+    /// Arc length between the two ends \[m\].
     pub arc_length: f64,
-    /// Height of the girder centre line above the mean water level [m].
+    /// Height of the girder centre line above the mean water level \[m\].
     pub z: f64,
     /// Side of the centre of curvature: "negative_y" (the middle bulges towards +Y) or "positive_y".
     pub curvature_centre: CurvatureSide,
-    /// Target element length [m]; nodes are also forced at every pontoon, mass, gauge and position.
+    /// Target element length \[m\]; nodes are also forced at every pontoon, mass, gauge and position.
     pub element_length: f64,
     /// Modifier on both bending stiffnesses (paper's f_EI).
     pub f_ei: f64,
@@ -96,21 +96,21 @@ pub enum CurvatureSide {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SectionEntry {
-    /// Start of the segment (arc length) [m].
+    /// Start of the segment (arc length) \[m\].
     pub s_from: f64,
-    /// End of the segment (arc length) [m].
+    /// End of the segment (arc length) \[m\].
     pub s_to: f64,
-    /// Mass per length [t/m].
+    /// Mass per length \[t/m\].
     pub mass: f64,
-    /// Torsional (polar) mass moment of inertia per length [t·m²/m].
+    /// Torsional (polar) mass moment of inertia per length \[t·m²/m\].
     pub torsional_inertia: f64,
-    /// Axial stiffness EA [kN].
+    /// Axial stiffness EA \[kN\].
     pub ea: f64,
-    /// Weak-axis bending stiffness EI about Y_G (vertical bending) [kN·m²].
+    /// Weak-axis bending stiffness EI about Y_G (vertical bending) \[kN·m²\].
     pub ei_weak: f64,
-    /// Strong-axis bending stiffness EI about Z_G (horizontal bending) [kN·m²].
+    /// Strong-axis bending stiffness EI about Z_G (horizontal bending) \[kN·m²\].
     pub ei_strong: f64,
-    /// Torsional stiffness GJ [kN·m²/rad].
+    /// Torsional stiffness GJ \[kN·m²/rad\].
     pub gj: f64,
 }
 
@@ -118,9 +118,9 @@ pub struct SectionEntry {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Ends {
-    /// Rotational spring about Y_G [kN·m/deg].
+    /// Rotational spring about Y_G \[kN·m/deg\].
     pub spring_y: f64,
-    /// Rotational spring about Z_G [kN·m/deg].
+    /// Rotational spring about Z_G \[kN·m/deg\].
     pub spring_z: f64,
     /// Modifier on both springs (paper's f_BC).
     pub f_bc: f64,
@@ -133,11 +133,11 @@ pub struct Ends {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Damping {
-    /// Mass-proportional coefficient μ [1/s].
+    /// Mass-proportional coefficient μ \[1/s\].
     pub mass_coefficient: f64,
-    /// Stiffness-proportional coefficient λ [s].
+    /// Stiffness-proportional coefficient λ \[s\].
     pub stiffness_coefficient: f64,
-    /// Constant damping ratio ζ [-] of each of the first `structural_modes` structural modes
+    /// Constant damping ratio ζ \[-\] of each of the first `structural_modes` structural modes
     /// (instead of Rayleigh damping: the two coefficients must then be 0).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub structural_ratio: Option<f64>,
@@ -156,23 +156,23 @@ pub const DEFAULT_STRUCTURAL_MODES: usize = 60;
 pub struct PontoonType {
     /// WAMIT file stem (without .1/.3/.hst), relative to the model file.
     pub hydro: String,
-    /// Mass incl. attachment frame, without ballast [t].
+    /// Mass incl. attachment frame, without ballast \[t\].
     pub mass: f64,
-    /// Mass moments of inertia about the COG in pontoon axes: [roll (X_P), pitch (Y_P), yaw] [t·m²].
+    /// Mass moments of inertia about the COG in pontoon axes: \[roll (X_P), pitch (Y_P), yaw\] \[t·m²\].
     pub inertia: [f64; 3],
-    /// Height of the COG above the keel [m].
+    /// Height of the COG above the keel \[m\].
     pub cog_above_keel: f64,
-    /// Draft [m].
+    /// Draft \[m\].
     pub draft: f64,
-    /// Displaced mass [t].
+    /// Displaced mass \[t\].
     pub displacement: f64,
-    /// Depth of the centre of buoyancy below the waterline [m].
+    /// Depth of the centre of buoyancy below the waterline \[m\].
     pub cob_below_waterline: f64,
-    /// Heave water-plane stiffness ρ g A_wp [kN/m].
+    /// Heave water-plane stiffness ρ g A_wp \[kN/m\].
     pub heave_stiffness: f64,
-    /// Roll water-plane stiffness ρ g I_xx (about X_P) [kN·m/rad].
+    /// Roll water-plane stiffness ρ g I_xx (about X_P) \[kN·m/rad\].
     pub roll_stiffness: f64,
-    /// Pitch water-plane stiffness ρ g I_yy (about Y_P) [kN·m/rad].
+    /// Pitch water-plane stiffness ρ g I_yy (about Y_P) \[kN·m/rad\].
     pub pitch_stiffness: f64,
     /// Viscous drag (paper Eq. 5) in pontoon axes.
     pub drag: DragEntry,
@@ -182,9 +182,9 @@ pub struct PontoonType {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DragEntry {
-    /// Drag coefficients C_D for flow along X_P, Y_P, Z_P [-].
+    /// Drag coefficients C_D for flow along X_P, Y_P, Z_P \[-\].
     pub cd: [f64; 3],
-    /// Reference areas [m²] for flow along X_P, Y_P and Z_P.
+    /// Reference areas \[m²\] for flow along X_P, Y_P and Z_P.
     pub area: [f64; 3],
 }
 
@@ -194,28 +194,28 @@ pub struct DragEntry {
 pub struct PontoonEntry {
     /// Name (used in messages and outputs).
     pub name: String,
-    /// Arc position [m].
+    /// Arc position \[m\].
     pub s: f64,
-    /// Rotation of X_P from the girder tangent, counter-clockwise [deg] (0: X_P along the girder).
+    /// Rotation of X_P from the girder tangent, counter-clockwise \[deg\] (0: X_P along the girder).
     #[serde(default)]
     pub heading_offset: f64,
     #[serde(default)]
     /// WAMIT file stem overriding the type's.
     pub hydro: Option<String>,
     #[serde(default)]
-    /// Mass overriding the type's [t].
+    /// Mass overriding the type's \[t\].
     pub mass: Option<f64>,
     #[serde(default)]
-    /// Inertia overriding the type's [t·m²].
+    /// Inertia overriding the type's \[t·m²\].
     pub inertia: Option<[f64; 3]>,
     #[serde(default)]
-    /// Heave water-plane stiffness overriding the type's [kN/m].
+    /// Heave water-plane stiffness overriding the type's \[kN/m\].
     pub heave_stiffness: Option<f64>,
     #[serde(default)]
-    /// Roll water-plane stiffness overriding the type's [kN·m/rad].
+    /// Roll water-plane stiffness overriding the type's \[kN·m/rad\].
     pub roll_stiffness: Option<f64>,
     #[serde(default)]
-    /// Pitch water-plane stiffness overriding the type's [kN·m/rad].
+    /// Pitch water-plane stiffness overriding the type's \[kN·m/rad\].
     pub pitch_stiffness: Option<f64>,
 }
 
@@ -225,13 +225,13 @@ pub struct PontoonEntry {
 pub struct PointMassEntry {
     /// Name (used in messages and outputs).
     pub name: String,
-    /// Arc position [m].
+    /// Arc position \[m\].
     pub s: f64,
-    /// Height of its centre of gravity above the mean water level [m].
+    /// Height of its centre of gravity above the mean water level \[m\].
     pub z: f64,
-    /// Mass [t].
+    /// Mass \[t\].
     pub mass: f64,
-    /// Mass moments of inertia about its COG in girder axes [t·m²].
+    /// Mass moments of inertia about its COG in girder axes \[t·m²\].
     #[serde(default)]
     pub inertia: [f64; 3],
     /// The mass stands on the pontoon at the same arc position (its weight is carried by that
@@ -246,11 +246,11 @@ pub struct PointMassEntry {
 pub struct GaugeEntry {
     /// Name (used in messages and outputs).
     pub name: String,
-    /// Arc position of its centre [m].
+    /// Arc position of its centre \[m\].
     pub s: f64,
-    /// Mass [t].
+    /// Mass \[t\].
     pub mass: f64,
-    /// Box dimensions L (along the girder) × W × H [m].
+    /// Box dimensions L (along the girder) × W × H \[m\].
     pub size: [f64; 3],
     /// Multiplier on the girder's bending and torsional stiffness over the gauge length.
     pub stiffness_factor: f64,
@@ -262,9 +262,9 @@ pub struct GaugeEntry {
 pub struct PositionEntry {
     /// Name (used in messages and outputs, e.g. Pos3).
     pub name: String,
-    /// Arc position where displacements are measured [m].
+    /// Arc position where displacements are measured \[m\].
     pub s: f64,
-    /// Arc position where section forces are measured (the force gauge), if any [m].
+    /// Arc position where section forces are measured (the force gauge), if any \[m\].
     #[serde(default)]
     pub force_s: Option<f64>,
 }
@@ -285,7 +285,7 @@ pub struct Hydrodynamics {
     /// Multiplier on the pontoons' heave water-plane stiffness.
     #[serde(default = "one")]
     pub heave_stiffness_scale: f64,
-    /// WAMIT length scale ULEN of the database files [m].
+    /// WAMIT length scale ULEN of the database files \[m\].
     #[serde(default = "one")]
     pub ulen: f64,
     /// The database files are dimensional (t, kN, m, s) rather than WAMIT non-dimensional.
@@ -310,13 +310,13 @@ impl Default for Hydrodynamics {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Analysis {
-    /// Lowest and highest wave frequency of the analysis grid [rad/s].
+    /// Lowest and highest wave frequency of the analysis grid \[rad/s\].
     #[serde(default = "default_omega_range")]
     pub omega_range: [f64; 2],
     /// Number of frequencies on the grid.
     #[serde(default = "default_n_omega")]
     pub n_omega: usize,
-    /// Offset added to every sea state's wave direction [deg].
+    /// Offset added to every sea state's wave direction \[deg\].
     #[serde(default)]
     pub direction_offset: f64,
     /// Residual short-crestedness of nominally long-crested seas: cos-s exponent (None: none).

@@ -10,7 +10,7 @@
 //! fused multiply-adds: re ← fma(a.re, b.re, re); re ← fma(−a.im, b.im, re);
 //! im ← fma(a.re, b.im, im); im ← fma(a.im, b.re, im). A is copied to planar (real and imaginary
 //! planes, rows padded to the tile height) so that a tile of rows is one vector load; a tile of
-//! [`COLS`] columns of C stays in registers over the whole k loop.
+//! `COLS` columns of C stays in registers over the whole k loop.
 
 use crate::C64;
 use crate::numeric::simd::{self, Level};

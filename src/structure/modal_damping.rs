@@ -23,11 +23,11 @@ use nalgebra::{DMatrix, DVector};
 pub struct ModalDamping {
     /// The damping ratio ζ.
     pub ratio: f64,
-    /// Natural frequencies ω_n of the damped structural modes [rad/s].
+    /// Natural frequencies ω_n of the damped structural modes \[rad/s\].
     pub omegas: Vec<f64>,
     /// U = M Φ (n_dof × N), zero rows at the constrained DOFs.
     pub u: DMatrix<f64>,
-    /// d_n = 2ζω_n [1/s].
+    /// d_n = 2ζω_n \[1/s\].
     pub d: Vec<f64>,
 }
 
