@@ -485,6 +485,7 @@ impl PlanarRhs {
 /// columns the six rows of x are loaded once and each row of y is accumulated over all six
 /// columns of A before it is stored.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)] // the planes and the shape of one register-blocked kernel
 fn planar_gemm<const LANES: usize>(
     a: &Matrix6<C64>,
     alpha: f64,
