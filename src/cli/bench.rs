@@ -1,11 +1,17 @@
-//! `floatbridge bench`: speed of the frequency-domain solver, measured as ratios in one run.
+//! `floatbridge bench`: speed of the frequency-domain solver, measured as ratios in one run, and
+//! the cost of producing results: `rao` run as a child process with one and with many
+//! directions, its wall time, peak memory (the child's max RSS from `wait4`, see
+//! [`floatbridge::report::measure`]) and file sizes, against the targets of issue 13.
 
 use super::ModelArgs;
 use floatbridge::frequency::response;
 use floatbridge::frequency::solve::{DirectionalExcitation, DirectionalTransfer, IncidentExcitation, System};
 use floatbridge::hydro::PontoonHydro;
-use floatbridge::{C64, Result};
+use floatbridge::report::measure::{ChildRun, run_child};
+use floatbridge::{C64, Error, Result};
 use nalgebra::{DMatrix, DVector};
+use std::path::Path;
+use std::process::Command;
 use std::time::Instant;
 
 /// Times the solver: (a) 300 frequencies × 181 directions × all response quantities with the
@@ -24,6 +30,10 @@ pub struct Args {
     /// Repetitions (the fastest is reported).
     #[arg(long, default_value_t = 3)]
     pub repeat: usize,
+    /// Directions of the results benchmark (`rao` run as a child process over −180…180°,
+    /// 3:16:0.02 s periods, against a one-direction run); 0 skips it.
+    #[arg(long, default_value_t = 181)]
+    pub rao_dirs: usize,
 }
 
 fn best<F: FnMut() -> Result<()>>(n: usize, mut f: F) -> Result<f64> {
@@ -99,6 +109,84 @@ pub fn run(args: &Args) -> Result<()> {
         one_kept,
         full_kept,
         full_kept / one_kept
+    );
+    if args.rao_dirs > 0 {
+        results_bench(args)?;
+    }
+    Ok(())
+}
+
+/// Targets of the results benchmark (issue 13).
+const TARGET_PEAK_MB: f64 = 400.0;
+const TARGET_WALL_RATIO: f64 = 8.0;
+const TARGET_PARQUET_MB: f64 = 150.0;
+const TARGET_SVG_MB: f64 = 5.0;
+
+/// One `rao` child run: its cost and the sizes of what it wrote.
+struct RaoRun {
+    run: ChildRun,
+    table: (String, f64),
+    svg_mb: f64,
+}
+
+fn rao_child(args: &Args, dirs: &str, format: &str, out: &Path) -> Result<RaoRun> {
+    let exe = std::env::current_exe().map_err(|e| Error::Numerical(format!("current_exe: {e}")))?;
+    let mut cmd = Command::new(exe);
+    cmd.args(["rao", "--dirs", dirs, "--periods", "3:16:0.02", "--format", format]).arg("--out").arg(out);
+    if let Some(m) = &args.model.model {
+        cmd.arg("--model").arg(m);
+    }
+    for s in &args.model.set {
+        cmd.arg("--set").arg(s);
+    }
+    let run = run_child(&mut cmd)?;
+    if run.code != Some(0) {
+        return Err(Error::Numerical(format!("bench: `rao --dirs {dirs}` failed ({:?})", run.code)));
+    }
+    let mb = |p: &Path| std::fs::metadata(p).map(|m| m.len() as f64 / 1e6).unwrap_or(f64::NAN);
+    let name = if out.join("rao.parquet").exists() { "rao.parquet" } else { "rao.csv" };
+    Ok(RaoRun { run, table: (name.to_string(), mb(&out.join(name))), svg_mb: mb(&out.join("rao.svg")) })
+}
+
+fn results_bench(args: &Args) -> Result<()> {
+    let n = args.rao_dirs;
+    let tmp = std::env::temp_dir().join(format!("floatbridge-bench-{}", std::process::id()));
+    let step = if n > 1 { 360.0 / (n - 1) as f64 } else { 1.0 };
+    let many = format!("-180:{}:{step}", -180.0 + step * (n - 1) as f64);
+    let one = rao_child(args, "-90:-90:1", "auto", &tmp.join("one"));
+    let all = one.and_then(|o| Ok((o, rao_child(args, &many, "parquet", &tmp.join("many"))?)));
+    let _ = std::fs::remove_dir_all(&tmp);
+    let (one, all) = all?;
+    let mb = |r: &ChildRun| r.max_rss_bytes.map_or(f64::NAN, |b| b as f64 / 1e6);
+    let cpu = |r: &ChildRun| r.cpu_s.unwrap_or(f64::NAN);
+    println!("results: `rao` as a child process, periods 3:16:0.02 s, all standard responses");
+    println!("  peak memory = the child's max RSS (wait4 ru_maxrss)");
+    println!(
+        "  1 direction:    wall {:.2} s (CPU {:.2} s), peak {:.0} MB, {} {:.2} MB, rao.svg {:.2} MB",
+        one.run.wall_s,
+        cpu(&one.run),
+        mb(&one.run),
+        one.table.0,
+        one.table.1,
+        one.svg_mb
+    );
+    let ratio = all.run.wall_s / one.run.wall_s;
+    let verdict = |ok: bool| if ok { "ok" } else { "MISSED" };
+    println!(
+        "  {n} directions: wall {:.2} s (×{ratio:.2} the 1-direction run, target ≤ {TARGET_WALL_RATIO}: {}; \
+         CPU {:.2} s, ×{:.2}), peak {:.0} MB (target < {TARGET_PEAK_MB}: {}), {} {:.1} MB (target < {TARGET_PARQUET_MB}: {}), \
+         rao.svg {:.2} MB (target < {TARGET_SVG_MB}: {})",
+        all.run.wall_s,
+        verdict(ratio <= TARGET_WALL_RATIO),
+        cpu(&all.run),
+        cpu(&all.run) / cpu(&one.run),
+        mb(&all.run),
+        verdict(mb(&all.run) < TARGET_PEAK_MB),
+        all.table.0,
+        all.table.1,
+        verdict(all.table.1 < TARGET_PARQUET_MB),
+        all.svg_mb,
+        verdict(all.svg_mb < TARGET_SVG_MB)
     );
     Ok(())
 }

@@ -41,4 +41,9 @@ impl ModelArgs {
     pub fn bridge(&self) -> Result<Bridge> {
         Bridge::build(&self.load()?)
     }
+
+    /// Provenance of a result of this model (program, command line, model file hash).
+    pub fn provenance(&self) -> Result<floatbridge::report::table::Provenance> {
+        floatbridge::report::table::Provenance::of_run(Some(&self.model.clone().unwrap_or_else(default_model)))
+    }
 }

@@ -3,11 +3,11 @@
 use super::ModelArgs;
 use floatbridge::Result;
 use floatbridge::frequency::modal::{self, Mode};
-use floatbridge::report::output::{CsvTable, fmt_f64};
+use floatbridge::report::table::{Column, Format, FormatChoice, Provenance, TableMeta, TableWriter, Value};
 use std::path::{Path, PathBuf};
 
 /// Natural periods with frequency-dependent added mass, mode labels (Y/Z/RX + half waves),
-/// potential and structural damping ratios and damped poles; writes DIR/modes.csv.
+/// potential and structural damping ratios and damped poles; writes DIR/modes.csv (or .parquet).
 #[derive(Debug, clap::Args)]
 pub struct Args {
     #[command(flatten)]
@@ -18,48 +18,62 @@ pub struct Args {
     /// Use the infinite-frequency added mass only (no iteration to each mode's frequency).
     #[arg(long)]
     pub a_inf_only: bool,
+    /// Table format: csv, parquet, or auto (CSV for a table this small).
+    #[arg(long, default_value = "auto")]
+    pub format: FormatChoice,
     /// Output directory.
     #[arg(long, default_value = "outputs/modes")]
     pub out: PathBuf,
 }
 
-/// Writes modes.csv.
+/// The columns of modes.csv.
+fn columns() -> Vec<Column> {
+    vec![
+        Column::int("n"),
+        Column::float("period_s", "s"),
+        Column::text("label"),
+        Column::text("dominant"),
+        Column::float("potential_damping_ratio", ""),
+        Column::float("structural_damping_ratio", ""),
+        Column::float("damped_period_s", "s"),
+        Column::float("damping_ratio", ""),
+        Column::float("forced_peak_period_s", "s").nullable(),
+        Column::float("period_start_s", "s"),
+        Column::float("energy_y", ""),
+        Column::float("energy_z", ""),
+        Column::float("energy_rx", ""),
+        Column::int("iterations"),
+    ]
+}
+
+/// Writes the modes table (CSV, or Parquet if the extension says so).
 pub fn write_csv(modes: &[Mode], path: &Path) -> Result<()> {
-    let mut t = CsvTable::new([
-        "n",
-        "period_s",
-        "label",
-        "dominant",
-        "potential_damping_ratio",
-        "structural_damping_ratio",
-        "damped_period_s",
-        "damping_ratio",
-        "forced_peak_period_s",
-        "period_start_s",
-        "energy_y",
-        "energy_z",
-        "energy_rx",
-        "iterations",
-    ]);
+    write_table(modes, path, Format::from_path(path).unwrap_or(Format::Csv), Provenance::of_run(None)?)
+}
+
+/// Writes the modes table in `format`.
+pub fn write_table(modes: &[Mode], path: &Path, format: Format, provenance: Provenance) -> Result<()> {
+    let meta = TableMeta { table: "modes".into(), conventions: Vec::new(), provenance };
+    let mut w = TableWriter::create(path, format, columns(), &meta)?;
     for (i, m) in modes.iter().enumerate() {
-        t.push_row([
-            (i + 1).to_string(),
-            fmt_f64(m.period),
-            m.label.clone(),
-            m.dominant.name().to_string(),
-            fmt_f64(m.potential_damping_ratio),
-            fmt_f64(m.structural_damping_ratio),
-            fmt_f64(m.damped_period),
-            fmt_f64(m.damping_ratio),
-            m.forced_peak_period.map_or(String::new(), fmt_f64),
-            fmt_f64(m.period_start),
-            fmt_f64(m.energy[0]),
-            fmt_f64(m.energy[1]),
-            fmt_f64(m.energy[2]),
-            m.iterations.to_string(),
-        ]);
+        w.write_row(&[
+            Value::Int(i as i64 + 1),
+            Value::Float(m.period),
+            Value::Text(&m.label),
+            Value::Text(m.dominant.name()),
+            Value::Float(m.potential_damping_ratio),
+            Value::Float(m.structural_damping_ratio),
+            Value::Float(m.damped_period),
+            Value::Float(m.damping_ratio),
+            m.forced_peak_period.map_or(Value::Missing, Value::Float),
+            Value::Float(m.period_start),
+            Value::Float(m.energy[0]),
+            Value::Float(m.energy[1]),
+            Value::Float(m.energy[2]),
+            Value::Int(m.iterations as i64),
+        ])?;
     }
-    t.write(path)
+    w.finish().map(|_| ())
 }
 
 pub fn run(args: &Args) -> Result<()> {
@@ -83,8 +97,8 @@ pub fn run(args: &Args) -> Result<()> {
             m.damping_ratio
         );
     }
-    let path = args.out.join("modes.csv");
-    write_csv(&modes, &path)?;
+    let (path, format) = args.format.path_in(&args.out, "modes", modes.len());
+    write_table(&modes, &path, format, args.model.provenance()?)?;
     floatbridge::report::figures::mode_shapes_figure(&bridge, &modes[..modes.len().min(12)])
         .write_svg(&args.out.join("modes.svg"))?;
     println!("wrote {}", path.display());

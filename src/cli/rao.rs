@@ -2,21 +2,29 @@
 
 use super::ModelArgs;
 use floatbridge::frequency::response::{self, Quantity, Response};
-use floatbridge::frequency::solve::{self, DirectionalTransfer};
-use floatbridge::report::figures::RaoPoint;
-use floatbridge::report::output::{CsvTable, fmt_f64};
+use floatbridge::frequency::solve::{DirectionalTransfer, RaoSolver};
+use floatbridge::report::figures::{RaoFigureBuilder, RaoPoint};
+use floatbridge::report::table::{Format, FormatChoice, Provenance, TableMeta, TableWriter};
+use floatbridge::report::transfer::{self, TransferTable};
 use floatbridge::{Error, Result};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// RAOs (amplitude per metre of wave amplitude, phase) of the paper's response quantities for
-/// one or more wave directions; writes DIR/rao.csv and DIR/rao.svg (the paper's Fig. 6 layout).
+/// one or more wave directions; writes DIR/rao.csv (or rao.parquet) and DIR/rao.svg (the paper's
+/// Fig. 6 layout up to 6 directions, one period × direction heat map per response beyond).
+///
+/// Directions are solved a chunk at a time and each chunk's rows are written before the next is
+/// solved, so memory does not grow with the number of directions.
 #[derive(Debug, clap::Args)]
 pub struct Args {
     #[command(flatten)]
     pub model: ModelArgs,
     /// Wave direction [deg], direction of propagation counter-clockwise from X (repeatable).
-    #[arg(long = "dir", required = true, allow_hyphen_values = true)]
+    #[arg(long = "dir", required_unless_present = "dir_range", allow_hyphen_values = true)]
     pub dirs: Vec<f64>,
+    /// Wave directions START:STOP:STEP [deg] (added to any --dir).
+    #[arg(long = "dirs", value_name = "START:STOP:STEP", allow_hyphen_values = true)]
+    pub dir_range: Option<String>,
     /// Wave periods START:STOP:STEP [s].
     #[arg(long, default_value = "3:16:0.02")]
     pub periods: String,
@@ -29,10 +37,18 @@ pub struct Args {
     /// Also every quantity (displacements and section forces) at this node index (repeatable).
     #[arg(long = "node")]
     pub nodes: Vec<usize>,
+    /// Table format: csv, parquet, or auto (CSV up to 1 000 000 rows, Parquet beyond).
+    #[arg(long, default_value = "auto")]
+    pub format: FormatChoice,
     /// Output directory.
     #[arg(long, default_value = "outputs/rao")]
     pub out: PathBuf,
 }
+
+/// Complex values per solved chunk of directions (16 MB): bounds the working memory; the
+/// 181-direction run with all responses takes 35 directions at a time. Smaller chunks cost time:
+/// each chunk interpolates the excitation database at every frequency again.
+const CHUNK_VALUES: usize = 1 << 20;
 
 /// Parses START:STOP:STEP into an ascending list.
 pub fn parse_range(spec: &str, what: &str) -> Result<Vec<f64>> {
@@ -46,41 +62,42 @@ pub fn parse_range(spec: &str, what: &str) -> Result<Vec<f64>> {
     Ok((0..=n).map(|i| a + h * i as f64).collect())
 }
 
-/// rao.csv rows.
-pub fn table(responses: &[Response], rao: &DirectionalTransfer) -> CsvTable {
-    let mut t = CsvTable::new([
-        "response",
-        "position",
-        "direction_deg",
-        "period_s",
-        "omega_rad_s",
-        "amplitude",
-        "phase_deg",
-        "unit",
-    ]);
-    for (r, resp) in responses.iter().enumerate() {
-        for (j, th) in rao.directions.iter().enumerate() {
-            for (w, vals) in rao.omegas.iter().zip(&rao.values).rev() {
-                let h = vals[(r, j)];
-                t.push_row([
-                    resp.quantity.name().to_string(),
-                    resp.position.clone(),
-                    fmt_f64(th.to_degrees()),
-                    fmt_f64(2.0 * std::f64::consts::PI / w),
-                    fmt_f64(*w),
-                    fmt_f64(h.norm()),
-                    fmt_f64(h.arg().to_degrees()),
-                    resp.unit().to_string(),
-                ]);
-            }
+/// The whole in-memory result as the rao table (the in-memory path; `run` streams instead).
+pub fn table<'a>(responses: &'a [Response], rao: &'a DirectionalTransfer) -> TransferTable<'a> {
+    let provenance = Provenance::of_run(None).unwrap_or_default();
+    TransferTable { responses, rao, meta: transfer::meta("rao", provenance) }
+}
+
+/// Solves `dirs` a chunk at a time and streams the rows to `path`; every chunk is also handed
+/// to `figure`. Returns the number of rows.
+pub fn stream_table(
+    solver: &RaoSolver,
+    responses: &[Response],
+    dirs: &[f64],
+    (path, format): (&Path, Format),
+    meta: &TableMeta,
+    mut figure: Option<&mut RaoFigureBuilder>,
+) -> Result<u64> {
+    let chunk = (CHUNK_VALUES / (responses.len() * solver.n_omega()).max(1)).max(1);
+    let mut w = TableWriter::create(path, format, transfer::columns(), meta)?;
+    let mut buf = DirectionalTransfer::default();
+    for dirs in dirs.chunks(chunk) {
+        solver.directions_into(dirs, &mut buf)?;
+        transfer::write_rows(&mut w, responses, &buf)?;
+        if let Some(f) = figure.as_deref_mut() {
+            f.add(&buf);
         }
     }
-    t
+    w.finish()
 }
 
 pub fn run(args: &Args) -> Result<()> {
     let bridge = args.model.bridge()?;
     let periods = parse_range(&args.periods, "--periods")?;
+    let mut dirs = args.dirs.clone();
+    if let Some(spec) = &args.dir_range {
+        dirs.extend(parse_range(spec, "--dirs")?);
+    }
     let mut responses = response::standard_set(&bridge);
     for &n in &args.nodes {
         if n >= bridge.nodes.len() {
@@ -88,33 +105,41 @@ pub fn run(args: &Args) -> Result<()> {
         }
         responses.extend(response::at_node(&bridge, n));
     }
-    let rao = solve::raos(&bridge, &responses, &periods, &args.dirs)?;
-    let path = args.out.join("rao.csv");
-    table(&responses, &rao).write(&path)?;
-    println!(
-        "wrote {} ({} responses × {} directions × {} periods)",
-        path.display(),
-        responses.len(),
-        args.dirs.len(),
-        periods.len()
-    );
-    match args.dofs.as_deref() {
-        None => {}
-        Some("all") => {
-            let all = response::all_dofs(&bridge);
-            let t = solve::raos(&bridge, &all, &periods, &args.dirs)?;
-            let p = args.out.join("dofs.csv");
-            table(&all, &t).write(&p)?;
-            println!("wrote {}", p.display());
-        }
+    let dofs = match args.dofs.as_deref() {
+        None => None,
+        Some("all") => Some(response::all_dofs(&bridge)),
         Some(other) => return Err(Error::Usage(format!("--dofs `{other}`: only `all` is supported"))),
-    }
+    };
     let measured = match &args.measured {
         Some(m) => read_measured(m)?,
         None => Vec::new(),
     };
+    let provenance = args.model.provenance()?;
+    let solver = RaoSolver::new(&bridge, &responses, &periods)?;
+    let off = bridge.model().analysis.direction_offset;
+    let fig_dirs: Vec<f64> = dirs.iter().map(|d| d + off).collect();
+    let mut figure = RaoFigureBuilder::new(&responses, &fig_dirs, &periods);
+    let rows = transfer::row_count(responses.len(), dirs.len(), periods.len());
+    let (path, format) = args.format.path_in(&args.out, "rao", rows);
+    let meta = transfer::meta("rao", provenance.clone());
+    stream_table(&solver, &responses, &dirs, (&path, format), &meta, Some(&mut figure))?;
+    drop(solver);
+    println!(
+        "wrote {} ({} responses × {} directions × {} periods)",
+        path.display(),
+        responses.len(),
+        dirs.len(),
+        periods.len()
+    );
+    if let Some(all) = dofs {
+        let solver = RaoSolver::new(&bridge, &all, &periods)?;
+        let rows = transfer::row_count(all.len(), dirs.len(), periods.len());
+        let (p, format) = args.format.path_in(&args.out, "dofs", rows);
+        stream_table(&solver, &all, &dirs, (&p, format), &transfer::meta("dofs", provenance), None)?;
+        println!("wrote {}", p.display());
+    }
     let svg = args.out.join("rao.svg");
-    floatbridge::report::figures::rao_figure(&responses, &rao, &measured).write_svg(&svg)?;
+    figure.finish(&measured).write_svg(&svg)?;
     println!("wrote {}", svg.display());
     Ok(())
 }

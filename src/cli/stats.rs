@@ -5,6 +5,7 @@ use floatbridge::Result;
 use floatbridge::frequency::response::{self, Quantity};
 use floatbridge::hydro::PontoonHydro;
 use floatbridge::report::output::{CsvTable, fmt_f64};
+use floatbridge::report::table::{Column, FormatChoice, TableMeta, TableWriter, Value};
 use floatbridge::statistics::sea_response::{self, DragOptions, SeaResponse};
 use floatbridge::structure::Bridge;
 use floatbridge::waves::SeaStates;
@@ -153,7 +154,8 @@ pub fn run(args: &Args) -> Result<()> {
 }
 
 /// Standard deviation of every response against the main wave direction, reusing the transfer
-/// functions; writes DIR/sweep.csv and DIR/sweep.svg.
+/// functions; writes DIR/sweep.csv (or .parquet) and DIR/sweep.svg (lines thinned to at most
+/// 1000 points, so the figure stays small for any number of directions).
 #[derive(Debug, clap::Args)]
 pub struct SweepArgs {
     #[command(flatten)]
@@ -164,6 +166,9 @@ pub struct SweepArgs {
     /// Main wave directions START:STOP:STEP [deg].
     #[arg(long, default_value = "-95:-85:0.1", allow_hyphen_values = true)]
     pub dirs: String,
+    /// Table format: csv, parquet, or auto (CSV up to 1 000 000 rows, Parquet beyond).
+    #[arg(long, default_value = "auto")]
+    pub format: FormatChoice,
     /// Output directory.
     #[arg(long, default_value = "outputs/sweep")]
     pub out: PathBuf,
@@ -179,20 +184,34 @@ pub fn run_sweep(args: &SweepArgs) -> Result<()> {
     let offsets: Vec<f64> = dirs.iter().map(|d| d - sea.direction_deg).collect();
     let stds = sea_response::sweep(&bridge, &hydro, sea, &base, &offsets)?;
     let t2 = Instant::now();
-    let mut t = CsvTable::new(["case", "direction_deg", "response", "position", "unit", "std"]);
+    let (path, format) = args.format.path_in(&args.out, "sweep", dirs.len() * base.responses.len());
+    let columns = vec![
+        Column::text("case"),
+        Column::float("direction_deg", "deg"),
+        Column::text("response"),
+        Column::text("position"),
+        Column::text("unit"),
+        Column::float("std", "(unit)"),
+    ];
+    let conventions = vec![
+        ("direction".to_string(), "main wave direction, travelling towards, deg counter-clockwise from X".to_string()),
+        ("std".to_string(), "standard deviation of the response in the irregular sea, in the row's unit".to_string()),
+    ];
+    let meta = TableMeta { table: "sweep".into(), conventions, provenance: args.sea.model.provenance()? };
+    let mut t = TableWriter::create(&path, format, columns, &meta)?;
     for (d, row) in dirs.iter().zip(&stds) {
         for (resp, s) in base.responses.iter().zip(row) {
-            t.push_row([
-                args.case.clone(),
-                fmt_f64(*d),
-                resp.quantity.name().to_string(),
-                resp.position.clone(),
-                resp.unit().to_string(),
-                fmt_f64(*s),
-            ]);
+            t.write_row(&[
+                Value::Text(&args.case),
+                Value::Float(*d),
+                Value::Text(resp.quantity.name()),
+                Value::Text(&resp.position),
+                Value::Text(resp.unit()),
+                Value::Float(*s),
+            ])?;
         }
     }
-    t.write(&args.out.join("sweep.csv"))?;
+    t.finish()?;
     floatbridge::report::figures::sweep_figure(
         &format!("Test {}: std against wave direction", args.case),
         &base.responses,
@@ -201,12 +220,12 @@ pub fn run_sweep(args: &SweepArgs) -> Result<()> {
     )
     .write_svg(&args.out.join("sweep.svg"))?;
     println!(
-        "case {}: base analysis {:.3} s, sweep of {} directions {:.3} s; wrote {}/sweep.csv",
+        "case {}: base analysis {:.3} s, sweep of {} directions {:.3} s; wrote {}",
         args.case,
         (t1 - t0).as_secs_f64(),
         dirs.len(),
         (t2 - t1).as_secs_f64(),
-        args.out.display()
+        path.display()
     );
     Ok(())
 }

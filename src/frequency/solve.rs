@@ -341,6 +341,27 @@ pub fn check_frequencies(hydro: &PontoonHydro, omegas: &[f64]) -> Result<()> {
 /// RAOs of `responses` at wave periods `periods` [s] for directions `dirs_deg` [deg] (the model's
 /// direction offset added), without current.
 pub fn raos(bridge: &Bridge, responses: &[Response], periods: &[f64], dirs_deg: &[f64]) -> Result<DirectionalTransfer> {
+    let solver = RaoSolver::new(bridge, responses, periods)?;
+    let mut out = DirectionalTransfer::default();
+    solver.directions_into(dirs_deg, &mut out)?;
+    Ok(out)
+}
+
+/// The RAO problem solved once per frequency (unit pontoon forces), ready to be combined with
+/// any set of wave directions: a command can then produce a few directions at a time and write
+/// them before the next, so its memory does not grow with the number of directions. Each
+/// direction's values are the same whichever set it is computed in.
+pub struct RaoSolver {
+    hydro: PontoonHydro,
+    tf: TransferFunctions,
+    offset_deg: f64,
+    depth: crate::waves::Depth,
+    g: f64,
+}
+
+impl RaoSolver {
+    /// Solves the unit-force problems at the periods [s] (any order; stored by ascending ω).
+    pub fn new(bridge: &Bridge, responses: &[Response], periods: &[f64]) -> Result<Self> {
     if periods.iter().any(|&t| !(t > 0.0 && t.is_finite())) {
         return Err(Error::Usage("periods must be positive".into()));
     }
@@ -350,10 +371,22 @@ pub fn raos(bridge: &Bridge, responses: &[Response], periods: &[f64], dirs_deg: 
     check_frequencies(&hydro, &omegas)?;
     let sys = System { bridge, hydro: &hydro, responses, extra_damping: None };
     let tf = sys.solve(&omegas, true)?;
-    let off = bridge.model().analysis.direction_offset;
-    let dirs: Vec<f64> = dirs_deg.iter().map(|d| (d + off).to_radians()).collect();
     let env = &bridge.model().environment;
-    tf.for_directions(&IncidentExcitation::new(&hydro, &dirs, env.depth, env.g)?)
+    let offset_deg = bridge.model().analysis.direction_offset;
+    Ok(RaoSolver { hydro, tf, offset_deg, depth: env.depth, g: env.g })
+    }
+
+    /// Number of frequencies.
+    pub fn n_omega(&self) -> usize {
+        self.tf.frequencies.len()
+    }
+
+    /// RAOs for wave directions [deg] (the model's `direction_offset` is added) into `out`,
+    /// reusing its storage.
+    pub fn directions_into(&self, dirs_deg: &[f64], out: &mut DirectionalTransfer) -> Result<()> {
+        let dirs: Vec<f64> = dirs_deg.iter().map(|d| (d + self.offset_deg).to_radians()).collect();
+        self.tf.for_directions_into(&IncidentExcitation::new(&self.hydro, &dirs, self.depth, self.g)?, out)
+    }
 }
 
 impl System<'_> {

@@ -1,10 +1,16 @@
-//! The figures people look at, built from results: RAOs in the paper's Fig. 6 layout, response
+//! The figures people look at, built from results: RAOs in the paper's Fig. 6 layout (or, beyond
+//! [`MAX_LINE_DIRECTIONS`] directions, one period × direction heat map per response), response
 //! spectra in the style of its Fig. 7, direction sweeps and mode shapes.
+//!
+//! Figure sizes stay bounded whatever the size of the result: heat maps are embedded images of
+//! at most [`MAX_HEAT_CELLS`] cells a side, and line series of more than [`MAX_LINE_POINTS`]
+//! points are thinned to the minimum and maximum of each of that many bins (the envelope a
+//! screen can show).
 
 use crate::frequency::modal::Mode;
 use crate::frequency::response::{Quantity, Response};
 use crate::frequency::solve::DirectionalTransfer;
-use crate::report::plot::{Figure, Legend, Panel, Series};
+use crate::report::plot::{Figure, HeatMap, Legend, Panel, Series};
 use crate::statistics::sea_response::SeaResponse;
 use crate::structure::Bridge;
 use std::f64::consts::PI;
@@ -36,42 +42,192 @@ fn unit_per_m(q: Quantity) -> String {
     format!("{}/m", q.unit())
 }
 
+/// Up to this many directions the RAO figure has one line per direction (the paper's Fig. 6);
+/// beyond, one heat map per response.
+pub const MAX_LINE_DIRECTIONS: usize = 6;
+
+/// Largest heat-map grid side (cells are merged, keeping the maximum, beyond it).
+pub const MAX_HEAT_CELLS: usize = 360;
+
+/// Largest number of points drawn for one line series.
+pub const MAX_LINE_POINTS: usize = 1000;
+
 /// RAO amplitude against period: rows = response types, columns = positions; one line per
-/// direction, measured points as markers of the same colour.
+/// direction, measured points as markers of the same colour (or heat maps, see
+/// [`RaoFigureBuilder`]).
 pub fn rao_figure(responses: &[Response], rao: &DirectionalTransfer, measured: &[RaoPoint]) -> Figure {
-    let mut cols: Vec<String> = Vec::new();
-    for r in responses {
-        if !cols.contains(&r.position) {
-            cols.push(r.position.clone());
+    let dirs: Vec<f64> = rao.directions.iter().map(|d| d.to_degrees()).collect();
+    let periods: Vec<f64> = rao.omegas.iter().map(|w| 2.0 * PI / w).collect();
+    let mut b = RaoFigureBuilder::new(responses, &dirs, &periods);
+    b.add(rao);
+    b.finish(measured)
+}
+
+/// The RAO figure built chunk by chunk while the directions are solved: it keeps only what it
+/// draws (the lines of a few directions, or fixed-size heat-map grids), so its memory does not
+/// grow with the number of directions.
+pub struct RaoFigureBuilder {
+    cols: Vec<String>,
+    /// (row, col, response index, quantity) of each panel.
+    slots: Vec<(usize, usize, usize, Quantity)>,
+    content: RaoContent,
+}
+
+enum RaoContent {
+    /// Per panel: (direction [deg], (period, amplitude) points).
+    Lines(Vec<Vec<(f64, Vec<(f64, f64)>)>>),
+    /// Per panel: amplitude over (direction [deg], period [s]).
+    Heat(Vec<HeatMap>),
+}
+
+impl RaoFigureBuilder {
+    /// A figure for these responses, directions [deg] (with the model's offset, as in the result)
+    /// and periods [s].
+    pub fn new(responses: &[Response], dirs_deg: &[f64], periods: &[f64]) -> Self {
+        let mut cols: Vec<String> = Vec::new();
+        for r in responses {
+            if !cols.contains(&r.position) {
+                cols.push(r.position.clone());
+            }
         }
-    }
-    let mut fig = Figure::new("Response amplitude operators", RAO_ROWS.len(), cols.len());
-    fig.legend = Legend::Shared;
-    fig.panel_size = (260, 170);
-    for (ri, q) in RAO_ROWS.iter().enumerate() {
-        for (ci, pos) in cols.iter().enumerate() {
-            let Some(idx) = responses.iter().position(|r| r.quantity == *q && &r.position == pos) else { continue };
-            let mut panel = Panel::xy(format!("{} {}", q.name(), pos), "T [s]", unit_per_m(*q));
-            for (j, th) in rao.directions.iter().enumerate() {
-                let pts: Vec<(f64, f64)> =
-                    rao.omegas.iter().zip(&rao.values).map(|(w, v)| (2.0 * PI / w, v[(idx, j)].norm())).collect();
-                let deg = th.to_degrees();
-                panel = panel.with_series(Series::line(format!("θ = {deg:.1}°"), pts).with_color(j));
-                let mp: Vec<(f64, f64)> = measured
-                    .iter()
-                    .filter(|m| m.quantity == *q && &m.position == pos && (m.direction_deg - deg).abs() < 0.05)
-                    .map(|m| (m.period_s, m.amplitude))
-                    .collect();
-                if !mp.is_empty() {
-                    panel = panel.with_series(Series::markers(format!("measured θ = {deg:.1}°"), mp).with_color(j));
+        let mut slots = Vec::new();
+        for (ri, q) in RAO_ROWS.iter().enumerate() {
+            for (ci, pos) in cols.iter().enumerate() {
+                if let Some(idx) = responses.iter().position(|r| r.quantity == *q && &r.position == pos) {
+                    slots.push((ri, ci, idx, *q));
                 }
             }
+        }
+        let content = if dirs_deg.len() <= MAX_LINE_DIRECTIONS {
+            RaoContent::Lines(vec![Vec::new(); slots.len()])
+        } else {
+            let x = grid_extent(dirs_deg);
+            let y = grid_extent(periods);
+            RaoContent::Heat(slots.iter().map(|_| HeatMap::empty(x.0, y.0, x.1, y.1)).collect())
+        };
+        RaoFigureBuilder { cols, slots, content }
+    }
+
+    /// Adds the directions of `chunk` (rows = the responses given to [`Self::new`]).
+    pub fn add(&mut self, chunk: &DirectionalTransfer) {
+        let periods: Vec<f64> = chunk.omegas.iter().map(|w| 2.0 * PI / w).collect();
+        match &mut self.content {
+            RaoContent::Lines(lines) => {
+                for (k, &(_, _, idx, _)) in self.slots.iter().enumerate() {
+                    for (j, th) in chunk.directions.iter().enumerate() {
+                        let amp = periods.iter().zip(&chunk.values).map(|(t, v)| (*t, v[(idx, j)].norm())).collect();
+                        lines[k].push((th.to_degrees(), amp));
+                    }
+                }
+            }
+            RaoContent::Heat(maps) => {
+                let Some(first) = maps.first() else { return };
+                let cells: Vec<Option<(usize, usize)>> = chunk
+                    .directions
+                    .iter()
+                    .flat_map(|th| periods.iter().map(move |t| (th.to_degrees(), *t)))
+                    .map(|(d, t)| first.cell_of(d, t))
+                    .collect();
+                let n_t = periods.len();
+                for (map, &(_, _, idx, _)) in maps.iter_mut().zip(&self.slots) {
+                    for (i, v) in chunk.values.iter().enumerate() {
+                        for j in 0..chunk.directions.len() {
+                            if let Some((ix, iy)) = cells[j * n_t + i] {
+                                map.add_max_at(ix, iy, v[(idx, j)].norm());
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// The figure, with measured points overlaid on the line panels.
+    pub fn finish(self, measured: &[RaoPoint]) -> Figure {
+        let heat = matches!(self.content, RaoContent::Heat(_));
+        let title = if heat { "Response amplitude operators: amplitude per m of wave" } else { "Response amplitude operators" };
+        let mut fig = Figure::new(title, RAO_ROWS.len(), self.cols.len());
+        fig.legend = Legend::Shared;
+        fig.panel_size = if heat { (300, 200) } else { (260, 170) };
+        let panels: Vec<Panel> = match self.content {
+            RaoContent::Lines(lines) => self
+                .slots
+                .iter()
+                .zip(lines)
+                .map(|(&(_, ci, _, q), l)| line_panel(q, &self.cols[ci], l, measured))
+                .collect(),
+            RaoContent::Heat(maps) => self
+                .slots
+                .iter()
+                .zip(maps)
+                .map(|(&(_, ci, _, q), m)| {
+                    let title = format!("{} {} [{}]", q.name(), self.cols[ci], unit_per_m(q));
+                    Panel::heat_map(title, "θ [deg]", "T [s]", m)
+                })
+                .collect(),
+        };
+        for (&(ri, ci, _, _), panel) in self.slots.iter().zip(panels) {
             if let Some(p) = fig.panel_mut(ri, ci) {
                 *p = panel;
             }
         }
+        fig
     }
-    fig
+}
+
+/// One line panel of the Fig. 6 layout: a line per direction, measured points as markers.
+fn line_panel(q: Quantity, pos: &str, lines: Vec<(f64, Vec<(f64, f64)>)>, measured: &[RaoPoint]) -> Panel {
+    let mut panel = Panel::xy(format!("{} {}", q.name(), pos), "T [s]", unit_per_m(q));
+    for (j, (deg, pts)) in lines.into_iter().enumerate() {
+        panel = panel.with_series(Series::line(format!("θ = {deg:.1}°"), thin(pts)).with_color(j));
+        let mp: Vec<(f64, f64)> = measured
+            .iter()
+            .filter(|m| m.quantity == q && m.position == pos && (m.direction_deg - deg).abs() < 0.05)
+            .map(|m| (m.period_s, m.amplitude))
+            .collect();
+        if !mp.is_empty() {
+            panel = panel.with_series(Series::markers(format!("measured θ = {deg:.1}°"), mp).with_color(j));
+        }
+    }
+    panel
+}
+
+/// (extent, cells) of a heat-map axis over these cell-centre values: one cell per distinct value
+/// up to [`MAX_HEAT_CELLS`], the extent half a cell beyond the outermost values.
+fn grid_extent(values: &[f64]) -> ((f64, f64), usize) {
+    let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let mut sorted: Vec<f64> = values.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    sorted.dedup();
+    let n = sorted.len().clamp(1, MAX_HEAT_CELLS);
+    if !(hi > lo) {
+        let c = if lo.is_finite() { lo } else { 0.0 };
+        return ((c - 0.5, c + 0.5), 1);
+    }
+    let half = (hi - lo) / (n - 1).max(1) as f64 / 2.0;
+    ((lo - half, hi + half), n)
+}
+
+/// A line of at most [`MAX_LINE_POINTS`] points: beyond, each of that many bins of consecutive
+/// points keeps its minimum and maximum (in drawing order), so peaks survive.
+pub fn thin(points: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    if points.len() <= MAX_LINE_POINTS {
+        return points;
+    }
+    let bins = MAX_LINE_POINTS / 2;
+    let size = points.len().div_ceil(bins);
+    let mut out = Vec::with_capacity(2 * bins);
+    for chunk in points.chunks(size) {
+        let lo = chunk.iter().enumerate().min_by(|a, b| a.1.1.total_cmp(&b.1.1)).map_or(0, |p| p.0);
+        let hi = chunk.iter().enumerate().max_by(|a, b| a.1.1.total_cmp(&b.1.1)).map_or(0, |p| p.0);
+        let (a, b) = (lo.min(hi), lo.max(hi));
+        out.push(chunk[a]);
+        if b != a {
+            out.push(chunk[b]);
+        }
+    }
+    out
 }
 
 /// Response spectra against period for a set of analyses (one line each), one panel per
@@ -111,7 +267,7 @@ pub fn sweep_figure(title: &str, responses: &[Response], dirs_deg: &[f64], stds:
         let mut panel = Panel::xy(q.name(), "θ [deg]", format!("std [{}]", q.unit()));
         for (c, (i, r)) in responses.iter().enumerate().filter(|(_, r)| r.quantity == *q).enumerate() {
             let pts: Vec<(f64, f64)> = dirs_deg.iter().zip(stds).map(|(d, row)| (*d, row[i])).collect();
-            panel = panel.with_series(Series::line(r.position.clone(), pts).with_color(c));
+            panel = panel.with_series(Series::line(r.position.clone(), thin(pts)).with_color(c));
         }
         if let Some(p) = fig.panel_mut(k / cols, k % cols) {
             *p = panel;

@@ -1,8 +1,12 @@
-//! Reports: result files written atomically ([`output`]), the SVG plotting layer ([`plot`]), the
-//! figures built from results ([`figures`]) and the Markdown comparisons with the paper
-//! ([`paper`]).
+//! Reports: result files written atomically ([`output`]), result tables streamed as CSV or
+//! Parquet ([`table`], the transfer-function table in [`transfer`]), the SVG plotting layer
+//! ([`plot`]), the figures built from results ([`figures`]), the Markdown comparisons with the
+//! paper ([`paper`]) and the wall-time/peak-memory measurement of a child run ([`measure`]).
 
 pub mod figures;
+pub mod measure;
 pub mod output;
 pub mod paper;
 pub mod plot;
+pub mod table;
+pub mod transfer;

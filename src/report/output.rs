@@ -5,14 +5,16 @@
 //! half-way therefore leaves either the previous file or no file, never a truncated one that looks
 //! complete.
 //!
-//! Numbers are written with [`fmt_f64`], which is compact and round-trips exactly through
+//! Large tables are streamed into an [`AtomicFile`] (see [`crate::report::table`]); small
+//! in-memory ones use [`CsvTable`]. Both write through `csv::Writer`. Numbers are written with
+//! [`fmt_f64`] (Ryū, as `csv::Writer` does), which is compact and round-trips exactly through
 //! `str::parse::<f64>`. Complex values are written as two columns, either Cartesian
 //! ([`fmt_c64`], headers from [`c64_header`]) or modulus and phase in degrees ([`fmt_c64_polar`],
 //! headers from [`c64_polar_header`]).
 
 use std::fmt;
 use std::fs::{self, File, OpenOptions};
-use std::io::{self, Write};
+use std::io::{self, BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -25,29 +27,83 @@ use crate::error::{Error, Result};
 /// disk and then renamed over `path`, so readers see either the old content or the complete new
 /// content. On any failure the temporary file is removed and the error names `path`.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let file_name = path
-        .file_name()
-        .ok_or_else(|| Error::io(path, io::Error::new(io::ErrorKind::InvalidInput, "path has no file name")))?;
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
-    fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
-
-    let (tmp_path, file) = create_temp(dir, &file_name.to_string_lossy())?;
-    let result = fill_and_rename(file, &tmp_path, path, bytes);
-    if result.is_err() {
-        // Best effort: the original error is what the caller needs to see.
-        let _ = fs::remove_file(&tmp_path);
-    }
-    result.map_err(|e| Error::io(path, e))?;
-    sync_dir(dir);
-    Ok(())
+    let mut file = AtomicFile::create(path)?;
+    file.write_all(bytes).map_err(|e| Error::io(path, e))?;
+    file.commit()
 }
 
 /// Writes a UTF-8 string to `path` atomically (see [`write_atomic`]).
 pub fn write_text_atomic(path: &Path, text: &str) -> Result<()> {
     write_atomic(path, text.as_bytes())
+}
+
+/// A file being written in place of `target`: bytes go (buffered) to a hidden temporary file in
+/// the target's directory, and [`AtomicFile::commit`] syncs it and renames it over `target`.
+///
+/// Dropped without a commit (an error or a panic on the way) it removes its temporary file. A
+/// process killed mid-write leaves at most the hidden `.<name>.<pid>.<n>.tmp`, never a partial
+/// file under the final name. This is what lets result tables be streamed row by row.
+pub struct AtomicFile {
+    target: PathBuf,
+    dir: PathBuf,
+    tmp: PathBuf,
+    file: Option<BufWriter<File>>,
+}
+
+impl AtomicFile {
+    /// Creates the temporary file for `target`, creating missing parent directories.
+    pub fn create(target: &Path) -> Result<Self> {
+        let file_name = target.file_name().ok_or_else(|| {
+            Error::io(target, io::Error::new(io::ErrorKind::InvalidInput, "path has no file name"))
+        })?;
+        let dir = match target.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        fs::create_dir_all(&dir).map_err(|e| Error::io(&dir, e))?;
+        let (tmp, file) = create_temp(&dir, &file_name.to_string_lossy())?;
+        Ok(AtomicFile { target: target.to_path_buf(), dir, tmp, file: Some(BufWriter::with_capacity(1 << 20, file)) })
+    }
+
+    /// The final path.
+    pub fn target(&self) -> &Path {
+        &self.target
+    }
+
+    /// Flushes and syncs the data, then renames the temporary file over the target.
+    pub fn commit(mut self) -> Result<()> {
+        let Some(buf) = self.file.take() else { return Ok(()) };
+        let result = finish_and_rename(buf, &self.tmp, &self.target);
+        if result.is_err() {
+            // Best effort: the original error is what the caller needs to see.
+            let _ = fs::remove_file(&self.tmp);
+        }
+        result.map_err(|e| Error::io(&self.target, e))?;
+        sync_dir(&self.dir);
+        Ok(())
+    }
+}
+
+impl Write for AtomicFile {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        self.file.as_mut().ok_or_else(|| io::Error::other("file already committed"))?.write(buf)
+    }
+
+    fn write_all(&mut self, buf: &[u8]) -> io::Result<()> {
+        self.file.as_mut().ok_or_else(|| io::Error::other("file already committed"))?.write_all(buf)
+    }
+
+    fn flush(&mut self) -> io::Result<()> {
+        self.file.as_mut().map_or(Ok(()), |f| f.flush())
+    }
+}
+
+impl Drop for AtomicFile {
+    fn drop(&mut self) {
+        if self.file.take().is_some() {
+            let _ = fs::remove_file(&self.tmp);
+        }
+    }
 }
 
 /// Creates a new, uniquely named temporary file in `dir` (never reusing an existing name).
@@ -65,9 +121,9 @@ fn create_temp(dir: &Path, name: &str) -> Result<(PathBuf, File)> {
     }
 }
 
-/// Writes, syncs and closes the temporary file, then renames it over `target`.
-fn fill_and_rename(mut file: File, tmp: &Path, target: &Path, bytes: &[u8]) -> io::Result<()> {
-    file.write_all(bytes)?;
+/// Flushes, syncs and closes the temporary file, then renames it over `target`.
+fn finish_and_rename(buf: BufWriter<File>, tmp: &Path, target: &Path) -> io::Result<()> {
+    let file = buf.into_inner().map_err(|e| e.into_error())?;
     file.sync_all()?;
     drop(file);
     fs::rename(tmp, target)
@@ -133,41 +189,43 @@ impl CsvTable {
         &self.rows
     }
 
-    /// Writes the table to `path` atomically (see [`write_atomic`]).
+    /// Writes the table to `path` atomically through `csv::Writer` (see [`AtomicFile`]).
     pub fn write(&self, path: &Path) -> Result<()> {
-        write_text_atomic(path, &self.to_string())
+        let mut w = csv_writer(AtomicFile::create(path)?);
+        for record in std::iter::once(&self.header).chain(&self.rows) {
+            w.write_record(record).map_err(|e| Error::io(path, e.into()))?;
+        }
+        w.into_inner().map_err(|e| Error::io(path, e.into_error()))?.commit()
     }
 }
 
 impl fmt::Display for CsvTable {
-    /// RFC 4180 CSV: header line first, `\n` line endings, a cell is quoted (with `"` doubled)
-    /// when it contains a comma, a quote or a line break.
+    /// RFC 4180 CSV as written by `csv::Writer`: header line first, `\n` line endings, a cell is
+    /// quoted (with `"` doubled) when it contains a comma, a quote or a line break.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut w = csv_writer(Vec::new());
         for record in std::iter::once(&self.header).chain(&self.rows) {
-            for (i, cell) in record.iter().enumerate() {
-                if i > 0 {
-                    f.write_str(",")?;
-                }
-                if cell.contains([',', '"', '\n', '\r']) {
-                    write!(f, "\"{}\"", cell.replace('"', "\"\""))?;
-                } else {
-                    f.write_str(cell)?;
-                }
-            }
-            f.write_str("\n")?;
+            w.write_record(record).map_err(|_| fmt::Error)?;
         }
-        Ok(())
+        let bytes = w.into_inner().map_err(|_| fmt::Error)?;
+        f.write_str(std::str::from_utf8(&bytes).map_err(|_| fmt::Error)?)
     }
 }
 
-/// Formats `x` in the shortest form that parses back to exactly the same `f64`.
+/// The CSV dialect of every result table: comma-separated, `\n` line endings, quotes only where
+/// needed.
+pub fn csv_writer<W: Write>(inner: W) -> csv::Writer<W> {
+    csv::WriterBuilder::new().terminator(csv::Terminator::Any(b'\n')).from_writer(inner)
+}
+
+/// Formats `x` in the shortest form that parses back to exactly the same `f64` (the Ryū
+/// algorithm, as `csv::Writer` formats floats).
 ///
-/// Plain decimal for 1e-4 ≤ |x| < 1e15 and for zero (`0.25`, `-3`, `1500`), exponent form
+/// Plain decimal for 1e-5 ≤ |x| < 1e16 and for zero (`0.25`, `-3.0`, `1500.0`), exponent form
 /// otherwise (`1e-7`, `6.02214076e23`). Non-finite values are `NaN`, `inf` and `-inf`, which
 /// `str::parse::<f64>` also accepts.
 pub fn fmt_f64(x: f64) -> String {
-    let a = x.abs();
-    if x == 0.0 || !x.is_finite() || (1e-4..1e15).contains(&a) { format!("{x}") } else { format!("{x:e}") }
+    ryu::Buffer::new().format(x).to_string()
 }
 
 /// Real and imaginary parts of `z`, each formatted with [`fmt_f64`].
@@ -221,7 +279,7 @@ mod tests {
             assert_eq!(back.to_bits(), v.to_bits(), "{v} -> {s}");
         }
         assert_eq!(fmt_f64(0.25), "0.25");
-        assert_eq!(fmt_f64(1500.0), "1500");
+        assert_eq!(fmt_f64(1500.0), "1500.0");
         assert_eq!(fmt_f64(1e-7), "1e-7");
         assert_eq!(fmt_f64(6.02214076e23), "6.02214076e23");
         assert_eq!(fmt_f64(f64::NAN), "NaN");
@@ -231,7 +289,7 @@ mod tests {
     #[test]
     fn polar_phase_in_degrees() {
         let [m, p] = fmt_c64_polar(C64::new(0.0, -2.0));
-        assert_eq!(m, "2");
-        assert_eq!(p, "-90");
+        assert_eq!(m, "2.0");
+        assert_eq!(p, "-90.0");
     }
 }

@@ -3,3 +3,4 @@
 mod output_atomic;
 mod plot_gallery;
 mod plot_svg;
+mod results_stream;

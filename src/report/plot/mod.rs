@@ -1,4 +1,5 @@
-//! Figures as SVG: a grid of panels with line, marker, band and grouped-bar series.
+//! Figures as SVG: a grid of panels with line, marker, band and grouped-bar series, or heat maps
+//! (an embedded image with a colour bar, see [`HeatMap`]).
 //!
 //! A [`Figure`] is plain data (title, a row-major grid of [`Panel`]s, legend mode) rendered by
 //! [`Figure::to_svg`] with the pure-Rust `plotters` SVG backend; no fonts are needed because SVG
@@ -25,7 +26,10 @@
 
 mod axis;
 mod geom;
+mod heatmap;
 mod render;
+
+pub use heatmap::{HeatMap, viridis};
 
 use std::path::Path;
 
@@ -101,6 +105,9 @@ pub enum PanelKind {
         /// Category names along the x axis (rotated when they do not fit horizontally).
         categories: Vec<String>,
     },
+    /// A heat map filling the axes (whose ranges are the map's extents), with a colour bar on
+    /// the right; series are drawn on top of it.
+    HeatMap(Box<HeatMap>),
 }
 
 /// One data series.
@@ -215,6 +222,16 @@ impl Panel {
             kind: PanelKind::Bars { categories: categories.into_iter().map(Into::into).collect() },
             ..Panel::default()
         }
+    }
+
+    /// A heat-map panel (see [`HeatMap`]).
+    pub fn heat_map(
+        title: impl Into<String>,
+        x_label: impl Into<String>,
+        y_label: impl Into<String>,
+        map: HeatMap,
+    ) -> Self {
+        Panel { kind: PanelKind::HeatMap(Box::new(map)), ..Panel::xy(title, x_label, y_label) }
     }
 
     /// Adds a series (builder style).

@@ -14,7 +14,8 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::axis::{Axis, RangeRule, Ticks};
 use super::geom::{Rect, clip_polygon, clip_polyline, segment_hits};
-use super::{Figure, Legend, Panel, PanelKind, Series, Style, palette_color};
+use super::heatmap::{colorbar_png, svg_image};
+use super::{Figure, HeatMap, Legend, Panel, PanelKind, Series, Style, palette_color};
 
 /// Why rendering failed.
 pub(crate) enum Failure {
@@ -46,6 +47,8 @@ const LINE_WIDTH: u32 = 2;
 const MARKER_RADIUS: i32 = 3;
 const BAND_ALPHA: f64 = 0.25;
 const SWATCH_W: i32 = 22;
+const COLORBAR_GAP: i32 = 6;
+const COLORBAR_W: i32 = 10;
 
 /// A plotters text style whose SVG font size is `px`.
 fn font(px: f64) -> TextStyle<'static> {
@@ -126,6 +129,7 @@ pub(crate) fn render_svg(fig: &Figure) -> Result<String, Failure> {
     let height = title_h + legend_h + ph * fig.rows as u32;
 
     let mut svg = String::new();
+    let mut images = Vec::new();
     {
         let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
         root.fill(&WHITE)?;
@@ -138,12 +142,68 @@ pub(crate) fn render_svg(fig: &Figure) -> Result<String, Failure> {
         let (_, grid) = root.split_vertically(title_h + legend_h);
         for (index, (cell, panel)) in grid.split_evenly((fig.rows, fig.cols)).iter().zip(&fig.panels).enumerate() {
             if !panel.is_blank() {
-                draw_panel(cell, panel, index, fig.legend == Legend::PerPanel)?;
+                draw_panel(cell, panel, index, fig.legend == Legend::PerPanel, &mut images)?;
             }
         }
         root.present()?;
     }
-    Ok(svg)
+    Ok(insert_images(svg, &images))
+}
+
+/// Width of a heat map's colour bar with its tick labels [px].
+fn colorbar_width(map: &HeatMap) -> f64 {
+    let (lo, hi) = map.value_range();
+    let ticks = Axis { log: false, lo, hi }.ticks(5);
+    let widest = ticks.major.iter().map(|(_, s)| text_width(s, TICK_PX)).fold(0.0, f64::max);
+    COLORBAR_GAP as f64 + COLORBAR_W as f64 + 3.0 + widest + 2.0
+}
+
+/// The text that marks where image `n` goes; plotters cannot embed images without the `image`
+/// crate, so a placeholder is drawn in order and swapped for the `<image>` element afterwards.
+fn placeholder(n: usize) -> String {
+    format!("FLOATBRIDGEIMAGE{n}X")
+}
+
+/// Replaces each placeholder's `<text>` element by its image element.
+fn insert_images(mut svg: String, images: &[String]) -> String {
+    for (n, image) in images.iter().enumerate() {
+        let token = format!(">{}</text>", placeholder(n));
+        let Some(at) = svg.find(&token) else { continue };
+        let Some(start) = svg[..at].rfind("<text") else { continue };
+        svg.replace_range(start..at + token.len(), image);
+    }
+    svg
+}
+
+/// Queues the map's image over the plot area and draws the colour bar right of it.
+fn draw_heat_map(cell: &Area, map: &HeatMap, plot: &(Range<i32>, Range<i32>), images: &mut Vec<String>) -> Result<(), Failure> {
+    let base = cell.get_base_pixel();
+    let (xs, ys) = plot;
+    let (w, h) = (xs.end - xs.start, ys.end - ys.start);
+    let mark = |images: &mut Vec<String>, png: Vec<u8>, at: (i32, i32), size: (i32, i32)| -> Result<(), Failure> {
+        cell.draw(&Text::new(placeholder(images.len()), (at.0 - base.0, at.1 - base.1), font(1.0)))?;
+        images.push(svg_image(&png, at, size));
+        Ok(())
+    };
+    mark(images, map.png().map_err(Failure::Backend)?, (xs.start, ys.start), (w, h))?;
+    let bx = xs.end + COLORBAR_GAP;
+    mark(images, colorbar_png().map_err(Failure::Backend)?, (bx, ys.start), (COLORBAR_W, h))?;
+    let rel = |x: i32, y: i32| (x - base.0, y - base.1);
+    let frame = [rel(bx, ys.start), rel(bx + COLORBAR_W, ys.end - 1)];
+    cell.draw(&plotters::element::Rectangle::new(frame, BLACK.mix(0.6).stroke_width(1)))?;
+    let (lo, hi) = map.value_range();
+    let style = font(TICK_PX).pos(Pos::new(HPos::Left, VPos::Center));
+    let ticks = Axis { log: false, lo, hi }.ticks(5);
+    for (v, label) in ticks.major {
+        if !(lo..=hi).contains(&v) {
+            continue;
+        }
+        let py = ys.end - 1 - ((v - lo) / (hi - lo) * (h - 1) as f64).round() as i32;
+        let tick = [rel(bx + COLORBAR_W, py), rel(bx + COLORBAR_W + 2, py)];
+        cell.draw(&PathElement::new(tick, BLACK.stroke_width(1)))?;
+        cell.draw(&Text::new(label, rel(bx + COLORBAR_W + 3, py), style.clone()))?;
+    }
+    Ok(())
 }
 
 /// Pixel layout of one panel, decided before plotters builds the chart.
@@ -173,6 +233,14 @@ fn caption_h(panel: &Panel) -> f64 {
 
 /// The data-fitted (or fixed) axes of panel number `index`.
 fn fit_axes(panel: &Panel, index: usize) -> Result<(Axis, Axis), Failure> {
+    if let PanelKind::HeatMap(map) = &panel.kind {
+        let ok = |(lo, hi): (f64, f64)| lo.is_finite() && hi.is_finite() && lo < hi;
+        if !ok(map.x) || !ok(map.y) || map.nx == 0 || map.ny == 0 || map.values.len() != map.nx * map.ny {
+            let message = format!("heat map extents {:?} × {:?} or grid {}×{} invalid", map.x, map.y, map.nx, map.ny);
+            return Err(Failure::Range { panel: index, message });
+        }
+        return Ok((Axis { log: false, lo: map.x.0, hi: map.x.1 }, Axis { log: false, lo: map.y.0, hi: map.y.1 }));
+    }
     let range_err = |axis: &str, m: String| Failure::Range { panel: index, message: format!("{axis} axis: {m}") };
     let x = match &panel.kind {
         PanelKind::Xy => {
@@ -182,6 +250,7 @@ fn fit_axes(panel: &Panel, index: usize) -> Result<(Axis, Axis), Failure> {
             Axis::fit(xs, panel.x_log, panel.x_range, rule).map_err(|m| range_err("x", m))?
         }
         PanelKind::Bars { categories } => Axis { log: false, lo: -0.5, hi: categories.len().max(1) as f64 - 0.5 },
+        PanelKind::HeatMap(_) => unreachable!("handled above"),
     };
     let bars = matches!(panel.kind, PanelKind::Bars { .. });
     let ys = panel.series.iter().flat_map(|s| all_points(s).map(|p| p.1));
@@ -194,7 +263,11 @@ fn plan_panel(panel: &Panel, index: usize, (pw, ph): (u32, u32), legend: Option<
     let (x, y) = fit_axes(panel, index)?;
     let categories = match &panel.kind {
         PanelKind::Bars { categories } => Some(categories),
-        PanelKind::Xy => None,
+        PanelKind::Xy | PanelKind::HeatMap(_) => None,
+    };
+    let bar_w = match &panel.kind {
+        PanelKind::HeatMap(map) => colorbar_width(map),
+        _ => 0.0,
     };
     let bars = categories.is_some();
 
@@ -211,7 +284,7 @@ fn plan_panel(panel: &Panel, index: usize, (pw, ph): (u32, u32), legend: Option<
     };
     let y_ticks = y.ticks(max_y_ticks(provisional_plot_h));
     let y_area = y_area_for(&y_ticks);
-    let plot_w = (pw - y_area - 2.0 * MARGIN as f64 - 8.0).max(20.0);
+    let plot_w = (pw - y_area - 2.0 * MARGIN as f64 - 8.0 - bar_w).max(20.0);
 
     let (x_ticks, cat, x_area) = match categories {
         None => {
@@ -239,7 +312,7 @@ fn plan_panel(panel: &Panel, index: usize, (pw, ph): (u32, u32), legend: Option<
         y_ticks,
         x_area: x_area.ceil() as u32,
         y_area: y_area.ceil() as u32,
-        right_margin: (last_x_label / 2.0 + 2.0).max(8.0).ceil() as u32,
+        right_margin: ((last_x_label / 2.0 + 2.0).max(8.0) + bar_w).ceil() as u32,
         categories: cat,
     })
 }
@@ -305,7 +378,13 @@ fn all_points(s: &Series) -> impl Iterator<Item = (f64, f64)> + '_ {
     s.points.iter().chain(lower).copied()
 }
 
-fn draw_panel(cell: &Area, panel: &Panel, index: usize, with_legend: bool) -> Result<(), Failure> {
+fn draw_panel(
+    cell: &Area,
+    panel: &Panel,
+    index: usize,
+    with_legend: bool,
+    images: &mut Vec<String>,
+) -> Result<(), Failure> {
     let entries = if with_legend { panel_entries(panel) } else { Vec::new() };
     let legend = (!entries.is_empty()).then_some(entries.as_slice());
     let layout = plan_panel(panel, index, cell.dim_in_pixel(), legend)?;
@@ -347,6 +426,11 @@ fn draw_panel(cell: &Area, panel: &Panel, index: usize, with_legend: bool) -> Re
     match &panel.kind {
         PanelKind::Xy => draw_xy_series(&mut chart, panel, x, y, &clip)?,
         PanelKind::Bars { categories } => draw_bars(&mut chart, panel, categories.len(), y)?,
+        PanelKind::HeatMap(map) => {
+            let plot = chart.plotting_area().get_pixel_range();
+            draw_heat_map(cell, map, &plot, images)?;
+            draw_xy_series(&mut chart, panel, x, y, &clip)?;
+        }
     }
     if let Some(cats) = &layout.categories {
         draw_category_labels(cell, &chart, cats, y.lo)?;
@@ -375,7 +459,7 @@ fn occupied_segments(panel: &Panel, x: &Axis, y: &Axis, clip: &Rect) -> Vec<Segm
     let map = |&(px, py): &(f64, f64)| Some((x.plot_coord(px)?, y.plot_coord(py)?));
     let mut out = Vec::new();
     match &panel.kind {
-        PanelKind::Xy => {
+        PanelKind::Xy | PanelKind::HeatMap(_) => {
             for s in &panel.series {
                 let mapped: Vec<Option<(f64, f64)>> = all_points(s).map(|p| map(&p)).collect();
                 for piece in clip_polyline(&mapped, clip) {
