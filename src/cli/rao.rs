@@ -81,8 +81,8 @@ pub fn stream_table(
     let chunk = (CHUNK_VALUES / (responses.len() * solver.n_omega()).max(1)).max(1);
     let mut w = TableWriter::create(path, format, transfer::columns(), meta)?;
     let mut buf = DirectionalTransfer::default();
-    for dirs in dirs.chunks(chunk) {
-        solver.directions_into(dirs, &mut buf)?;
+    for range in RaoSolver::direction_chunks(dirs.len(), chunk) {
+        solver.directions_into(&dirs[range], &mut buf)?;
         transfer::write_rows(&mut w, responses, &buf)?;
         if let Some(f) = figure.as_deref_mut() {
             f.add(&buf);

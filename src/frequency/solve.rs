@@ -362,23 +362,44 @@ pub struct RaoSolver {
 impl RaoSolver {
     /// Solves the unit-force problems at the periods [s] (any order; stored by ascending ω).
     pub fn new(bridge: &Bridge, responses: &[Response], periods: &[f64]) -> Result<Self> {
-    if periods.iter().any(|&t| !(t > 0.0 && t.is_finite())) {
-        return Err(Error::Usage("periods must be positive".into()));
-    }
-    let hydro = PontoonHydro::load(bridge)?;
-    let mut omegas: Vec<f64> = periods.iter().map(|t| 2.0 * std::f64::consts::PI / t).collect();
-    omegas.sort_by(f64::total_cmp);
-    check_frequencies(&hydro, &omegas)?;
-    let sys = System { bridge, hydro: &hydro, responses, extra_damping: None };
-    let tf = sys.solve(&omegas, true)?;
-    let env = &bridge.model().environment;
-    let offset_deg = bridge.model().analysis.direction_offset;
-    Ok(RaoSolver { hydro, tf, offset_deg, depth: env.depth, g: env.g })
+        if periods.iter().any(|&t| !(t > 0.0 && t.is_finite())) {
+            return Err(Error::Usage("periods must be positive".into()));
+        }
+        let hydro = PontoonHydro::load(bridge)?;
+        let mut omegas: Vec<f64> = periods.iter().map(|t| 2.0 * std::f64::consts::PI / t).collect();
+        omegas.sort_by(f64::total_cmp);
+        check_frequencies(&hydro, &omegas)?;
+        let sys = System { bridge, hydro: &hydro, responses, extra_damping: None };
+        let tf = sys.solve(&omegas, true)?;
+        let env = &bridge.model().environment;
+        let offset_deg = bridge.model().analysis.direction_offset;
+        Ok(RaoSolver { hydro, tf, offset_deg, depth: env.depth, g: env.g })
     }
 
     /// Number of frequencies.
     pub fn n_omega(&self) -> usize {
         self.tf.frequencies.len()
+    }
+
+    /// Splits `n` directions into consecutive chunks of at most `max` (at least 3) and at least
+    /// two directions each (one chunk if `n` < 2), sizes as equal as possible.
+    ///
+    /// Why at least two: the complex GEMM H = Z F computes every column of a product with two or
+    /// more columns with the same kernels and summation order, but a one-column product takes a
+    /// matrix-vector path whose last bits differ. Chunks of ≥ 2 columns therefore give values
+    /// bit-identical to solving all `n` directions at once.
+    pub fn direction_chunks(n: usize, max: usize) -> Vec<std::ops::Range<usize>> {
+        let max = max.max(3);
+        let k = n.div_ceil(max).max(1);
+        let (base, rem) = (n / k, n % k);
+        let mut start = 0;
+        (0..k)
+            .map(|i| {
+                let len = base + usize::from(i < rem);
+                start += len;
+                start - len..start
+            })
+            .collect()
     }
 
     /// RAOs for wave directions [deg] (the model's `direction_offset` is added) into `out`,

@@ -145,7 +145,8 @@ impl RaoFigureBuilder {
     /// The figure, with measured points overlaid on the line panels.
     pub fn finish(self, measured: &[RaoPoint]) -> Figure {
         let heat = matches!(self.content, RaoContent::Heat(_));
-        let title = if heat { "Response amplitude operators: amplitude per m of wave" } else { "Response amplitude operators" };
+        let title =
+            if heat { "Response amplitude operators: amplitude per m of wave" } else { "Response amplitude operators" };
         let mut fig = Figure::new(title, RAO_ROWS.len(), self.cols.len());
         fig.legend = Legend::Shared;
         fig.panel_size = if heat { (300, 200) } else { (260, 170) };

@@ -53,9 +53,9 @@ pub struct AtomicFile {
 impl AtomicFile {
     /// Creates the temporary file for `target`, creating missing parent directories.
     pub fn create(target: &Path) -> Result<Self> {
-        let file_name = target.file_name().ok_or_else(|| {
-            Error::io(target, io::Error::new(io::ErrorKind::InvalidInput, "path has no file name"))
-        })?;
+        let file_name = target
+            .file_name()
+            .ok_or_else(|| Error::io(target, io::Error::new(io::ErrorKind::InvalidInput, "path has no file name")))?;
         let dir = match target.parent() {
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),

@@ -12,7 +12,7 @@ use floatbridge::report::measure::run_child;
 use floatbridge::report::table::{Format, Provenance, TableWriter};
 use floatbridge::report::transfer::{self, TransferTable};
 use parquet::file::reader::{FileReader, SerializedFileReader};
-use parquet::record::{Field, Row};
+use parquet::record::{Field, Row, RowAccessor};
 
 use crate::support::common;
 
@@ -28,9 +28,13 @@ const DIRS: [f64; 5] = [-90.0, -67.5, 0.0, 33.3, 180.0];
 
 /// The reduced case: standard responses, four periods, five directions.
 fn reduced() -> (Vec<response::Response>, DirectionalTransfer, RaoSolver) {
+    reduced_with(&DIRS)
+}
+
+fn reduced_with(dirs: &[f64]) -> (Vec<response::Response>, DirectionalTransfer, RaoSolver) {
     let bridge = common::default_bridge(&[]);
     let resp = response::standard_set(&bridge);
-    let rao = solve::raos(&bridge, &resp, &PERIODS, &DIRS).unwrap();
+    let rao = solve::raos(&bridge, &resp, &PERIODS, dirs).unwrap();
     let solver = RaoSolver::new(&bridge, &resp, &PERIODS).unwrap();
     (resp, rao, solver)
 }
@@ -89,17 +93,22 @@ fn parquet_read_back_equals_csv_to_the_last_bit() {
 
 #[test]
 fn streaming_in_chunks_is_identical_to_the_in_memory_path() {
-    let (resp, rao, solver) = reduced();
+    let dirs: Vec<f64> = (0..11).map(|i| -150.0 + 27.5 * i as f64).collect();
+    let (resp, rao, solver) = reduced_with(&dirs);
     let dir = scratch("stream");
     let whole = dir.join("whole.csv");
     TransferTable { responses: &resp, rao: &rao, meta: meta() }.write(&whole).unwrap();
-    for chunk in [1, 2, 3] {
+    for chunk in [1, 3, 4, 10] {
+        let chunks = RaoSolver::direction_chunks(dirs.len(), chunk);
+        assert!(chunks.len() > 1, "chunk {chunk}: {chunks:?}");
+        assert!(chunks.iter().all(|r| r.len() >= 2), "{chunks:?}");
+        assert_eq!(chunks.iter().map(|r| r.len()).sum::<usize>(), dirs.len());
         for format in [Format::Csv, Format::Parquet] {
             let path = dir.join(format!("chunked{chunk}.{}", format.extension()));
             let mut w = TableWriter::create(&path, format, transfer::columns(), &meta()).unwrap();
             let mut buf = DirectionalTransfer::default();
-            for d in DIRS.chunks(chunk) {
-                solver.directions_into(d, &mut buf).unwrap();
+            for r in &chunks {
+                solver.directions_into(&dirs[r.clone()], &mut buf).unwrap();
                 transfer::write_rows(&mut w, &resp, &buf).unwrap();
             }
             w.finish().unwrap();
@@ -160,8 +169,8 @@ fn a_run_killed_mid_write_leaves_no_file_under_the_final_name() {
 
 /// Peak RSS [MB] of `rao` with `n` directions over a reduced period grid.
 fn peak_mb(n: usize, out: &Path) -> f64 {
-    let step = 180.0 / (n - 1) as f64;
-    let dirs = format!("-180:0:{step}");
+    let step = 360.0 / (n - 1) as f64;
+    let dirs = format!("-180:180:{step}");
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_floatbridge"));
     cmd.args(["rao", "--dirs", &dirs, "--periods", "3:16:0.05", "--format", "parquet", "--out"]).arg(out);
     let run = run_child(&mut cmd).unwrap();
@@ -172,14 +181,18 @@ fn peak_mb(n: usize, out: &Path) -> f64 {
 #[test]
 fn peak_memory_does_not_grow_with_the_number_of_directions() {
     let dir = scratch("memory");
-    // 261 periods × 45 responses: the old in-memory text table took ~0.6 kB a row, i.e. ~900 MB
-    // more for 121 than for 3 directions; streaming keeps the difference to the chunk buffers.
-    let few = peak_mb(3, &dir.join("few"));
-    let many = peak_mb(121, &dir.join("many"));
-    let rows_many = 121.0 * 261.0 * 45.0;
+    // 261 periods × 45 responses. Both runs are past the fixed-size buffers (a chunk of
+    // directions, Parquet row groups in flight, heat-map grids), so the extra 120 directions
+    // (1.4 M rows) may cost only what those grids add. The old in-memory text table grew by
+    // ~600 bytes a row (3.1 GB for 5.3 M rows), i.e. ~850 MB here; allow 30 bytes a row.
+    let few = peak_mb(61, &dir.join("few"));
+    let many = peak_mb(181, &dir.join("many"));
+    let extra_rows = 120.0 * 261.0 * 45.0;
+    let allowed = 30.0 * extra_rows / 1e6;
+    println!("peak RSS {few:.0} MB (61 directions), {many:.0} MB (181 directions)");
     assert!(
-        many < few * 1.25 + 10.0,
-        "peak RSS {many:.0} MB with 121 directions against {few:.0} MB with 3 ({rows_many} rows)"
+        many - few < allowed,
+        "peak RSS {many:.0} MB with 181 directions against {few:.0} MB with 61 (allowed +{allowed:.0} MB)"
     );
     let _ = fs::remove_dir_all(&dir);
 }

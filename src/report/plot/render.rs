@@ -176,7 +176,12 @@ fn insert_images(mut svg: String, images: &[String]) -> String {
 }
 
 /// Queues the map's image over the plot area and draws the colour bar right of it.
-fn draw_heat_map(cell: &Area, map: &HeatMap, plot: &(Range<i32>, Range<i32>), images: &mut Vec<String>) -> Result<(), Failure> {
+fn draw_heat_map(
+    cell: &Area,
+    map: &HeatMap,
+    plot: &(Range<i32>, Range<i32>),
+    images: &mut Vec<String>,
+) -> Result<(), Failure> {
     let base = cell.get_base_pixel();
     let (xs, ys) = plot;
     let (w, h) = (xs.end - xs.start, ys.end - ys.start);
