@@ -73,9 +73,12 @@ pub struct RaoFigureBuilder {
     content: RaoContent,
 }
 
+/// One direction's line: (direction [deg], (period [s], amplitude) points).
+type DirectionLine = (f64, Vec<(f64, f64)>);
+
 enum RaoContent {
-    /// Per panel: (direction [deg], (period, amplitude) points).
-    Lines(Vec<Vec<(f64, Vec<(f64, f64)>)>>),
+    /// Per panel: one line per direction.
+    Lines(Vec<Vec<DirectionLine>>),
     /// Per panel: amplitude over (direction [deg], period [s]).
     Heat(Vec<HeatMap>),
 }
@@ -177,7 +180,7 @@ impl RaoFigureBuilder {
 }
 
 /// One line panel of the Fig. 6 layout: a line per direction, measured points as markers.
-fn line_panel(q: Quantity, pos: &str, lines: Vec<(f64, Vec<(f64, f64)>)>, measured: &[RaoPoint]) -> Panel {
+fn line_panel(q: Quantity, pos: &str, lines: Vec<DirectionLine>, measured: &[RaoPoint]) -> Panel {
     let mut panel = Panel::xy(format!("{} {}", q.name(), pos), "T [s]", unit_per_m(q));
     for (j, (deg, pts)) in lines.into_iter().enumerate() {
         panel = panel.with_series(Series::line(format!("θ = {deg:.1}°"), thin(pts)).with_color(j));
@@ -202,7 +205,7 @@ fn grid_extent(values: &[f64]) -> ((f64, f64), usize) {
     sorted.sort_by(f64::total_cmp);
     sorted.dedup();
     let n = sorted.len().clamp(1, MAX_HEAT_CELLS);
-    if !(hi > lo) {
+    if hi.partial_cmp(&lo) != Some(std::cmp::Ordering::Greater) {
         let c = if lo.is_finite() { lo } else { 0.0 };
         return ((c - 0.5, c + 0.5), 1);
     }

@@ -35,8 +35,11 @@ pub fn run_child(cmd: &mut Command) -> Result<ChildRun> {
     Ok(ChildRun { wall_s, max_rss_bytes: usage.map(|u| u.0), cpu_s: usage.map(|u| u.1), code })
 }
 
+/// (exit code, (peak RSS [bytes], CPU [s]) if known).
+type Waited = (Option<i32>, Option<(u64, f64)>);
+
 #[cfg(unix)]
-fn wait_with_rusage(child: std::process::Child) -> Result<(Option<i32>, Option<(u64, f64)>)> {
+fn wait_with_rusage(child: std::process::Child) -> Result<Waited> {
     let pid = child.id() as libc::pid_t;
     let mut status: libc::c_int = 0;
     // SAFETY: `rusage` is plain data that wait4 fills; `status` is a valid out-pointer.
@@ -51,7 +54,7 @@ fn wait_with_rusage(child: std::process::Child) -> Result<(Option<i32>, Option<(
 }
 
 #[cfg(not(unix))]
-fn wait_with_rusage(mut child: std::process::Child) -> Result<(Option<i32>, Option<(u64, f64)>)> {
+fn wait_with_rusage(mut child: std::process::Child) -> Result<Waited> {
     let status = child.wait().map_err(|e| Error::Numerical(format!("wait: {e}")))?;
     Ok((status.code(), None))
 }

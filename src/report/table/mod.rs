@@ -238,7 +238,7 @@ pub struct TableWriter {
 }
 
 enum Sink {
-    Csv(csv_file::CsvSink),
+    Csv(Box<csv_file::CsvSink>),
     Parquet(Box<parquet_file::ParquetSink>),
 }
 
@@ -246,7 +246,7 @@ impl TableWriter {
     /// Starts a table at `path` in `format` with these columns.
     pub fn create(path: &Path, format: Format, columns: Vec<Column>, meta: &TableMeta) -> Result<Self> {
         let sink = match format {
-            Format::Csv => Sink::Csv(csv_file::CsvSink::create(path, &columns)?),
+            Format::Csv => Sink::Csv(Box::new(csv_file::CsvSink::create(path, &columns)?)),
             Format::Parquet => Sink::Parquet(Box::new(parquet_file::ParquetSink::create(path, &columns, meta)?)),
         };
         Ok(TableWriter { sink, columns, path: path.to_path_buf(), rows: 0 })
