@@ -15,13 +15,18 @@ use crate::statistics::sea_response::SeaResponse;
 use crate::structure::Bridge;
 use std::f64::consts::PI;
 
-/// A measured RAO point for overlays: quantity, position, direction [deg], period [s], amplitude.
+/// A measured RAO point for overlays: quantity, position, direction \[deg\], period \[s\], amplitude.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RaoPoint {
+    /// Response quantity.
     pub quantity: Quantity,
+    /// Position name (as in the model).
     pub position: String,
+    /// Wave direction \[deg\].
     pub direction_deg: f64,
+    /// Wave period \[s\].
     pub period_s: f64,
+    /// RAO amplitude (unit of the quantity per m).
     pub amplitude: f64,
 }
 
@@ -73,19 +78,19 @@ pub struct RaoFigureBuilder {
     content: RaoContent,
 }
 
-/// One direction's line: (direction [deg], (period [s], amplitude) points).
+/// One direction's line: (direction \[deg\], (period \[s\], amplitude) points).
 type DirectionLine = (f64, Vec<(f64, f64)>);
 
 enum RaoContent {
     /// Per panel: one line per direction.
     Lines(Vec<Vec<DirectionLine>>),
-    /// Per panel: amplitude over (direction [deg], period [s]).
+    /// Per panel: amplitude over (direction \[deg\], period \[s\]).
     Heat(Vec<HeatMap>),
 }
 
 impl RaoFigureBuilder {
-    /// A figure for these responses, directions [deg] (with the model's offset, as in the result)
-    /// and periods [s].
+    /// A figure for these responses, directions \[deg\] (with the model's offset, as in the result)
+    /// and periods \[s\].
     pub fn new(responses: &[Response], dirs_deg: &[f64], periods: &[f64]) -> Self {
         let mut cols: Vec<String> = Vec::new();
         for r in responses {

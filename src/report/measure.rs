@@ -14,11 +14,11 @@ use crate::error::{Error, Result};
 /// What a child run cost.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ChildRun {
-    /// Wall time from spawn to exit [s].
+    /// Wall time from spawn to exit \[s\].
     pub wall_s: f64,
-    /// Peak resident set size [bytes] (None where the platform does not report it).
+    /// Peak resident set size \[bytes\] (None where the platform does not report it).
     pub max_rss_bytes: Option<u64>,
-    /// User + system CPU time [s] (None where the platform does not report it); unlike the
+    /// User + system CPU time \[s\] (None where the platform does not report it); unlike the
     /// wall time it does not depend on how busy the machine is.
     pub cpu_s: Option<f64>,
     /// Exit code (None if killed by a signal).
@@ -35,7 +35,7 @@ pub fn run_child(cmd: &mut Command) -> Result<ChildRun> {
     Ok(ChildRun { wall_s, max_rss_bytes: usage.map(|u| u.0), cpu_s: usage.map(|u| u.1), code })
 }
 
-/// (exit code, (peak RSS [bytes], CPU [s]) if known).
+/// (exit code, (peak RSS \[bytes\], CPU \[s\]) if known).
 type Waited = (Option<i32>, Option<(u64, f64)>);
 
 #[cfg(unix)]

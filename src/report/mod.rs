@@ -1,7 +1,8 @@
 //! Reports: result files written atomically ([`output`]), result tables streamed as CSV or
 //! Parquet ([`table`], the transfer-function table in [`transfer`]), the SVG plotting layer
 //! ([`plot`]), the figures built from results ([`figures`]), the Markdown comparisons with the
-//! paper ([`paper`]) and the wall-time/peak-memory measurement of a child run ([`measure`]).
+//! paper ([`paper`]), the result files of the time-domain checks ([`timedomain`]) and the
+//! wall-time/peak-memory measurement of a child run ([`measure`]).
 
 pub mod figures;
 pub mod measure;
@@ -9,4 +10,5 @@ pub mod output;
 pub mod paper;
 pub mod plot;
 pub mod table;
+pub mod timedomain;
 pub mod transfer;

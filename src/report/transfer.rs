@@ -4,7 +4,7 @@
 //! Columns (the layout of `rao.csv`): `response`, `position`, `direction_deg` (direction the waves
 //! travel towards, degrees counter-clockwise from global X, the model's `direction_offset`
 //! included), `period_s`, `omega_rad_s`, `amplitude` (modulus per metre of wave amplitude, in the
-//! row's `unit` per m), `phase_deg` (argument in degrees, (−180°, 180°], with x(t) = Re[X e^{+iωt}]
+//! row's `unit` per m), `phase_deg` (argument in degrees, (−180°, 180°], with x(t) = Re\[X e^{+iωt}\]
 //! a positive phase leads the incident crest at the global origin), `unit`.
 //!
 //! Rows are grouped by direction, then response, then period ascending (ω descending). Grouping
@@ -81,8 +81,11 @@ pub fn write_rows(w: &mut TableWriter, responses: &[Response], rao: &Directional
 
 /// A whole in-memory result as a table (the in-memory path; commands stream with [`write_rows`]).
 pub struct TransferTable<'a> {
+    /// The responses (rows of each matrix of `rao`).
     pub responses: &'a [Response],
+    /// The transfer functions.
     pub rao: &'a DirectionalTransfer,
+    /// What the file says about itself (Parquet metadata).
     pub meta: TableMeta,
 }
 

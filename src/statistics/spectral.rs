@@ -18,7 +18,7 @@ pub fn spectral_moment(omegas: &[f64], density: &[f64], n: i32) -> Result<f64> {
 pub struct ResponseStats {
     /// Standard deviation √m0 [unit].
     pub std: f64,
-    /// Zero-up-crossing period Tz = 2π√(m0/m2) [s] (0 for a zero response).
+    /// Zero-up-crossing period Tz = 2π√(m0/m2) \[s\] (0 for a zero response).
     pub tz_s: f64,
     /// Expected largest value in the duration [unit] (0 for a zero response); see
     /// [`ResponseStats::from_spectrum`].
@@ -27,10 +27,10 @@ pub struct ResponseStats {
 
 impl ResponseStats {
     /// Statistics of a zero-mean Gaussian response with one-sided spectrum `density` [unit²·s/rad]
-    /// on the grid `omegas` [rad/s], over `duration_s` [s].
+    /// on the grid `omegas` [rad/s], over `duration_s` \[s\].
     ///
     /// Expected maximum: narrow-band Gaussian process, i.e. N = duration/Tz independent
-    /// Rayleigh-distributed peaks (N clamped to ≥ 1), E[max] = σ ∫₀^∞ [1 − (1 − e^{−x²/2})^N] dx,
+    /// Rayleigh-distributed peaks (N clamped to ≥ 1), E\[max\] = σ ∫₀^∞ [1 − (1 − e^{−x²/2})^N] dx,
     /// evaluated by quadrature (exact for any N; for large N it tends to the Cartwright &
     /// Longuet-Higgins asymptote σ(√(2 ln N) + 0.5772/√(2 ln N)), see [`expected_max_asymptotic`]).
     /// Bandwidth corrections are not applied (conservative for broad-band responses).
@@ -77,7 +77,7 @@ pub fn expected_max_asymptotic(n_peaks: f64) -> f64 {
 }
 
 /// Expected relative sampling error (standard deviation of σ̂/σ) of a standard deviation
-/// estimated from a Gaussian record of length `duration_s` [s]: √(π ∫S² dω / (2 T m0²)),
+/// estimated from a Gaussian record of length `duration_s` \[s\]: √(π ∫S² dω / (2 T m0²)),
 /// i.e. √(π/(2 T B_eff)) with the effective bandwidth B_eff = m0²/∫S² dω [rad/s]
 /// (= √(1/(4 T B_Hz)) for ideal band-limited noise of bandwidth B_Hz). Large-T approximation.
 pub fn relative_std_sampling_error(omegas: &[f64], density: &[f64], duration_s: f64) -> Result<f64> {

@@ -81,7 +81,7 @@ impl HeatMap {
     }
 }
 
-/// Palette index of value `v` on the scale [lo, hi].
+/// Palette index of value `v` on the scale \[lo, hi\].
 fn level(v: f64, lo: f64, hi: f64) -> u8 {
     if !v.is_finite() {
         return NO_DATA;
@@ -96,7 +96,7 @@ pub(crate) fn colorbar_png() -> Result<Vec<u8>, String> {
     encode_png(1, LEVELS, &px)
 }
 
-/// Viridis at t ∈ [0, 1], interpolated linearly between nine published samples of the map.
+/// Viridis at t ∈ \[0, 1\], interpolated linearly between nine published samples of the map.
 pub fn viridis(t: f64) -> (u8, u8, u8) {
     const STOPS: [(f64, f64, f64); 9] = [
         (68.0, 1.0, 84.0),

@@ -150,7 +150,7 @@ pub(crate) fn render_svg(fig: &Figure) -> Result<String, Failure> {
     Ok(insert_images(svg, &images))
 }
 
-/// Width of a heat map's colour bar with its tick labels [px].
+/// Width of a heat map's colour bar with its tick labels \[px\].
 fn colorbar_width(map: &HeatMap) -> f64 {
     let (lo, hi) = map.value_range();
     let ticks = Axis { log: false, lo, hi }.ticks(5);

@@ -51,10 +51,15 @@ pub enum ColumnType {
 /// amplitudes, are stored plain, which is faster to write and no larger).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Column {
+    /// Column name (the CSV header).
     pub name: String,
+    /// What the column holds.
     pub kind: ColumnType,
+    /// Unit of the values ("" if none).
     pub unit: String,
+    /// Whether a value may be missing.
     pub nullable: bool,
+    /// Whether values repeat often (dictionary-encoded in Parquet).
     pub repeats: bool,
 }
 
@@ -88,8 +93,11 @@ impl Column {
 /// One cell of a row.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Value<'a> {
+    /// A text cell.
     Text(&'a str),
+    /// A finite float.
     Float(f64),
+    /// An integer.
     Int(i64),
     /// No value (only in a nullable column).
     Missing,
@@ -98,7 +106,9 @@ pub enum Value<'a> {
 /// The file format of a table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Format {
+    /// Comma-separated text.
     Csv,
+    /// Apache Parquet.
     Parquet,
 }
 
@@ -124,9 +134,12 @@ impl Format {
 /// The `--format` option: a format, or `auto` (CSV for small results, Parquet for large).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum FormatChoice {
+    /// CSV up to [`AUTO_PARQUET_ROWS`] rows, Parquet beyond.
     #[default]
     Auto,
+    /// Always CSV.
     Csv,
+    /// Always Parquet.
     Parquet,
 }
 
@@ -204,6 +217,7 @@ pub struct TableMeta {
     pub table: String,
     /// Conventions as (key, text), e.g. ("time_dependence", "e^{+iωt} …").
     pub conventions: Vec<(String, String)>,
+    /// Where the result came from.
     pub provenance: Provenance,
 }
 

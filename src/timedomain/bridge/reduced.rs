@@ -35,22 +35,17 @@
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, SMatrix, Vector3};
 
 use super::fitdata::{self, FitData, FitDataOptions};
-use super::synthesis::WaveRecord;
 use crate::C64;
 use crate::error::{Error, Result};
 use crate::frames::rotation_z;
-use crate::frequency::modal::{Mode, generalized_symmetric};
+use crate::frequency::modal::generalized_symmetric;
 use crate::frequency::response::Response;
 use crate::hydro::PontoonHydro;
 use crate::hydro::{HydroDatabase, WamitConvention};
-use crate::statistics::sea_response::PontoonDragState;
 use crate::structure::Bridge;
 use crate::structure::rigid;
-use crate::timedomain::core::decay::{DecayEstimate, decay_test};
 use crate::timedomain::core::matrixfit::{MatrixFitError, MatrixFitOptions};
-use crate::timedomain::core::newmark::{
-    Bodies, BodyLoads, NewmarkParams, Output, RunOptions, Simulator, StructuralSystem,
-};
+use crate::timedomain::core::newmark::{Bodies, NewmarkParams, Simulator, StructuralSystem};
 use crate::timedomain::core::statespace::{FitOptions, RadiationModel};
 use crate::waves::SeaState;
 
@@ -94,7 +89,7 @@ pub struct DragPoint {
     pub velocity_map: SMatrix<f64, 3, 6>,
     /// ½ρ C_j A_j per pontoon axis (model drag scale applied) [kN·s²/m²].
     pub coeff: [f64; 3],
-    /// COB in global axes [m].
+    /// COB in global axes \[m\].
     pub point: Vector3<f64>,
     /// Pontoon frame: columns X_P, Y_P, Z_P in global axes.
     pub frame: Matrix3<f64>,
@@ -303,7 +298,9 @@ fn prepared_a_inf(d: &FitData) -> Result<DMatrix<f64>> {
 /// Accuracy figures of the radiation memory of a [`ReducedBridge`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RadiationSummary {
+    /// Number of fitted memory kernels K_ij (terms not skipped as negligible).
     pub kernels: usize,
+    /// Total number of memory states over all kernels (or of the matrix model).
     pub states: usize,
     /// Largest normalised fit error ‖K_fit − K‖/‖K‖ of a kernel over all fitted frequencies.
     pub max_fit_error: f64,
@@ -316,19 +313,23 @@ pub struct RadiationSummary {
     pub kk_max_rel_error: f64,
     /// Largest |A∞_database − A∞_used| / A∞_used over the diagonal (0 without database A∞).
     pub a_inf_database_difference: f64,
-    /// Last database frequency and last fitted frequency [rad/s].
+    /// Last database frequency Ω [rad/s].
     pub omega_data_max: f64,
+    /// Last fitted frequency, end of the continuation [rad/s].
     pub omega_fit_max: f64,
     /// Common-pole matrix model (coupled database): matrix-norm errors over the database band
     /// and over all fitted frequencies, number of poles.
     pub matrix: Option<MatrixSummary>,
 }
 
-/// Accuracy of a common-pole matrix memory model ([`super::matrixfit`]).
+/// Accuracy of a common-pole matrix memory model ([`matrixfit`](crate::timedomain::core::matrixfit)).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MatrixSummary {
+    /// Number of common poles (a complex pair counts once).
     pub poles: usize,
+    /// Errors over the database band.
     pub band: MatrixFitError,
+    /// Errors over all fitted frequencies (band and continuation).
     pub all: MatrixFitError,
     /// The target of [`MatrixFitOptions::target_error`] (on `band.matrix`).
     pub target: f64,
@@ -416,238 +417,6 @@ pub fn stiffness_only(responses: &[Response]) -> Vec<Response> {
             r
         })
         .collect()
-}
-
-/// Viscous drag of the pontoons in a simulation.
-#[derive(Debug, Clone)]
-pub enum DragModel {
-    /// No drag.
-    Off,
-    /// Quadratic drag on the relative velocity (paper Eq. 5).
-    Nonlinear,
-    /// The frequency domain's linearisation: damping b_j and mean force F̄_j per pontoon axis.
-    Linearised(Vec<PontoonDragState>),
-}
-
-/// Wave excitation and drag on the pontoon bodies, for [`Simulator::run`].
-pub struct BridgeLoads<'a> {
-    waves: &'a WaveRecord,
-    drag: &'a [DragPoint],
-    model: DragModel,
-    current: Vec<[f64; 3]>,
-    /// Water velocity at the drag points (3P) at time `velocity_time`.
-    velocity: Vec<f64>,
-    velocity_time: f64,
-}
-
-impl<'a> BridgeLoads<'a> {
-    /// Loads of `waves` with drag `model` and the mean current per drag point (pontoon axes).
-    pub fn new(
-        model_bridge: &'a ReducedBridge,
-        waves: &'a WaveRecord,
-        drag: DragModel,
-        current: Vec<[f64; 3]>,
-    ) -> Result<Self> {
-        let np = model_bridge.drag.len();
-        if current.len() != np || waves.n_pontoons() != np {
-            return Err(Error::input(
-                "bridge loads",
-                "pontoons",
-                format!("current and waves must cover {np} pontoons"),
-            ));
-        }
-        if let DragModel::Linearised(s) = &drag
-            && s.len() != np
-        {
-            return Err(Error::input(
-                "bridge loads",
-                "linearised drag",
-                format!("needs {np} pontoon states, got {}", s.len()),
-            ));
-        }
-        Ok(Self {
-            waves,
-            drag: &model_bridge.drag,
-            model: drag,
-            current,
-            velocity: vec![0.0; 3 * np],
-            velocity_time: f64::NAN,
-        })
-    }
-}
-
-impl BodyLoads for BridgeLoads<'_> {
-    fn excitation(&mut self, t: f64, out: &mut [f64]) {
-        self.waves.force(t, out);
-    }
-
-    fn has_nonlinear(&self) -> bool {
-        !matches!(self.model, DragModel::Off)
-    }
-
-    fn nonlinear(&mut self, t: f64, ramp: f64, v_body: &[f64], out: &mut [f64]) {
-        if self.velocity_time != t {
-            self.waves.velocity(t, &mut self.velocity);
-            self.velocity_time = t;
-        }
-        for (p, d) in self.drag.iter().enumerate() {
-            let vb = nalgebra::Vector6::from_column_slice(&v_body[6 * p..6 * p + 6]);
-            let v = d.velocity_map * vb;
-            let mut f = Vector3::zeros();
-            for j in 0..3 {
-                let uw = ramp * self.velocity[3 * p + j];
-                f[j] = match &self.model {
-                    DragModel::Off => 0.0,
-                    DragModel::Nonlinear => {
-                        let ur = ramp * self.current[p][j] + uw - v[j];
-                        d.coeff[j] * ur * ur.abs()
-                    }
-                    DragModel::Linearised(s) => ramp * s[p].mean_force[j] + s[p].damping[j] * (uw - v[j]),
-                };
-            }
-            let fb = d.velocity_map.transpose() * f;
-            out[6 * p..6 * p + 6].copy_from_slice(fb.as_slice());
-        }
-    }
-}
-
-/// Time stepping and output of one simulation.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RunConfig {
-    /// Time step [s].
-    pub dt: f64,
-    /// Simulated time before the analysed window (ramp and transient) [s].
-    pub lead_in: f64,
-    /// Length of the analysed window [s].
-    pub duration: f64,
-    /// Load ramp [s].
-    pub ramp: f64,
-    /// Output sample step [s] (rounded to whole time steps).
-    pub output_dt: f64,
-    pub params: NewmarkParams,
-    /// Corrector evaluations of the drag per step.
-    pub corrector_iterations: usize,
-}
-
-impl Default for RunConfig {
-    /// dt = 0.01 s, 100 s ramp and 300 s lead-in, 3 h window, output every 0.1 s, the paper's
-    /// β = 0.256, γ = 0.505.
-    fn default() -> Self {
-        Self {
-            dt: 0.01,
-            lead_in: 300.0,
-            duration: 10800.0,
-            ramp: 100.0,
-            output_dt: 0.1,
-            params: NewmarkParams::default(),
-            corrector_iterations: 1,
-        }
-    }
-}
-
-impl RunConfig {
-    /// Checks the values (named errors for the command line).
-    pub fn validate(&self) -> Result<()> {
-        let bad = |field: &str, rule: &str| Err(Error::input("time-domain run", field, rule.to_string()));
-        let pos = |x: f64| x.is_finite() && x > 0.0;
-        let nonneg = |x: f64| x.is_finite() && x >= 0.0;
-        if !pos(self.dt) {
-            return bad("dt", "must be a finite number > 0 [s]");
-        }
-        if !pos(self.duration) {
-            return bad("duration", "must be a finite number > 0 [s]");
-        }
-        if !nonneg(self.lead_in) || !nonneg(self.ramp) {
-            return bad("lead_in/ramp", "must be finite numbers >= 0 [s]");
-        }
-        if !(pos(self.output_dt) && self.output_dt >= self.dt) {
-            return bad("output_dt", "must be >= dt [s]");
-        }
-        if self.duration < 10.0 * self.output_dt {
-            return bad("duration", "must cover at least 10 output samples");
-        }
-        Ok(())
-    }
-
-    /// Output every this many steps.
-    pub fn output_every(&self) -> usize {
-        ((self.output_dt / self.dt).round() as usize).max(1)
-    }
-}
-
-/// Sampled responses of the analysed window.
-#[derive(Debug, Clone)]
-pub struct Simulation {
-    /// Sample times [s] (from the end of the lead-in).
-    pub time: Vec<f64>,
-    /// values[(s, r)]: response r at time[s].
-    pub values: DMatrix<f64>,
-    /// Incident wave elevation at the global origin [m].
-    pub elevation: Vec<f64>,
-    /// Sample step [s].
-    pub sample_dt: f64,
-}
-
-/// Runs the reduced model under `loads`, sampling `response` (n_r × N, see
-/// [`ReducedBridge::response_matrix`]); returns the window after the lead-in.
-pub fn simulate(
-    model: &ReducedBridge,
-    loads: &mut BridgeLoads,
-    response: &DMatrix<f64>,
-    cfg: &RunConfig,
-    progress: Option<&mut dyn FnMut(usize, usize)>,
-) -> Result<Simulation> {
-    cfg.validate()?;
-    let mut sim = model.simulator(cfg.dt, cfg.params)?;
-    let every = cfg.output_every();
-    let opts = RunOptions {
-        duration: cfg.lead_in + cfg.duration,
-        ramp: cfg.ramp,
-        output_every: every,
-        corrector_iterations: cfg.corrector_iterations,
-        initial_displacement: None,
-        initial_velocity: None,
-    };
-    let out: Output = sim.run(loads, response, &opts, progress)?;
-    let first = out.time.iter().position(|t| *t >= cfg.lead_in - 1e-9).unwrap_or(out.time.len());
-    let time: Vec<f64> = out.time[first..].to_vec();
-    let values = out.responses.rows(first, time.len()).into_owned();
-    let elevation = time.iter().map(|t| loads.waves.elevation(*t)).collect();
-    Ok(Simulation { time, values, elevation, sample_dt: every as f64 * cfg.dt })
-}
-
-/// Finds a mode by label (e.g. "Y2", case-insensitive) or by 1-based number in `modes`.
-pub fn find_mode<'m>(modes: &'m [Mode], key: &str) -> Result<&'m Mode> {
-    let by_label = modes.iter().find(|m| m.label.eq_ignore_ascii_case(key.trim()));
-    let by_number = key.trim().parse::<usize>().ok().and_then(|k| k.checked_sub(1)).and_then(|k| modes.get(k));
-    by_label.or(by_number).ok_or_else(|| {
-        let labels: Vec<&str> = modes.iter().map(|m| m.label.as_str()).collect();
-        Error::input(
-            "command line",
-            "--decay",
-            format!("unknown mode `{key}`; known: {} (or a number 1..={})", labels.join(", "), modes.len()),
-        )
-    })
-}
-
-/// Numerical decay test of the reduced model released from the full-DOF `shape` (scaled so that
-/// its largest translation is `amplitude` [m]), free motion for `duration` [s]. The record is
-/// the reduced-coordinate amplitude along the released shape.
-pub fn decay(
-    model: &ReducedBridge,
-    shape: &DVector<f64>,
-    amplitude: f64,
-    duration: f64,
-    dt: f64,
-    params: NewmarkParams,
-) -> Result<(DecayEstimate, Output)> {
-    let peak = (0..shape.len()).filter(|i| i % 6 < 3).map(|i| shape[i].abs()).fold(0.0, f64::max);
-    if !(peak > 0.0 && amplitude.is_finite() && amplitude > 0.0) {
-        return Err(Error::input("decay test", "shape/amplitude", "need a non-zero shape and amplitude > 0"));
-    }
-    let q0 = model.project(&(shape * (amplitude / peak)))?;
-    let mut sim = model.simulator(dt, params)?;
-    decay_test(&mut sim, &q0, None, duration)
 }
 
 /// Modes (and static correction vectors) of the constrained bridge with A∞ at the pontoons.
