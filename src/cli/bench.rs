@@ -34,6 +34,9 @@ pub struct Args {
     /// 3:16:0.02 s periods, against a one-direction run); 0 skips it.
     #[arg(long, default_value_t = 181)]
     pub rao_dirs: usize,
+    /// Run only the results benchmark (skip the solver timings).
+    #[arg(long)]
+    pub results_only: bool,
 }
 
 fn best<F: FnMut() -> Result<()>>(n: usize, mut f: F) -> Result<f64> {
@@ -52,6 +55,9 @@ pub fn run(args: &Args) -> Result<()> {
             "bench needs --n-omega >= 2 and --n-dir >= 1 (got {} and {})",
             args.n_omega, args.n_dir
         )));
+    }
+    if args.results_only {
+        return results_bench(args);
     }
     let bridge = args.model.bridge()?;
     let hydro = PontoonHydro::load(&bridge)?;

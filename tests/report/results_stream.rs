@@ -196,3 +196,41 @@ fn peak_memory_does_not_grow_with_the_number_of_directions() {
     );
     let _ = fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn heat_map_panels_embed_one_image_each_and_scale_with_the_values() {
+    use floatbridge::report::plot::{Figure, HeatMap, Panel};
+    // 3 × 2 grid, values rising with the column: the palette index must rise too.
+    let mut map = HeatMap::empty((0.0, 3.0), (0.0, 2.0), 3, 2);
+    for (ix, x) in [0.5, 1.5, 2.5].into_iter().enumerate() {
+        map.add_max(x, 0.5, ix as f64);
+        map.add_max(x, 1.5, ix as f64 + 0.5);
+    }
+    map.add_max(0.5, 0.5, -1.0); // a smaller value does not replace a larger one
+    assert_eq!(map.values[0], 0.0);
+    let mut fig = Figure::new("heat", 1, 2);
+    fig.panels[0] = Panel::heat_map("a", "θ [deg]", "T [s]", map.clone());
+    fig.panels[1] = Panel::heat_map("b", "θ [deg]", "T [s]", map);
+    let svg = fig.to_svg().unwrap();
+    assert!(!svg.contains("FLOATBRIDGEIMAGE"), "a placeholder was left in the SVG");
+    // Two heat maps, each with its colour bar.
+    assert_eq!(svg.matches("<image ").count(), 4);
+    let start = svg.find("base64,").unwrap() + "base64,".len();
+    let b64 = &svg[start..start + svg[start..].find('"').unwrap()];
+    let png = base64_decode(b64);
+    let mut decoder = png::Decoder::new(std::io::Cursor::new(png));
+    decoder.set_transformations(png::Transformations::IDENTITY);
+    let mut reader = decoder.read_info().unwrap();
+    let mut px = vec![0u8; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut px).unwrap();
+    assert_eq!((info.width, info.height), (3, 2));
+    // Top image row = upper grid row (values 0.5, 1.5, 2.5), bottom = 0, 1, 2: indices rise.
+    let (top, bottom) = (&px[0..3], &px[3..6]);
+    assert!(bottom[0] < bottom[1] && bottom[1] < bottom[2], "{bottom:?}");
+    assert!(top[0] > bottom[0] && top[2] == 255, "{top:?}");
+}
+
+fn base64_decode(s: &str) -> Vec<u8> {
+    use base64::Engine;
+    base64::engine::general_purpose::STANDARD.decode(s).unwrap()
+}

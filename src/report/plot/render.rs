@@ -167,10 +167,10 @@ fn placeholder(n: usize) -> String {
 /// Replaces each placeholder's `<text>` element by its image element.
 fn insert_images(mut svg: String, images: &[String]) -> String {
     for (n, image) in images.iter().enumerate() {
-        let token = format!(">{}</text>", placeholder(n));
+        let token = placeholder(n);
         let Some(at) = svg.find(&token) else { continue };
-        let Some(start) = svg[..at].rfind("<text") else { continue };
-        svg.replace_range(start..at + token.len(), image);
+        let (Some(start), Some(end)) = (svg[..at].rfind("<text"), svg[at..].find("</text>")) else { continue };
+        svg.replace_range(start..at + end + "</text>".len(), image);
     }
     svg
 }
