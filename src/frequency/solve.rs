@@ -47,7 +47,7 @@ impl Default for Workspace {
 /// The solution at one frequency.
 #[derive(Debug, Clone)]
 pub struct FrequencySolution {
-    /// Wave frequency ω [rad/s].
+    /// Wave frequency ω \[rad/s\].
     pub omega: f64,
     /// Response per unit force at each pontoon DOF (n_resp × 6P).
     pub z: DMatrix<C64>,
@@ -68,7 +68,7 @@ pub struct TransferFunctions {
 /// amplitudes per metre of wave amplitude.
 #[derive(Debug, Clone, Default)]
 pub struct DirectionalTransfer {
-    /// Frequency grid [rad/s].
+    /// Frequency grid \[rad/s\].
     pub omegas: Vec<f64>,
     /// Wave directions θ ("towards", counter-clockwise from global +X) \[rad\].
     pub directions: Vec<f64>,
@@ -269,7 +269,7 @@ impl System<'_> {
 }
 
 impl TransferFunctions {
-    /// The frequency grid ω [rad/s] of [`TransferFunctions::frequencies`].
+    /// The frequency grid ω \[rad/s\] of [`TransferFunctions::frequencies`].
     pub fn omegas(&self) -> Vec<f64> {
         self.frequencies.iter().map(|f| f.omega).collect()
     }
@@ -326,7 +326,7 @@ impl TransferFunctions {
 pub trait DirectionalExcitation: Sync {
     /// The wave directions θ \[rad\], one per column of [`Self::fill`].
     fn directions(&self) -> &[f64];
-    /// Writes the pontoon forces (6P node DOFs) per metre of wave amplitude at ω [rad/s] into the
+    /// Writes the pontoon forces (6P node DOFs) per metre of wave amplitude at ω \[rad/s\] into the
     /// columns of `out` (6P × n_dir), overwriting every entry (the buffer is reused across
     /// frequencies).
     fn fill(&self, omega: f64, out: &mut DMatrix<C64>) -> Result<()>;
@@ -342,7 +342,7 @@ pub struct IncidentExcitation<'a> {
 }
 
 impl<'a> IncidentExcitation<'a> {
-    /// Directions θ \[rad\]; depth and g [m/s²] from the model's environment.
+    /// Directions θ \[rad\]; depth and g \[m/s²\] from the model's environment.
     pub fn new(hydro: &'a PontoonHydro, directions: &[f64], depth: crate::waves::Depth, g: f64) -> Result<Self> {
         Ok(IncidentExcitation { hydro, plan: hydro.direction_plan(directions)?, depth, g })
     }
@@ -380,19 +380,73 @@ pub fn check_frequencies(hydro: &PontoonHydro, omegas: &[f64]) -> Result<()> {
 /// RAOs of `responses` at wave periods `periods` \[s\] for directions `dirs_deg` \[deg\] (the model's
 /// direction offset added), without current.
 pub fn raos(bridge: &Bridge, responses: &[Response], periods: &[f64], dirs_deg: &[f64]) -> Result<DirectionalTransfer> {
-    if periods.iter().any(|&t| !(t > 0.0 && t.is_finite())) {
-        return Err(Error::Usage("periods must be positive".into()));
+    let solver = RaoSolver::new(bridge, responses, periods)?;
+    let mut out = DirectionalTransfer::default();
+    solver.directions_into(dirs_deg, &mut out)?;
+    Ok(out)
+}
+
+/// The RAO problem solved once per frequency (unit pontoon forces), ready to be combined with
+/// any set of wave directions: a command can then produce a few directions at a time and write
+/// them before the next, so its memory does not grow with the number of directions. Each
+/// direction's values are the same whichever set it is computed in.
+pub struct RaoSolver {
+    hydro: PontoonHydro,
+    tf: TransferFunctions,
+    offset_deg: f64,
+    depth: crate::waves::Depth,
+    g: f64,
+}
+
+impl RaoSolver {
+    /// Solves the unit-force problems at the periods \[s\] (any order; stored by ascending ω).
+    pub fn new(bridge: &Bridge, responses: &[Response], periods: &[f64]) -> Result<Self> {
+        if periods.iter().any(|&t| !(t > 0.0 && t.is_finite())) {
+            return Err(Error::Usage("periods must be positive".into()));
+        }
+        let hydro = PontoonHydro::load(bridge)?;
+        let mut omegas: Vec<f64> = periods.iter().map(|t| 2.0 * std::f64::consts::PI / t).collect();
+        omegas.sort_by(f64::total_cmp);
+        check_frequencies(&hydro, &omegas)?;
+        let sys = System { bridge, hydro: &hydro, responses, extra_damping: None };
+        let tf = sys.solve(&omegas, true)?;
+        let env = &bridge.model().environment;
+        let offset_deg = bridge.model().analysis.direction_offset;
+        Ok(RaoSolver { hydro, tf, offset_deg, depth: env.depth, g: env.g })
     }
-    let hydro = PontoonHydro::load(bridge)?;
-    let mut omegas: Vec<f64> = periods.iter().map(|t| 2.0 * std::f64::consts::PI / t).collect();
-    omegas.sort_by(f64::total_cmp);
-    check_frequencies(&hydro, &omegas)?;
-    let sys = System { bridge, hydro: &hydro, responses, extra_damping: None };
-    let tf = sys.solve(&omegas, true)?;
-    let off = bridge.model().analysis.direction_offset;
-    let dirs: Vec<f64> = dirs_deg.iter().map(|d| (d + off).to_radians()).collect();
-    let env = &bridge.model().environment;
-    tf.for_directions(&IncidentExcitation::new(&hydro, &dirs, env.depth, env.g)?)
+
+    /// Number of frequencies.
+    pub fn n_omega(&self) -> usize {
+        self.tf.frequencies.len()
+    }
+
+    /// Splits `n` directions into consecutive chunks of at most `max` (at least 3) and at least
+    /// two directions each (one chunk if `n` < 2), sizes as equal as possible.
+    ///
+    /// Why at least two: the complex GEMM H = Z F computes every column of a product with two or
+    /// more columns with the same kernels and summation order, but a one-column product takes a
+    /// matrix-vector path whose last bits differ. Chunks of ≥ 2 columns therefore give values
+    /// bit-identical to solving all `n` directions at once.
+    pub fn direction_chunks(n: usize, max: usize) -> Vec<std::ops::Range<usize>> {
+        let max = max.max(3);
+        let k = n.div_ceil(max).max(1);
+        let (base, rem) = (n / k, n % k);
+        let mut start = 0;
+        (0..k)
+            .map(|i| {
+                let len = base + usize::from(i < rem);
+                start += len;
+                start - len..start
+            })
+            .collect()
+    }
+
+    /// RAOs for wave directions \[deg\] (the model's `direction_offset` is added) into `out`,
+    /// reusing its storage.
+    pub fn directions_into(&self, dirs_deg: &[f64], out: &mut DirectionalTransfer) -> Result<()> {
+        let dirs: Vec<f64> = dirs_deg.iter().map(|d| (d + self.offset_deg).to_radians()).collect();
+        self.tf.for_directions_into(&IncidentExcitation::new(&self.hydro, &dirs, self.depth, self.g)?, out)
+    }
 }
 
 impl System<'_> {
