@@ -113,6 +113,9 @@ pub struct Evaluator<'a> {
     cache: Mutex<HashMap<String, Arc<Vec<f64>>>>,
     runs: AtomicUsize,
     notes: Mutex<BTreeSet<String>>,
+    /// Per observation: the nominal reference-grid value and this grid's nominal value, whose
+    /// difference is subtracted from every evaluation ([`Evaluator::set_reference`]).
+    offsets: Option<Vec<(f64, f64)>>,
 }
 
 impl<'a> Evaluator<'a> {
@@ -149,7 +152,38 @@ impl<'a> Evaluator<'a> {
             cache: Mutex::new(HashMap::new()),
             runs: AtomicUsize::new(0),
             notes: Mutex::new(BTreeSet::new()),
+            offsets: None,
         })
+    }
+
+    /// Subtracts the nominal fine-minus-coarse offset from every later evaluation: `reference`
+    /// are the nominal model's values on the reporting grid, `own` the same on this evaluator's
+    /// grid (both for every observation). An evaluation m on this grid becomes
+    /// (m + ε)·(ref + ε)/(own + ε) − ε for amplitudes (ε the instrument floor, so the residual's own
+    /// log scale is shifted by a constant) and m + ref − own for signed static values. The nominal
+    /// model then has exactly the reporting grid's residuals, and a coarse fit grid cannot create
+    /// an effect out of its own discretisation bias; what remains is the change of that bias with
+    /// the parameters, second order in the parameter change.
+    pub fn set_reference(&mut self, reference: &[f64], own: &[f64]) {
+        let ok = reference.len() == self.obs.len() && own.len() == self.obs.len();
+        self.offsets = ok.then(|| reference.iter().copied().zip(own.iter().copied()).collect());
+    }
+
+    fn corrected(&self, i: usize, m: f64) -> f64 {
+        let Some((r, c)) = self.offsets.as_ref().map(|o| o[i]) else { return m };
+        if !(r.is_finite() && c.is_finite() && m.is_finite()) {
+            return m;
+        }
+        let o = &self.obs[i];
+        if o.kind.log_scale() {
+            let eps = o.floor();
+            if c + eps <= 0.0 || r + eps <= 0.0 {
+                return m;
+            }
+            (m.max(0.0) + eps) * (r + eps) / (c + eps) - eps
+        } else {
+            m + r - c
+        }
     }
 
     /// Number of analyses actually run (cache misses).
@@ -194,7 +228,7 @@ impl<'a> Evaluator<'a> {
         for (g, r) in results.into_iter().enumerate() {
             if let Some(vals) = r? {
                 for (k, &i) in self.members[g].iter().enumerate() {
-                    out[i] = vals[k];
+                    out[i] = self.corrected(i, vals[k]);
                 }
             }
         }

@@ -7,11 +7,18 @@
 //! sensitivities; effects are added greedily by bounded least squares and an information
 //! criterion ([`select`], [`fit`]); the result is reported on the calibration observations and
 //! on held-out ones, and the calibrated model is written as a model file ([`report`]).
+//!
+//! Fit grid and reporting grid: the selection runs on a coarser analysis (fewer frequencies, a
+//! looser drag tolerance) than the reported values. The nominal model's reporting-minus-fit
+//! offset is subtracted from every fit evaluation, and every accepted effect must also lower the
+//! criterion when evaluated on the reporting model; otherwise a grid's discretisation bias, not
+//! the data, could select an effect.
 
 pub mod convert;
 pub mod effects;
 pub mod evaluate;
 pub mod fit;
+pub mod groups;
 pub mod measured;
 pub mod report;
 pub mod residual;
@@ -50,6 +57,12 @@ pub struct Input {
     pub comparisons: Vec<(String, Vec<String>)>,
     /// Named reference model values (same format as the measured data), e.g. the paper's own.
     pub references: Vec<(String, Vec<Observation>)>,
+    /// Subtract the nominal reporting-minus-fit-grid offset from every fit evaluation
+    /// ([`Evaluator::set_reference`]); only with a `report_grid`.
+    pub offset_correction: bool,
+    /// Confirm every accepted effect on the reporting model: it must lower the criterion there
+    /// too ([`select::select_confirmed`]); only with a `report_grid`.
+    pub confirm: bool,
 }
 
 impl Input {
@@ -72,6 +85,8 @@ impl Input {
             select: SelectOptions::default(),
             comparisons: Vec::new(),
             references: Vec::new(),
+            offset_correction: true,
+            confirm: true,
         }
     }
 }
@@ -115,26 +130,59 @@ pub fn calibrate(input: &Input) -> Result<Report> {
         return Err(Error::Usage(format!("--holdout {holdout_text}: no calibration observations left")));
     }
     let obs = &input.observations;
-    let fit_eval = Evaluator::new(&input.setup, &effects, obs, input.fit_grid.clone())?;
+    let all_groups = |ev: &Evaluator| vec![true; ev.groups.len()];
+    let off: State = vec![None; effects.len()];
+    let mut fit_eval = Evaluator::new(&input.setup, &effects, obs, input.fit_grid.clone())?;
+    let report_eval = match &input.report_grid {
+        Some(g) => Some(Evaluator::new(&input.setup, &effects, obs, g.clone())?),
+        None => None,
+    };
+    // The nominal model on the reporting grid (the "before" values), and the fit grid's
+    // discretisation offset against it subtracted from every fit evaluation.
+    let before_report = match &report_eval {
+        Some(ev) => Some(ev.evaluate(&off, &all_groups(ev))?),
+        None => None,
+    };
+    if let (Some(fine), true) = (&before_report, input.offset_correction) {
+        let coarse = fit_eval.evaluate(&off, &all_groups(&fit_eval))?;
+        fit_eval.set_reference(fine, &coarse);
+    }
     let prob = Problem::new(&fit_eval, &effects, obs, &cal);
-    let sel = select::select(&prob, &effects, &input.select)?;
+    let confirm_fn = |s: &State| -> Result<f64> {
+        let ev = report_eval.as_ref().ok_or_else(|| Error::Numerical("no reporting model".into()))?;
+        let needed = ev.needed(&cal);
+        let vals = ev.evaluate(s, &needed)?;
+        Ok(obs
+            .iter()
+            .zip(&vals)
+            .zip(&cal)
+            .filter(|(_, c)| **c)
+            .map(|((o, v), _)| residual::weighted(o, *v).powi(2))
+            .sum())
+    };
+    let confirm: Option<&select::Confirm> =
+        if report_eval.is_some() && input.confirm { Some(&confirm_fn) } else { None };
+    let sel = select::select_confirmed(&prob, &effects, &input.select, confirm)?;
     let mut sel_notes = sel.notes.clone();
     let fit_runs = fit_eval.runs();
-    let all = vec![true; fit_eval.groups.len()];
-    let off: State = vec![None; effects.len()];
-    let (before, after, notes) = match &input.report_grid {
-        Some(g) => {
-            let ev = Evaluator::new(&input.setup, &effects, obs, g.clone())?;
-            let b = ev.evaluate(&off, &all)?;
-            let a = ev.evaluate(&sel.state, &all)?;
-            let mut n = fit_eval.notes();
-            n.append(&mut sel_notes.clone());
-            n.extend(ev.notes());
-            (b, a, n)
-        }
-        None => {
+    let (before, after, notes) = match (&report_eval, before_report) {
+        (Some(ev), Some(b)) => {
+            let a = ev.evaluate(&sel.state, &all_groups(ev))?;
             let mut n = fit_eval.notes();
             n.append(&mut sel_notes);
+            n.extend(ev.notes());
+            if let Some((c0, c1)) = sel.confirmed_chi2 {
+                n.push(format!(
+                    "fit evaluations carry the nominal reporting-minus-fit-grid offset{}; calibration χ² on the reporting model {c0:.1} → {c1:.1}, every accepted effect confirmed there",
+                    if input.offset_correction { "" } else { " (switched off)" }
+                ));
+            }
+            (b, a, n)
+        }
+        _ => {
+            let mut n = fit_eval.notes();
+            n.append(&mut sel_notes);
+            let all = all_groups(&fit_eval);
             (fit_eval.evaluate(&off, &all)?, fit_eval.evaluate(&sel.state, &all)?, n)
         }
     };
@@ -143,7 +191,7 @@ pub fn calibrate(input: &Input) -> Result<Report> {
         let mut g = input.report_grid.clone().unwrap_or_else(|| input.fit_grid.clone());
         g.overrides.extend(ov.iter().cloned());
         let ev = Evaluator::new(&input.setup, &effects, obs, g)?;
-        comparisons.push((name.clone(), ov.clone(), ev.evaluate(&off, &all)?));
+        comparisons.push((name.clone(), ov.clone(), ev.evaluate(&off, &all_groups(&ev))?));
     }
     let ctx = report::Context {
         input,

@@ -1,8 +1,9 @@
-//! The calibration report: `report.json` (schema of isslet p: Vec<String> = e.parameters.iter().map(|(k, v)| format!("{k} = {}{}", fmt_value(v), e.uncertainty.get(k).map_or(if e.at_bound.contains(k) { " (at its bound)".to_string() } else { String::new() }, |u| format!(" ± {}", sig(*u))))).collect();e 7 plus extra keys), `report.md`,
+//! The calibration report: `report.json` (schema of issue 7 plus extra keys), `report.md`,
 //! `errors.svg` and `calibrated.toml` (the input model with the chosen effects written in).
 
 use super::Input;
 use super::effects::Effect;
+use super::groups::{self, ParameterGroups};
 use super::measured::Observation;
 use super::residual::{self, ErrorSummary, chi2_upper_tail};
 use super::select::Selection;
@@ -28,6 +29,9 @@ pub struct EffectReport {
     pub weighted_error_reduction: f64,
     pub delta_chi2: f64,
     pub delta_ebic: f64,
+    /// EBIC change on the reporting model when it was added (the confirmation; `None` when the
+    /// fit and reporting models are the same).
+    pub delta_ebic_reporting: Option<f64>,
     /// Model-file overrides written into calibrated.toml.
     pub overrides: Vec<String>,
     /// Parameters that ended on a bound (no uncertainty is given for them).
@@ -157,6 +161,9 @@ pub struct Report {
     /// data cannot tell them apart.
     pub aliases: Vec<Correlation>,
     pub sensitivity: Vec<SensitivityReport>,
+    /// Per-group estimates of the fitted (and best rejected) parameters and the conflicts
+    /// between groups ([`super::groups`]).
+    pub group_fits: Vec<ParameterGroups>,
     pub rounds: Vec<RoundReport>,
     pub comparisons: Vec<ComparisonReport>,
     pub references: Vec<ComparisonReport>,
@@ -224,6 +231,7 @@ pub fn build(c: &Context) -> Result<Report> {
             weighted_error_reduction: ch.delta_chi2 / chi2_nom,
             delta_chi2: ch.delta_chi2,
             delta_ebic: ch.delta_ebic,
+            delta_ebic_reporting: ch.confirmed_delta_ebic,
             overrides: e.overrides(&p),
             at_bound,
         });
@@ -405,6 +413,7 @@ pub fn build(c: &Context) -> Result<Report> {
         correlations,
         aliases,
         sensitivity,
+        group_fits: groups::analyse(c.effects, obs, &cal, sel),
         rounds,
         comparisons,
         references,
@@ -475,13 +484,7 @@ impl Report {
             self.run.model
         );
         for e in &self.effects {
-            let p: Vec<String> = e
-                .parameters
-                .iter()
-                .map(|(k, v)| {
-                    format!("{k} = {v}{}", e.uncertainty.get(k).map_or(String::new(), |u| format!(" ± {}", sig(*u))))
-                })
-                .collect();
+            let p: Vec<String> = e.parameters.iter().map(|(k, v)| param_text(e, k, v)).collect();
             let _ = writeln!(h, "# effect {}: {} -> {}", e.name, p.join(", "), e.overrides.join("; "));
         }
         if self.effects.is_empty() {
@@ -538,6 +541,7 @@ impl Report {
         let _ = writeln!(s, "**Verdict.** {}\n", self.verdict);
         self.md_effects(&mut s);
         self.md_rejected(&mut s);
+        self.md_groups(&mut s);
         self.md_tables(&mut s);
         self.md_trace(&mut s);
         self.md_rounds(&mut s);
@@ -593,29 +597,32 @@ impl Report {
             let _ = writeln!(s, "None: no candidate lowered the criterion.\n");
             return;
         }
-        let _ = writeln!(s, "| effect | parameters (± 1σ) | Δχ² | share of nominal χ² | ΔEBIC | overrides |");
-        let _ = writeln!(s, "|---|---|---|---|---|---|");
+        let _ = writeln!(
+            s,
+            "| effect | parameters (± 1σ) | Δχ² | share of nominal χ² | ΔEBIC (fit model) | ΔEBIC (reporting model) | overrides |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|");
         for e in &self.effects {
-            let p: Vec<String> = e
-                .parameters
-                .iter()
-                .map(|(k, v)| {
-                    format!(
-                        "{k} = {}{}",
-                        fmt_value(v),
-                        e.uncertainty.get(k).map_or(String::new(), |u| format!(" ± {}", sig(*u)))
-                    )
-                })
-                .collect();
+            let p: Vec<String> = e.parameters.iter().map(|(k, v)| param_text(e, k, v)).collect();
             let _ = writeln!(
                 s,
-                "| {} | {} | {:.1} | {:.1} % | {:.1} | `{}` |",
+                "| {} | {} | {:.1} | {:.1} % | {:.1} | {} | `{}` |",
                 e.name,
                 p.join(", "),
                 e.delta_chi2,
                 100.0 * e.weighted_error_reduction,
                 e.delta_ebic,
+                e.delta_ebic_reporting.map_or("–".to_string(), |d| format!("{d:.1}")),
                 e.overrides.join("; ")
+            );
+        }
+        let bound: Vec<String> =
+            self.effects.iter().flat_map(|e| e.at_bound.iter().map(move |k| format!("{}.{k}", e.name))).collect();
+        if !bound.is_empty() {
+            let _ = writeln!(
+                s,
+                "\nAt a bound (no uncertainty given; the data want more than the bound allows): {}.",
+                bound.join(", ")
             );
         }
         let _ = writeln!(
@@ -637,6 +644,61 @@ impl Report {
         }
         if !strong.is_empty() {
             let _ = writeln!(s, "Strongly correlated (|ρ| > 0.5): the data separate these effects poorly.");
+        }
+        s.push('\n');
+    }
+
+    fn md_groups(&self, s: &mut String) {
+        if self.group_fits.is_empty() {
+            return;
+        }
+        let _ = writeln!(s, "## Do the groups of observations agree?\n");
+        let _ = writeln!(
+            s,
+            "Each group of calibration observations alone (linearised at the joint optimum, the other parameters held; rejected candidates at the nominal model), ± 1σ inflated by the group's own Birge factor. A group conflicts when it differs from the weighted mean of the rest of its partition by more than {} combined σ.\n",
+            groups::CONFLICT_Z
+        );
+        let conflicts: Vec<String> = self
+            .group_fits
+            .iter()
+            .flat_map(|p| {
+                p.conflicts.iter().map(move |c| {
+                    format!(
+                        "**{}.{}** ({}): `{}` wants {} ± {}, the rest of the {} partition ({}) {} ± {} (z = {:.1})",
+                        p.effect,
+                        p.parameter,
+                        p.status,
+                        c.group,
+                        fmt3(c.value),
+                        sig(c.sigma),
+                        c.partition,
+                        c.others,
+                        fmt3(c.others_value),
+                        sig(c.others_sigma),
+                        c.z
+                    )
+                })
+            })
+            .collect();
+        if conflicts.is_empty() {
+            let _ = writeln!(s, "No conflict: every group's estimate agrees with the rest of its partition.\n");
+        } else {
+            let _ = writeln!(s, "The data disagree:\n");
+            for c in &conflicts {
+                let _ = writeln!(s, "- {c}");
+            }
+            s.push('\n');
+        }
+        let _ = writeln!(s, "| parameter | status | joint | per group (n): value ± 1σ |");
+        let _ = writeln!(s, "|---|---|---|---|");
+        for p in &self.group_fits {
+            let g: Vec<String> = p
+                .estimates
+                .iter()
+                .map(|e| format!("{} ({}): {} ± {}", e.group, e.n, fmt3(e.value), sig(e.sigma)))
+                .collect();
+            let _ =
+                writeln!(s, "| {}.{} | {} | {} | {} |", p.effect, p.parameter, p.status, fmt3(p.joint), g.join("; "));
         }
         s.push('\n');
     }
@@ -905,6 +967,16 @@ fn short_id(o: &ObservationReport) -> String {
         "static" => format!("{} {} {}", o.case, o.response, o.position),
         _ => format!("{} {} {}", o.case, o.response, o.position),
     }
+}
+
+/// `name = value ± σ`, or `name = value (at its bound)`.
+fn param_text(e: &EffectReport, k: &str, v: &Value) -> String {
+    let tail = match e.uncertainty.get(k) {
+        Some(u) => format!(" ± {}", sig(*u)),
+        None if e.at_bound.iter().any(|b| b == k) => " (at its bound)".to_string(),
+        None => String::new(),
+    };
+    format!("{k} = {}{tail}", fmt_value(v))
 }
 
 fn fmt_value(v: &Value) -> String {

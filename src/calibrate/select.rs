@@ -67,6 +67,8 @@ pub struct Chosen {
     pub delta_chi2: f64,
     /// EBIC change when it was added.
     pub delta_ebic: f64,
+    /// EBIC change on the confirming (reporting) model, if there was one.
+    pub confirmed_delta_ebic: Option<f64>,
 }
 
 /// A candidate that was not accepted, with the best improvement it offered in the last round.
@@ -133,6 +135,11 @@ pub struct Selection {
     pub aliases: Vec<(usize, usize, f64)>,
     /// Evaluations that failed (their sensitivity is reported as zero).
     pub notes: Vec<String>,
+    /// χ² of the calibration observations on the confirming model, nominal and final.
+    pub confirmed_chi2: Option<(f64, f64)>,
+    /// Jacobian of the calibration residuals w.r.t. the internal values of `free` at the final
+    /// model (n_cal × k).
+    pub jacobian: Option<DMatrix<f64>>,
 }
 
 fn ln_choose(p: usize, m: usize) -> f64 {
@@ -343,8 +350,23 @@ fn k_of(effects: &[Effect], chosen: &[usize]) -> usize {
     chosen.iter().map(|&e| effects[e].dof()).sum()
 }
 
-/// Traces the residuals to effects and selects them (see the module doc).
+/// χ² of the calibration observations of a state on the reporting model (for confirmation).
+pub type Confirm<'c> = dyn Fn(&State) -> Result<f64> + Sync + 'c;
+
+/// Traces the residuals to effects and selects them (see the module doc), without confirmation.
 pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Result<Selection> {
+    select_confirmed(prob, effects, opts, None)
+}
+
+/// [`select`] with every accepted effect confirmed on a second (reporting) model: the effect must
+/// lower the criterion there as well (its χ² from `confirm`), or it is rejected and the next
+/// fitted candidate of the round is tried.
+pub fn select_confirmed(
+    prob: &Problem,
+    effects: &[Effect],
+    opts: &SelectOptions,
+    confirm: Option<&Confirm>,
+) -> Result<Selection> {
     let ctx = Ctx { prob, effects, opts: opts.clone() };
     let n = prob.n_cal();
     let p = effects.iter().filter(|e| e.writable).count();
@@ -363,6 +385,12 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
     let mut rounds: Vec<Round> = Vec::new();
     let mut free: Vec<Free> = Vec::new();
     let mut last_is_final = false;
+    let mut unconfirmed: Vec<(usize, String)> = Vec::new();
+    let mut confirmed_chi2 = match confirm {
+        Some(c) => Some(c(&off)?),
+        None => None,
+    };
+    let confirmed_nominal = confirmed_chi2;
     while chosen.len() < ctx.opts.max_effects {
         let ids: Vec<usize> = chosen.iter().map(|c| c.effect).collect();
         let mut entries = ctx.rank(&state, &eval, &sensitivity, &ids);
@@ -389,7 +417,7 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
                 (i, r)
             })
             .collect();
-        let mut best: Option<(usize, Vec<Free>, State, Evaluation)> = None;
+        let mut fitted: Vec<(usize, Vec<Free>, State, Evaluation)> = Vec::new();
         for (i, r) in fits {
             let b = entries[i].effect;
             match r {
@@ -403,42 +431,81 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
                         eval.chi2(),
                         ev.chi2()
                     ));
-                    if best.as_ref().is_none_or(|x| ev.chi2() < x.3.chi2()) {
-                        best = Some((i, f, s, ev));
-                    }
+                    fitted.push((i, f, s, ev));
                 }
                 Err(e) => notes.push(format!("fit with {} failed: {e}", effects[b].name)),
             }
         }
-        if let Some((i, tfree, tstate, teval)) = best {
+        fitted.sort_by(|a, b| a.3.chi2().total_cmp(&b.3.chi2()));
+        // The best fit that lowers the criterion on the fit model and, with a confirming
+        // (reporting) model, there too; a winner that is not confirmed gives way to the next.
+        for (i, tfree, tstate, teval) in fitted {
             let b = entries[i].effect;
             let mut tids = ids.clone();
             tids.push(b);
-            let d_ebic = criterion_change(
-                (eval.chi2(), k_of(effects, &ids)),
-                (teval.chi2(), k_of(effects, &tids)),
-                ids.len(),
-                n,
-                p,
-                ctx.opts.overdispersion,
-            );
-            let accept = d_ebic < 0.0;
+            let (k_cur, k_new) = (k_of(effects, &ids), k_of(effects, &tids));
+            let d_ebic =
+                criterion_change((eval.chi2(), k_cur), (teval.chi2(), k_new), ids.len(), n, p, ctx.opts.overdispersion);
+            if d_ebic >= 0.0 {
+                ctx.say(&format!(
+                    "round {}: best {}, ΔEBIC {:+.1}: rejected ({} analyses so far)",
+                    rounds.len() + 1,
+                    effects[b].name,
+                    d_ebic,
+                    prob.eval.runs()
+                ));
+                if round.winner.is_none() {
+                    round.winner = Some((b, d_ebic, false));
+                }
+                break;
+            }
+            let mut d_confirm = None;
+            if let (Some(conf), Some(cur)) = (confirm, confirmed_chi2) {
+                let new = conf(&tstate)?;
+                let d = criterion_change((cur, k_cur), (new, k_new), ids.len(), n, p, ctx.opts.overdispersion);
+                d_confirm = Some((d, cur, new));
+            }
+            if let Some((d, cur, new)) = d_confirm.filter(|x| x.0 >= 0.0) {
+                ctx.say(&format!(
+                    "round {}: {} lowers EBIC by {:.1} on the fit model but not on the reporting model (χ² {cur:.1} → {new:.1}, ΔEBIC {d:+.1}): rejected",
+                    rounds.len() + 1,
+                    effects[b].name,
+                    -d_ebic
+                ));
+                unconfirmed.push((
+                    b,
+                    format!(
+                        "not confirmed on the reporting model: ΔEBIC {d_ebic:+.1} on the fit grid, but χ² {cur:.1} → {new:.1} (ΔEBIC {d:+.1}) on the reporting grid"
+                    ),
+                ));
+                if round.winner.is_none() {
+                    round.winner = Some((b, d, false));
+                }
+                continue;
+            }
             ctx.say(&format!(
-                "round {}: best {}, ΔEBIC {:+.1}: {} ({} analyses so far)",
+                "round {}: best {}, ΔEBIC {:+.1}{}: accepted ({} analyses so far)",
                 rounds.len() + 1,
                 effects[b].name,
                 d_ebic,
-                if accept { "accepted" } else { "rejected" },
+                d_confirm.map_or(String::new(), |(d, _, _)| format!(" (reporting model {d:+.1})")),
                 prob.eval.runs()
             ));
-            round.winner = Some((b, d_ebic, accept));
-            if accept {
-                chosen.push(Chosen { effect: b, delta_chi2: eval.chi2() - teval.chi2(), delta_ebic: d_ebic });
-                state = tstate;
-                eval = teval;
-                free = tfree;
-                accepted = true;
+            round.winner = Some((b, d_ebic, true));
+            chosen.push(Chosen {
+                effect: b,
+                delta_chi2: eval.chi2() - teval.chi2(),
+                delta_ebic: d_ebic,
+                confirmed_delta_ebic: d_confirm.map(|x| x.0),
+            });
+            if let Some((_, _, new)) = d_confirm {
+                confirmed_chi2 = Some(new);
             }
+            state = tstate;
+            eval = teval;
+            free = tfree;
+            accepted = true;
+            break;
         }
         round.entries = entries;
         rounds.push(round);
@@ -456,14 +523,19 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
     let crit = |delta: f64, dof: usize| {
         criterion_change((eval.chi2(), k), (eval.chi2() - delta, k + dof), chosen_ids.len(), n, p, opts.overdispersion)
     };
-    let rejected = rejections(effects, &last, &sensitivity, &crit);
+    let mut rejected = rejections(effects, &last, &sensitivity, &crit);
+    for r in &mut rejected {
+        if let Some((_, why)) = unconfirmed.iter().rev().find(|(e, _)| *e == r.effect) {
+            r.reason = why.clone();
+        }
+    }
     let birge = if n > k { (eval.chi2() / (n - k) as f64).sqrt().max(1.0) } else { 1.0 };
-    let covariance = if free.is_empty() {
-        None
+    let (covariance, jacobian) = if free.is_empty() {
+        (None, None)
     } else {
         let x = prob.internal(&state, &free);
         let j = prob.jacobian(&state, &free, &x, &eval)?;
-        covariance(&j, effects, &free).map(|c| c * (birge * birge))
+        (covariance(&j, effects, &free).map(|c| c * (birge * birge)), Some(j))
     };
     let aliases = alias_pairs(&sensitivity, opts.alias_threshold);
     Ok(Selection {
@@ -479,6 +551,8 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
         birge,
         aliases,
         notes,
+        confirmed_chi2: confirmed_nominal.zip(confirmed_chi2),
+        jacobian,
     })
 }
 

@@ -3,6 +3,7 @@
 mod cli;
 mod damping;
 mod direction;
+mod fit_grid;
 mod gauges;
 mod measured;
 mod nominal;
