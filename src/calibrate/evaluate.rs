@@ -7,9 +7,11 @@
 //! e.g. changing the drag never re-runs the modal analysis. Groups are evaluated in parallel.
 //!
 //! Like with like:
-//! * period: the damped pole period 2π/ω_d of the mode with the observation's label
-//!   ([`crate::frequency::modal::Mode::damped_period`]) — what a decay test measures, and the peak of a
-//!   response spectrum or RAO for a single mode; the undamped eigenperiod is not used.
+//! * period from a decay test (empty `case`): the damped pole period 2π/ω_d of the mode with the
+//!   observation's label ([`crate::frequency::modal::Mode::damped_period`]); the undamped
+//!   eigenperiod is not used.
+//! * period read from a peak of a test (`case` named): the model's peak of the same quantity in
+//!   the same test ([`super::peaks`]).
 //! * std: the standard deviation of the response spectrum in the test's sea state, the direction
 //!   offset by (declared − sea-state) direction; section forces are taken where the gauge sits
 //!   (`positions.force_s`).
@@ -67,15 +69,25 @@ pub type State = Vec<Option<Vec<f64>>>;
 #[derive(Debug, Clone, PartialEq)]
 pub enum Group {
     Modal,
+    /// Periods read from peaks of one test's RAOs / response spectra ([`super::peaks`]).
+    Peak {
+        case: String,
+        offset_deg: f64,
+    },
     Static,
     Rao,
-    Std { case: String, offset_deg: f64, current: bool },
+    Std {
+        case: String,
+        offset_deg: f64,
+        current: bool,
+    },
 }
 
 impl Group {
     pub fn name(&self) -> String {
         match self {
             Group::Modal => "modal".into(),
+            Group::Peak { case, offset_deg } => format!("peak {case} {offset_deg:+}"),
             Group::Static => "static".into(),
             Group::Rao => "rao".into(),
             Group::Std { case, offset_deg, .. } => format!("std {case} {offset_deg:+}"),
@@ -86,6 +98,7 @@ impl Group {
         let i = e.influence;
         match self {
             Group::Modal => i.modal,
+            Group::Peak { .. } => i.modal || i.std_still,
             Group::Static => i.statics,
             Group::Rao => i.rao,
             Group::Std { current, .. } => {
@@ -247,6 +260,18 @@ impl<'a> Evaluator<'a> {
         let members: Vec<&Observation> = self.members[g].iter().map(|&i| &self.obs[i]).collect();
         let vals = match group {
             Group::Modal => self.modal_values(&bridge, &members, freq_dep)?,
+            Group::Peak { case, offset_deg } => super::peaks::readings(
+                &bridge,
+                &self.setup.seastates,
+                self.setup.n_modes,
+                case,
+                *offset_deg,
+                &members,
+                &self.grid.drag,
+            )?
+            .iter()
+            .map(|p| p.period)
+            .collect(),
             Group::Static => static_values(&bridge, &members)?,
             Group::Rao => rao_values(&bridge, &members)?,
             Group::Std { case, offset_deg, .. } => {
@@ -347,6 +372,17 @@ fn group_for(o: &Observation, setup: &Setup, bridge: &Bridge, set: &[Response]) 
         }
     };
     Ok(match o.kind {
+        Kind::Period if super::peaks::is_peak(o) => {
+            let sea = setup.seastates.case(&o.case).map_err(|e| Error::input(&o.source, "case", e.to_string()))?;
+            if sea.current.is_some_and(|c| c.speed_m_s > 0.0) {
+                return Err(Error::input(
+                    &o.source,
+                    "case",
+                    "periods are read from peaks of tests without current only",
+                ));
+            }
+            Group::Peak { case: o.case.clone(), offset_deg: 0.0 }
+        }
         Kind::Period => Group::Modal,
         Kind::Static => {
             need_response(o)?;

@@ -70,6 +70,26 @@ impl<'a> Problem<'a> {
         Problem { eval, effects, obs, mask, needed }
     }
 
+    /// Cross-validation folds of the calibration residuals (in their order): each test's stds one
+    /// fold, every other kind one fold; with the fold names.
+    pub fn folds(&self) -> (Vec<usize>, Vec<String>) {
+        let mut names: Vec<String> = Vec::new();
+        let mut out = Vec::new();
+        for (o, _) in self.obs.iter().zip(self.mask).filter(|(_, m)| **m) {
+            let key = if o.kind == super::measured::Kind::Std {
+                format!("stds of {}", o.case)
+            } else {
+                format!("{}s", o.kind.name())
+            };
+            let i = names.iter().position(|n| *n == key).unwrap_or_else(|| {
+                names.push(key);
+                names.len() - 1
+            });
+            out.push(i);
+        }
+        (out, names)
+    }
+
     pub fn n_cal(&self) -> usize {
         self.mask.iter().filter(|m| **m).count()
     }

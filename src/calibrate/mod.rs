@@ -20,6 +20,7 @@ pub mod evaluate;
 pub mod fit;
 pub mod groups;
 pub mod measured;
+pub mod peaks;
 pub mod report;
 pub mod residual;
 pub mod select;
@@ -63,6 +64,9 @@ pub struct Input {
     /// Confirm every accepted effect on the reporting model: it must lower the criterion there
     /// too ([`select::select_confirmed`]); only with a `report_grid`.
     pub confirm: bool,
+    /// Replace the stated uncertainty of periods read from peaks by the identification
+    /// uncertainty of the nominal model's peak ([`peaks::with_identification`]).
+    pub peak_identification: bool,
 }
 
 impl Input {
@@ -87,6 +91,7 @@ impl Input {
             references: Vec::new(),
             offset_correction: true,
             confirm: true,
+            peak_identification: false,
         }
     }
 }
@@ -123,6 +128,17 @@ pub fn holdout_mask(input: &Input) -> (Vec<bool>, String) {
 /// Runs the calibration and assembles the report (nothing is written).
 pub fn calibrate(input: &Input) -> Result<Report> {
     let t0 = std::time::Instant::now();
+    let mut peak_reports = Vec::new();
+    let adjusted;
+    let input = if input.peak_identification {
+        let g = input.report_grid.as_ref().unwrap_or(&input.fit_grid);
+        let (obs, reports) = peaks::with_identification(&input.setup, &g.overrides, &input.observations, &g.drag)?;
+        peak_reports = reports;
+        adjusted = Input { observations: obs, ..input.clone() };
+        &adjusted
+    } else {
+        input
+    };
     let effects = candidates(input)?;
     let (held, holdout_text) = holdout_mask(input);
     let cal: Vec<bool> = held.iter().map(|h| !h).collect();
@@ -205,6 +221,7 @@ pub fn calibrate(input: &Input) -> Result<Report> {
         notes,
         fit_runs,
         seconds: t0.elapsed().as_secs_f64(),
+        peaks: peak_reports,
     };
     report::build(&ctx)
 }

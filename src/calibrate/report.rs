@@ -164,6 +164,8 @@ pub struct Report {
     /// Per-group estimates of the fitted (and best rejected) parameters and the conflicts
     /// between groups ([`super::groups`]).
     pub group_fits: Vec<ParameterGroups>,
+    /// Periods read from peaks: the nominal model's reading and the identification uncertainty.
+    pub peak_periods: Vec<super::peaks::PeakReport>,
     pub rounds: Vec<RoundReport>,
     pub comparisons: Vec<ComparisonReport>,
     pub references: Vec<ComparisonReport>,
@@ -185,6 +187,8 @@ pub struct Context<'a> {
     pub notes: Vec<String>,
     pub fit_runs: usize,
     pub seconds: f64,
+    /// Periods read from peaks with their derived identification uncertainty.
+    pub peaks: Vec<super::peaks::PeakReport>,
 }
 
 fn param_map(e: &Effect, p: &[f64]) -> BTreeMap<String, Value> {
@@ -414,6 +418,7 @@ pub fn build(c: &Context) -> Result<Report> {
         aliases,
         sensitivity,
         group_fits: groups::analyse(c.effects, obs, &cal, sel),
+        peak_periods: c.peaks.clone(),
         rounds,
         comparisons,
         references,
@@ -542,6 +547,7 @@ impl Report {
         self.md_effects(&mut s);
         self.md_rejected(&mut s);
         self.md_groups(&mut s);
+        self.md_peaks(&mut s);
         self.md_tables(&mut s);
         self.md_trace(&mut s);
         self.md_rounds(&mut s);
@@ -644,6 +650,38 @@ impl Report {
         }
         if !strong.is_empty() {
             let _ = writeln!(s, "Strongly correlated (|ρ| > 0.5): the data separate these effects poorly.");
+        }
+        s.push('\n');
+    }
+
+    fn md_peaks(&self, s: &mut String) {
+        if self.peak_periods.is_empty() {
+            return;
+        }
+        let _ = writeln!(s, "## Periods read from peaks\n");
+        let _ = writeln!(
+            s,
+            "Model: the peak of the same quantity in the same test (RAO S_r/S_η of ZG, RXG or response spectrum of YG, summed over Pos1–Pos5), nearest the labelled mode. σ: identification uncertainty from the nominal model's half-power width and the spectral resolution (replacing the stated value).\n"
+        );
+        let _ = writeln!(
+            s,
+            "| mode | test | measured [s] | stated σ [s] | derived σ [s] | nominal model peak [s] | half-power width [rad/s] | peak separated | (model − measured)/σ |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
+        for p in &self.peak_periods {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.3} | {} | {:+.1} |",
+                p.label,
+                p.case,
+                p.measured,
+                p.stated_sigma,
+                p.sigma,
+                p.model_peak,
+                p.half_power_width,
+                if p.resolved { "yes" } else { "no (valley)" },
+                (p.model_peak - p.measured) / p.sigma
+            );
         }
         s.push('\n');
     }

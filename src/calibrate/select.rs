@@ -18,6 +18,13 @@
 //!    by the overdispersion ĉ = max(1, χ²/(n − K)) of the larger model (quasi-likelihood, as in
 //!    QAIC): if the data scatter beyond their stated uncertainties, an effect must explain more than
 //!    that scatter to be added ([`criterion_change`]).
+//! 4. Guards on the winner of a round (the next fitted candidate is tried if it fails):
+//!    cross-validation — with each group of calibration observations (each test's stds, the
+//!    periods) left out in turn and predicted from the others, the larger model must predict
+//!    the left-out groups better than the current one ([`cv_chi2`], linearised); confirmation —
+//!    evaluated on the reporting model, it must lower the criterion there too
+//!    ([`select_confirmed`]). An effect that one group wants and another refuses thus does not
+//!    enter, and a fit grid's bias cannot.
 
 use super::effects::Effect;
 use super::evaluate::State;
@@ -39,11 +46,21 @@ pub struct SelectOptions {
     pub progress: bool,
     /// Divide χ² differences by the overdispersion ĉ in the criterion ([`criterion_change`]).
     pub overdispersion: bool,
+    /// Accept an effect only if it also predicts each left-out group of calibration observations
+    /// (each test's stds, the periods) better, from the others ([`cv_chi2`]).
+    pub cross_validate: bool,
 }
 
 impl Default for SelectOptions {
     fn default() -> Self {
-        SelectOptions { fits_per_round: 2, max_effects: 6, alias_threshold: 0.9, progress: false, overdispersion: true }
+        SelectOptions {
+            fits_per_round: 2,
+            max_effects: 6,
+            alias_threshold: 0.9,
+            progress: false,
+            overdispersion: true,
+            cross_validate: true,
+        }
     }
 }
 
@@ -344,7 +361,7 @@ impl Ctx<'_, '_> {
 }
 
 /// A fitted trial model: its free parameters, state and evaluation.
-type Trial = (Vec<Free>, State, Evaluation);
+type Trial = (Vec<Free>, State, Evaluation, Option<DMatrix<f64>>);
 
 fn k_of(effects: &[Effect], chosen: &[usize]) -> usize {
     chosen.iter().map(|&e| effects[e].dof()).sum()
@@ -386,6 +403,8 @@ pub fn select_confirmed(
     let mut free: Vec<Free> = Vec::new();
     let mut last_is_final = false;
     let mut unconfirmed: Vec<(usize, String)> = Vec::new();
+    let mut cur_jac: Option<DMatrix<f64>> = None;
+    let (folds, fold_names) = prob.folds();
     let mut confirmed_chi2 = match confirm {
         Some(c) => Some(c(&off)?),
         None => None,
@@ -410,18 +429,18 @@ pub fn select_confirmed(
                 let mut tids = ids.clone();
                 tids.push(b);
                 let r = if tids.iter().any(|&e| !effects[e].is_switch()) {
-                    ctx.joint(&trial, &tids).map(|(f, r)| (f, r.state, r.eval))
+                    ctx.joint(&trial, &tids).map(|(f, r)| (f, r.state, r.eval, Some(r.jacobian)))
                 } else {
-                    prob.evaluate(&trial).map(|ev| (Vec::new(), trial.clone(), ev))
+                    prob.evaluate(&trial).map(|ev| (Vec::new(), trial.clone(), ev, None))
                 };
                 (i, r)
             })
             .collect();
-        let mut fitted: Vec<(usize, Vec<Free>, State, Evaluation)> = Vec::new();
+        let mut fitted: Vec<(usize, Vec<Free>, State, Evaluation, Option<DMatrix<f64>>)> = Vec::new();
         for (i, r) in fits {
             let b = entries[i].effect;
             match r {
-                Ok((f, s, ev)) => {
+                Ok((f, s, ev, jac)) => {
                     entries[i].fitted = Some(eval.chi2() - ev.chi2());
                     entries[i].params = s[b].clone().unwrap_or_default();
                     ctx.say(&format!(
@@ -431,7 +450,7 @@ pub fn select_confirmed(
                         eval.chi2(),
                         ev.chi2()
                     ));
-                    fitted.push((i, f, s, ev));
+                    fitted.push((i, f, s, ev, jac));
                 }
                 Err(e) => notes.push(format!("fit with {} failed: {e}", effects[b].name)),
             }
@@ -439,7 +458,7 @@ pub fn select_confirmed(
         fitted.sort_by(|a, b| a.3.chi2().total_cmp(&b.3.chi2()));
         // The best fit that lowers the criterion on the fit model and, with a confirming
         // (reporting) model, there too; a winner that is not confirmed gives way to the next.
-        for (i, tfree, tstate, teval) in fitted {
+        for (i, tfree, tstate, teval, tjac) in fitted {
             let b = entries[i].effect;
             let mut tids = ids.clone();
             tids.push(b);
@@ -458,6 +477,28 @@ pub fn select_confirmed(
                     round.winner = Some((b, d_ebic, false));
                 }
                 break;
+            }
+            if ctx.opts.cross_validate && folds.iter().max().is_some_and(|m| *m > 0) {
+                let cv_cur = cv_chi2(&eval.r, cur_jac.as_ref(), effects, &free, &folds);
+                let cv_new = cv_chi2(&teval.r, tjac.as_ref(), effects, &tfree, &folds);
+                if cv_new >= cv_cur {
+                    ctx.say(&format!(
+                        "round {}: {} predicts the left-out groups worse (cross-validated χ² {cv_cur:.1} → {cv_new:.1}): rejected",
+                        rounds.len() + 1,
+                        effects[b].name
+                    ));
+                    unconfirmed.push((
+                        b,
+                        format!(
+                            "fails cross-validation: ΔEBIC {d_ebic:+.1}, but with each group ({}) left out in turn and predicted from the others the χ² of the left-out groups goes {cv_cur:.1} → {cv_new:.1}",
+                            fold_names.join(", ")
+                        ),
+                    ));
+                    if round.winner.is_none() {
+                        round.winner = Some((b, d_ebic, false));
+                    }
+                    continue;
+                }
             }
             let mut d_confirm = None;
             if let (Some(conf), Some(cur)) = (confirm, confirmed_chi2) {
@@ -504,6 +545,7 @@ pub fn select_confirmed(
             state = tstate;
             eval = teval;
             free = tfree;
+            cur_jac = tjac;
             accepted = true;
             break;
         }
@@ -554,6 +596,39 @@ pub fn select_confirmed(
         confirmed_chi2: confirmed_nominal.zip(confirmed_chi2),
         jacobian,
     })
+}
+
+/// Linearised leave-one-group-out χ²: for each fold f of the calibration residuals, the model's
+/// parameters refitted without f by one Newton step from the joint optimum,
+/// δ_f = (H − J_fᵀJ_f)⁻¹ J_fᵀ r_f with H = JᵀJ + diag σ_prior⁻² (the least-squares influence of
+/// the fold), and the fold's residuals predicted as r_f + J_f δ_f; the sum of their squares over
+/// all folds. Without fitted parameters (or Jacobian) it is χ² itself. `folds[i]` is the fold of
+/// calibration residual i.
+pub fn cv_chi2(r: &[f64], jac: Option<&DMatrix<f64>>, effects: &[Effect], free: &[Free], folds: &[usize]) -> f64 {
+    let chi2: f64 = r.iter().map(|x| x * x).sum();
+    let Some(j) = jac.filter(|j| j.ncols() == free.len() && j.nrows() == r.len() && !free.is_empty()) else {
+        return chi2;
+    };
+    let k = free.len();
+    let mut h = j.transpose() * j;
+    for (i, f) in free.iter().enumerate() {
+        h[(i, i)] += effects[f.effect].params[f.param].prior_sigma.powi(-2);
+    }
+    let n_folds = folds.iter().max().map_or(0, |m| m + 1);
+    let mut total = 0.0;
+    for fold in 0..n_folds {
+        let rows: Vec<usize> = (0..r.len()).filter(|&i| folds[i] == fold).collect();
+        let jf = DMatrix::from_fn(rows.len(), k, |a, c| j[(rows[a], c)]);
+        let rf = nalgebra::DVector::from_iterator(rows.len(), rows.iter().map(|&i| r[i]));
+        let hf = &h - jf.transpose() * &jf;
+        let pred = match hf.clone().cholesky() {
+            Some(ch) => &rf + &jf * ch.solve(&(jf.transpose() * &rf)),
+            // The other groups do not determine the parameters: no prediction beyond the fit.
+            None => rf.clone(),
+        };
+        total += pred.norm_squared();
+    }
+    total
 }
 
 fn rejections(

@@ -35,6 +35,17 @@ pub struct Args {
     /// Plain EBIC: do not divide χ² changes by the overdispersion of the larger model.
     #[arg(long)]
     pub plain_ebic: bool,
+    /// Accept effects without the leave-one-group-out cross-validation check.
+    #[arg(long)]
+    pub no_cross_validation: bool,
+    /// Fit without subtracting the nominal reporting-minus-fit-grid offset, and accept effects
+    /// without confirming them on the reporting model (the behaviour before issue 11).
+    #[arg(long)]
+    pub no_confirmation: bool,
+    /// Keep the stated uncertainty of periods read from peaks (default: replace it by the
+    /// identification uncertainty from the nominal model's half-power width and resolution).
+    #[arg(long)]
+    pub stated_peak_uncertainty: bool,
     /// Most effects to add.
     #[arg(long, default_value_t = 6)]
     pub max_effects: usize,
@@ -113,6 +124,10 @@ pub fn run(args: &Args) -> Result<()> {
     input.holdout = args.holdout.iter().map(|h| Filter::parse(h)).collect::<Result<_>>()?;
     input.select.max_effects = args.max_effects;
     input.select.overdispersion = !args.plain_ebic;
+    input.select.cross_validate = !args.no_cross_validation;
+    input.offset_correction = !args.no_confirmation;
+    input.confirm = !args.no_confirmation;
+    input.peak_identification = !args.stated_peak_uncertainty;
     input.comparisons = args.compare.iter().map(|c| parse_compare(c)).collect::<Result<_>>()?;
     for r in &args.reference {
         let (name, file) =

@@ -9,6 +9,7 @@
 use crate::support::calibrate::{found, names, setup};
 use floatbridge::calibrate::convert::synthesize;
 use floatbridge::calibrate::evaluate::{Evaluator, Grid};
+use floatbridge::calibrate::residual::log_error;
 use floatbridge::calibrate::{self, Filter, Input, Observation, Setup};
 use floatbridge::statistics::sea_response::DragOptions;
 
@@ -58,24 +59,10 @@ fn report_and_check(seed: u64, noise: f64, stated: f64, r: &floatbridge::calibra
     assert_eq!(r.error_before.chi2, r.error_after.chi2);
 }
 
-/// The case. Without the offset and the confirmation (the defect), the fit grid's own
-/// bias is accepted as an effect; with them, nothing is.
+/// The case (3 % noise, 7 % stated).
 #[test]
 fn nominal_data_add_no_effect_noise_3_stated_7() {
-    let s = setup(&[]);
-    let obs = data(&s, &[], 1, 0.03, 0.07);
-    let mut old = default_input(s.clone(), obs.clone());
-    old.offset_correction = false;
-    old.confirm = false;
-    let r_old = calibrate::calibrate(&old).expect("calibration runs");
-    eprintln!(
-        "without offset and confirmation: effects {:?}, reporting-grid χ² {:.2} -> {:.2}",
-        names(&r_old),
-        r_old.error_before.chi2,
-        r_old.error_after.chi2
-    );
-    let r = calibrate::calibrate(&default_input(s, obs)).expect("calibration runs");
-    report_and_check(1, 0.03, 0.07, &r);
+    assert_nothing_added(1, 0.03, 0.07);
 }
 
 #[test]
@@ -113,19 +100,22 @@ fn fit_grid_offset_reproduces_the_reporting_grid_at_the_nominal_model() {
     let off = vec![None];
     let f = fine.evaluate(&off, &all).expect("fine values");
     let c = coarse.evaluate(&off, &all).expect("coarse values");
-    let bias = f.iter().zip(&c).map(|(a, b)| (a / b).ln().abs()).fold(0.0, f64::max);
-    eprintln!("largest nominal fine/coarse log difference {bias:.2e}");
+    // Differences in the residuals' own scale (log of value + instrument floor).
+    let diff = |a: &[f64], b: &[f64]| {
+        obs.iter()
+            .zip(a.iter().zip(b))
+            .map(|(o, (x, y))| (log_error(o, *x) - log_error(o, *y)).abs())
+            .fold(0.0, f64::max)
+    };
+    eprintln!("largest nominal fine/coarse log difference {:.2e}", diff(&f, &c));
     coarse.set_reference(&f, &c);
     let c2 = coarse.evaluate(&off, &all).expect("corrected values");
-    for (a, b) in f.iter().zip(&c2) {
-        assert!((a / b - 1.0).abs() < 1e-12, "{a} vs {b}");
-    }
+    assert!(diff(&f, &c2) < 1e-9, "corrected nominal differs by {}", diff(&f, &c2));
     // With the drag doubled, the corrected coarse model follows the fine one to a small fraction of
     // the effect itself.
     let on = vec![Some(vec![2.0])];
     let (f2, c3) = (fine.evaluate(&on, &all).expect("fine"), coarse.evaluate(&on, &all).expect("coarse"));
-    let effect = f2.iter().zip(&f).map(|(a, b)| (a / b).ln().abs()).fold(0.0, f64::max);
-    let left = f2.iter().zip(&c3).map(|(a, b)| (a / b).ln().abs()).fold(0.0, f64::max);
+    let (effect, left) = (diff(&f2, &f), diff(&f2, &c3));
     eprintln!("drag ×2: effect {effect:.3}, corrected coarse − fine {left:.2e}");
     assert!(effect > 0.05, "drag ×2 changes the stds by {effect}");
     assert!(left < 0.1 * effect, "left {left} of effect {effect}");

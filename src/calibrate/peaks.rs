@@ -1,0 +1,284 @@
+//! Periods read from peaks, like with like (issue 11 §2.3).
+//!
+//! Table 5's periods other than Y2 (a decay test) were read from peaks of test 532: the
+//! vertical and torsional ones from the displacement and rotation RAOs (paper Fig. 5, "RAOs
+//! based on long-crested irregular waves"), Y3 from the response spectra (§4.1). The model's
+//! value of such an observation is therefore the peak of the same quantity in the same test: the
+//! RAO estimate S_r(ω)/S_η(ω) for Z and RX modes, the response spectrum S_r(ω) for Y modes, summed
+//! over the girder positions Pos1–Pos5 of the mode's direction (ZG, RXG, YG), the peak taken as
+//! the local maximum nearest the labelled mode's damped pole (parabolic refinement on the grid).
+//!
+//! Identification uncertainty of a peak reading (one σ, in ω), from the peak's half-power width
+//! Δω (the full width where the curve is above half its peak value; where a neighbouring peak
+//! intervenes before half power is reached, twice the distance to the valley on that side) and
+//! the spectral resolution δω of the measured estimate:
+//!
+//!   σ_ω² = (Δω/4)² + δω²/12,
+//!
+//! i.e. a broad peak can be placed to within about a quarter of its half-power width (half its
+//! half-width: overlapping modes with 15–20 % damping shift the apparent maximum by that much),
+//! and a resolution cell contributes its uniform-distribution variance. δω = 2π·[`SEGMENTS`]/T
+//! for a record of duration T averaged over [`SEGMENTS`] segments (an assumption: the paper
+//! does not state how its spectra were estimated). σ_T = T_peak σ_ω/ω_peak. The reading's own
+//! accuracy ([`READING`] of T) is added in quadrature.
+
+use super::evaluate::{find_mode, modes_for_labels, std_analysis};
+use super::measured::{Kind, Observation, parse_label};
+use crate::error::{Error, Result};
+use crate::frequency::response::Quantity;
+use crate::statistics::sea_response::DragOptions;
+use crate::structure::Bridge;
+use crate::waves::SeaStates;
+use std::f64::consts::TAU;
+
+/// Segments assumed in the measured spectral estimate (Welch averaging).
+pub const SEGMENTS: f64 = 16.0;
+/// Relative accuracy of reading a period off a plotted peak.
+pub const READING: f64 = 0.01;
+
+/// A peak read from a curve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Peak {
+    /// Frequency of the maximum [rad/s] and its period [s].
+    pub omega: f64,
+    pub period: f64,
+    /// Half-power width [rad/s] (see the module doc for an unresolved side).
+    pub half_power_width: f64,
+    /// Both half-power points found without a neighbouring peak in between.
+    pub resolved: bool,
+}
+
+impl Peak {
+    /// One-σ identification uncertainty of the period [s] for a record of `duration_s`.
+    pub fn period_sigma(&self, duration_s: f64) -> f64 {
+        let d_omega = TAU * SEGMENTS / duration_s;
+        let s_omega = ((self.half_power_width / 4.0).powi(2) + d_omega * d_omega / 12.0).sqrt();
+        (self.period * s_omega / self.omega).hypot(READING * self.period)
+    }
+}
+
+/// The local maximum of `curve` on `omegas` nearest `guess` (in ln ω), refined by a parabola
+/// through its neighbours, with its half-power width. `None` without an interior maximum.
+pub fn read_peak(omegas: &[f64], curve: &[f64], guess: f64) -> Option<Peak> {
+    let n = omegas.len().min(curve.len());
+    let maxima: Vec<usize> = (1..n.saturating_sub(1))
+        .filter(|&i| curve[i] > 0.0 && curve[i] >= curve[i - 1] && curve[i] > curve[i + 1])
+        .collect();
+    let i =
+        *maxima.iter().min_by(|&&a, &&b| (omegas[a] / guess).ln().abs().total_cmp(&(omegas[b] / guess).ln().abs()))?;
+    let (y0, y1, y2) = (curve[i - 1], curve[i], curve[i + 1]);
+    let h = omegas[i + 1] - omegas[i];
+    let den = y0 - 2.0 * y1 + y2;
+    let shift = if den < 0.0 { (0.5 * (y0 - y2) / den).clamp(-0.5, 0.5) } else { 0.0 };
+    let omega = omegas[i] + shift * h;
+    let top = y1 - 0.25 * (y0 - y2) * shift;
+    let half = 0.5 * top;
+    let side = |step: isize| -> (f64, bool) {
+        let mut j = i as isize;
+        loop {
+            let k = j + step;
+            if k < 0 || k >= n as isize {
+                return ((omegas[j as usize] - omega).abs(), false);
+            }
+            let (a, b) = (curve[j as usize], curve[k as usize]);
+            if b <= half {
+                let t = (a - half) / (a - b);
+                let w = omegas[j as usize] + t * (omegas[k as usize] - omegas[j as usize]);
+                return ((w - omega).abs(), true);
+            }
+            if b > a {
+                // A neighbouring peak rises before half power: the valley bounds this side.
+                return (2.0 * (omegas[j as usize] - omega).abs(), false);
+            }
+            j = k;
+        }
+    };
+    let ((lo, ok_lo), (hi, ok_hi)) = (side(-1), side(1));
+    Some(Peak { omega, period: TAU / omega, half_power_width: lo + hi, resolved: ok_lo && ok_hi })
+}
+
+/// The girder quantity a mode type is read from.
+fn quantity_of(label: &str) -> Option<(Quantity, bool)> {
+    match parse_label(label)?.0 {
+        "Z" => Some((Quantity::ZG, true)),
+        "RX" => Some((Quantity::RXG, true)),
+        "Y" => Some((Quantity::YG, false)),
+        _ => None,
+    }
+}
+
+/// True for a period read from a peak (a test is named) rather than a decay test.
+pub fn is_peak(o: &Observation) -> bool {
+    o.kind == Kind::Period && !o.case.is_empty()
+}
+
+/// The model's peak readings for the period observations `members` of test `case` (all read
+/// from that test; see the module doc).
+pub fn readings(
+    bridge: &Bridge,
+    seas: &SeaStates,
+    n_modes: usize,
+    case: &str,
+    offset_deg: f64,
+    members: &[&Observation],
+    drag: &DragOptions,
+) -> Result<Vec<Peak>> {
+    let labels: Vec<&str> = members.iter().map(|o| o.label.as_str()).collect();
+    let modes = modes_for_labels(bridge, n_modes, true, &labels)?;
+    let positions: Vec<String> =
+        (1..=5).map(|i| format!("Pos{i}")).filter(|p| bridge.named_node(p).is_some()).collect();
+    let mut probes: Vec<Observation> = Vec::new();
+    for q in [Quantity::YG, Quantity::ZG, Quantity::RXG] {
+        for p in &positions {
+            probes.push(Observation {
+                kind: Kind::Std,
+                case: case.into(),
+                response: Some(q),
+                position: p.clone(),
+                label: String::new(),
+                direction_deg: None,
+                period_s: None,
+                value: 1.0,
+                uncertainty: 1.0,
+                unit: String::new(),
+                source: "peak reading".into(),
+            });
+        }
+    }
+    let refs: Vec<&Observation> = probes.iter().collect();
+    let r = std_analysis(bridge, seas, case, offset_deg, &refs, drag)?;
+    let wave_max = r.wave_spectrum.iter().copied().fold(0.0, f64::max);
+    let curve = |q: Quantity, rao: bool| -> Vec<f64> {
+        (0..r.omegas.len())
+            .map(|k| {
+                let s: f64 =
+                    probes.iter().zip(&r.spectra).filter(|(o, _)| o.response == Some(q)).map(|(_, sp)| sp[k]).sum();
+                if !rao {
+                    s
+                } else if r.wave_spectrum[k] > 1e-4 * wave_max {
+                    s / r.wave_spectrum[k]
+                } else {
+                    0.0
+                }
+            })
+            .collect()
+    };
+    members
+        .iter()
+        .map(|o| {
+            let (q, rao) = quantity_of(&o.label)
+                .ok_or_else(|| Error::input(&o.source, "label", format!("no peak quantity for mode `{}`", o.label)))?;
+            let (m, _) = find_mode(&modes, &o.label, o.value).ok_or_else(|| {
+                Error::input(
+                    &o.source,
+                    "label",
+                    format!("no mode of type {} among the first {} modes", o.label, modes.len()),
+                )
+            })?;
+            read_peak(&r.omegas, &curve(q, rao), TAU / m.damped_period)
+                .ok_or_else(|| Error::Numerical(format!("no {} peak near mode {} in test {case}", q.name(), o.label)))
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// |H|² of a single-degree-of-freedom oscillator: ω_n = 1, damping ratio ζ.
+    fn sdof(omegas: &[f64], zeta: f64) -> Vec<f64> {
+        omegas.iter().map(|w| 1.0 / ((1.0 - w * w).powi(2) + (2.0 * zeta * w).powi(2))).collect()
+    }
+
+    #[test]
+    fn peak_and_half_power_width_of_an_oscillator() {
+        let omegas: Vec<f64> = (0..400).map(|i| 0.3 + 1.4 * i as f64 / 399.0).collect();
+        for zeta in [0.02, 0.05, 0.15] {
+            let p = read_peak(&omegas, &sdof(&omegas, zeta), 0.9).expect("peak");
+            // Peak of |H|² at ω_n √(1 − 2ζ²); half-power width ≈ 2ζ ω_n for light damping.
+            let expect = (1.0 - 2.0 * zeta * zeta).sqrt();
+            assert!((p.omega - expect).abs() < 2e-3, "ζ {zeta}: peak {} vs {expect}", p.omega);
+            assert!((p.half_power_width / (2.0 * zeta) - 1.0).abs() < 0.1, "ζ {zeta}: width {}", p.half_power_width);
+            assert!(p.resolved);
+        }
+        // A broader peak is identified less precisely.
+        let narrow = read_peak(&omegas, &sdof(&omegas, 0.02), 1.0).expect("peak").period_sigma(10800.0);
+        let broad = read_peak(&omegas, &sdof(&omegas, 0.15), 1.0).expect("peak").period_sigma(10800.0);
+        assert!(broad > 3.0 * narrow, "{broad} vs {narrow}");
+    }
+
+    #[test]
+    fn nearest_of_two_peaks_and_an_unresolved_side() {
+        let omegas: Vec<f64> = (0..600).map(|i| 0.3 + 1.7 * i as f64 / 599.0).collect();
+        let a = sdof(&omegas, 0.1);
+        let b: Vec<f64> = omegas.iter().map(|w| w / 1.25).collect();
+        let b = sdof(&b, 0.1);
+        let sum: Vec<f64> = a.iter().zip(&b).map(|(x, y)| x + y).collect();
+        let p1 = read_peak(&omegas, &sum, 0.95).expect("first");
+        let p2 = read_peak(&omegas, &sum, 1.3).expect("second");
+        assert!((p1.omega - 1.0).abs() < 0.05 && (p2.omega - 1.25).abs() < 0.05, "{} {}", p1.omega, p2.omega);
+        assert!(!p1.resolved || !p2.resolved);
+        assert!(read_peak(&omegas, &vec![1.0; omegas.len()], 1.0).is_none());
+    }
+}
+
+/// A period observation read from a peak, with the identification uncertainty derived at the
+/// nominal model.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct PeakReport {
+    pub label: String,
+    pub case: String,
+    pub measured: f64,
+    /// Uncertainty stated in the measured file [s].
+    pub stated_sigma: f64,
+    /// Derived identification uncertainty used instead [s] (module doc).
+    pub sigma: f64,
+    /// The nominal model's peak [s] and its half-power width [rad/s].
+    pub model_peak: f64,
+    pub half_power_width: f64,
+    pub resolved: bool,
+}
+
+/// Replaces the uncertainty of every period read from a peak by the identification uncertainty
+/// of the nominal model's peak of the same reading (evaluated with the model of `setup` and the
+/// drag options `drag`); the measured peak is assumed as broad as the model's. Returns the
+/// observations and one report per peak observation.
+pub fn with_identification(
+    setup: &super::evaluate::Setup,
+    extra: &[String],
+    obs: &[Observation],
+    drag: &DragOptions,
+) -> Result<(Vec<Observation>, Vec<PeakReport>)> {
+    let mut out = obs.to_vec();
+    let mut reports = Vec::new();
+    let mut cases: Vec<&str> = obs.iter().filter(|o| is_peak(o)).map(|o| o.case.as_str()).collect();
+    cases.sort_unstable();
+    cases.dedup();
+    if cases.is_empty() {
+        return Ok((out, reports));
+    }
+    let bridge = Bridge::build(&setup.load(extra)?)?;
+    for case in cases {
+        let idx: Vec<usize> = (0..obs.len()).filter(|&i| is_peak(&obs[i]) && obs[i].case == case).collect();
+        let members: Vec<&Observation> = idx.iter().map(|&i| &obs[i]).collect();
+        let peaks = readings(&bridge, &setup.seastates, setup.n_modes, case, 0.0, &members, drag)?;
+        let duration = setup.seastates.case(case)?.duration_s;
+        for (&i, p) in idx.iter().zip(&peaks) {
+            let o = &obs[i];
+            // The relative uncertainty of the model's reading, applied to the measured period.
+            let sigma = p.period_sigma(duration) / p.period * o.value;
+            reports.push(PeakReport {
+                label: o.label.clone(),
+                case: case.to_string(),
+                measured: o.value,
+                stated_sigma: o.uncertainty,
+                sigma,
+                model_peak: p.period,
+                half_power_width: p.half_power_width,
+                resolved: p.resolved,
+            });
+            out[i].uncertainty = sigma;
+        }
+    }
+    Ok((out, reports))
+}
