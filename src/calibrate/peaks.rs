@@ -6,7 +6,10 @@
 //! value of such an observation is therefore the peak of the same quantity in the same test: the
 //! RAO estimate S_r(ω)/S_η(ω) for Z and RX modes, the response spectrum S_r(ω) for Y modes, summed
 //! over the girder positions Pos1–Pos5 of the mode's direction (ZG, RXG, YG), the peak taken as
-//! the local maximum nearest the labelled mode's damped pole (parabolic refinement on the grid).
+//! the local maximum nearest the labelled mode's damped pole within a factor [`WINDOW`] in ω
+//! (parabolic refinement on the grid). Where the model's curve has no local maximum there (a
+//! heavily damped mode seen only as a shoulder), the reading is the pole itself with the pole's
+//! half-power width 2ζω_d, and the report says the model shows no peak.
 //!
 //! Identification uncertainty of a peak reading (one σ, in ω), from the peak's half-power width
 //! Δω (the full width where the curve is above half its peak value; where a neighbouring peak
@@ -46,7 +49,13 @@ pub struct Peak {
     pub half_power_width: f64,
     /// Both half-power points found without a neighbouring peak in between.
     pub resolved: bool,
+    /// A local maximum was found within [`WINDOW`] of the mode; false: the curve shows no peak
+    /// there and the reading is the pole itself (width 2ζω_d of the pole).
+    pub visible: bool,
 }
+
+/// Largest ratio between a peak's frequency and the labelled mode's pole frequency.
+pub const WINDOW: f64 = 1.25;
 
 impl Peak {
     /// One-σ identification uncertainty of the period [s] for a record of `duration_s`.
@@ -57,12 +66,14 @@ impl Peak {
     }
 }
 
-/// The local maximum of `curve` on `omegas` nearest `guess` (in ln ω), refined by a parabola
-/// through its neighbours, with its half-power width. `None` without an interior maximum.
+/// The local maximum of `curve` on `omegas` nearest `guess` (in ln ω, within a factor
+/// [`WINDOW`]), refined by a parabola through its neighbours, with its half-power width. `None`
+/// without an interior maximum in the window.
 pub fn read_peak(omegas: &[f64], curve: &[f64], guess: f64) -> Option<Peak> {
     let n = omegas.len().min(curve.len());
     let maxima: Vec<usize> = (1..n.saturating_sub(1))
         .filter(|&i| curve[i] > 0.0 && curve[i] >= curve[i - 1] && curve[i] > curve[i + 1])
+        .filter(|&i| (omegas[i] / guess).ln().abs() <= WINDOW.ln())
         .collect();
     let i =
         *maxima.iter().min_by(|&&a, &&b| (omegas[a] / guess).ln().abs().total_cmp(&(omegas[b] / guess).ln().abs()))?;
@@ -94,7 +105,7 @@ pub fn read_peak(omegas: &[f64], curve: &[f64], guess: f64) -> Option<Peak> {
         }
     };
     let ((lo, ok_lo), (hi, ok_hi)) = (side(-1), side(1));
-    Some(Peak { omega, period: TAU / omega, half_power_width: lo + hi, resolved: ok_lo && ok_hi })
+    Some(Peak { omega, period: TAU / omega, half_power_width: lo + hi, resolved: ok_lo && ok_hi, visible: true })
 }
 
 /// The girder quantity a mode type is read from.
@@ -175,51 +186,16 @@ pub fn readings(
                     format!("no mode of type {} among the first {} modes", o.label, modes.len()),
                 )
             })?;
-            read_peak(&r.omegas, &curve(q, rao), TAU / m.damped_period)
-                .ok_or_else(|| Error::Numerical(format!("no {} peak near mode {} in test {case}", q.name(), o.label)))
+            let w = TAU / m.damped_period;
+            Ok(read_peak(&r.omegas, &curve(q, rao), w).unwrap_or(Peak {
+                omega: w,
+                period: m.damped_period,
+                half_power_width: 2.0 * m.damping_ratio * w,
+                resolved: false,
+                visible: false,
+            }))
         })
         .collect()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// |H|² of a single-degree-of-freedom oscillator: ω_n = 1, damping ratio ζ.
-    fn sdof(omegas: &[f64], zeta: f64) -> Vec<f64> {
-        omegas.iter().map(|w| 1.0 / ((1.0 - w * w).powi(2) + (2.0 * zeta * w).powi(2))).collect()
-    }
-
-    #[test]
-    fn peak_and_half_power_width_of_an_oscillator() {
-        let omegas: Vec<f64> = (0..400).map(|i| 0.3 + 1.4 * i as f64 / 399.0).collect();
-        for zeta in [0.02, 0.05, 0.15] {
-            let p = read_peak(&omegas, &sdof(&omegas, zeta), 0.9).expect("peak");
-            // Peak of |H|² at ω_n √(1 − 2ζ²); half-power width ≈ 2ζ ω_n for light damping.
-            let expect = (1.0 - 2.0 * zeta * zeta).sqrt();
-            assert!((p.omega - expect).abs() < 2e-3, "ζ {zeta}: peak {} vs {expect}", p.omega);
-            assert!((p.half_power_width / (2.0 * zeta) - 1.0).abs() < 0.1, "ζ {zeta}: width {}", p.half_power_width);
-            assert!(p.resolved);
-        }
-        // A broader peak is identified less precisely.
-        let narrow = read_peak(&omegas, &sdof(&omegas, 0.02), 1.0).expect("peak").period_sigma(10800.0);
-        let broad = read_peak(&omegas, &sdof(&omegas, 0.15), 1.0).expect("peak").period_sigma(10800.0);
-        assert!(broad > 3.0 * narrow, "{broad} vs {narrow}");
-    }
-
-    #[test]
-    fn nearest_of_two_peaks_and_an_unresolved_side() {
-        let omegas: Vec<f64> = (0..600).map(|i| 0.3 + 1.7 * i as f64 / 599.0).collect();
-        let a = sdof(&omegas, 0.1);
-        let b: Vec<f64> = omegas.iter().map(|w| w / 1.25).collect();
-        let b = sdof(&b, 0.1);
-        let sum: Vec<f64> = a.iter().zip(&b).map(|(x, y)| x + y).collect();
-        let p1 = read_peak(&omegas, &sum, 0.95).expect("first");
-        let p2 = read_peak(&omegas, &sum, 1.3).expect("second");
-        assert!((p1.omega - 1.0).abs() < 0.05 && (p2.omega - 1.25).abs() < 0.05, "{} {}", p1.omega, p2.omega);
-        assert!(!p1.resolved || !p2.resolved);
-        assert!(read_peak(&omegas, &vec![1.0; omegas.len()], 1.0).is_none());
-    }
 }
 
 /// A period observation read from a peak, with the identification uncertainty derived at the
@@ -237,6 +213,8 @@ pub struct PeakReport {
     pub model_peak: f64,
     pub half_power_width: f64,
     pub resolved: bool,
+    /// The model shows a peak near the mode (false: no local maximum, the pole is used).
+    pub visible: bool,
 }
 
 /// Replaces the uncertainty of every period read from a peak by the identification uncertainty
@@ -276,6 +254,7 @@ pub fn with_identification(
                 model_peak: p.period,
                 half_power_width: p.half_power_width,
                 resolved: p.resolved,
+                visible: p.visible,
             });
             out[i].uncertainty = sigma;
         }

@@ -679,7 +679,13 @@ impl Report {
                 p.sigma,
                 p.model_peak,
                 p.half_power_width,
-                if p.resolved { "yes" } else { "no (valley)" },
+                if !p.visible {
+                    "no peak in the model: pole used"
+                } else if p.resolved {
+                    "yes"
+                } else {
+                    "no (valley)"
+                },
                 (p.model_peak - p.measured) / p.sigma
             );
         }

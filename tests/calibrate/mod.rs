@@ -1,10 +1,12 @@
 //! Integration tests of the `calibrate` stage.
 
 mod cli;
+mod conflicts;
 mod damping;
 mod direction;
 mod fit_grid;
 mod gauges;
 mod measured;
 mod nominal;
+mod peaks;
 mod pontoon;
