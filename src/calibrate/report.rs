@@ -690,6 +690,40 @@ impl Report {
             );
         }
         s.push('\n');
+        let mut agree = Vec::new();
+        for p in &self.peak_periods {
+            let z = (p.model_peak - p.measured) / p.sigma;
+            let pct = 100.0 * (p.model_peak / p.measured - 1.0);
+            if !p.visible {
+                let _ = writeln!(
+                    s,
+                    "- {}: the nominal model shows no peak near this mode in test {} (its pole, {:.2} s, is heavily damped: half-power width {:.3} rad/s); the measured peak at {:.2} s is {:+.1} % and {:+.1} σ from the pole, so as a peak reading it carries σ = {:.2} s ({:.0} % of the period).",
+                    p.label,
+                    p.case,
+                    p.model_peak,
+                    p.half_power_width,
+                    p.measured,
+                    -pct,
+                    -z,
+                    p.sigma,
+                    100.0 * p.sigma / p.measured
+                );
+            } else {
+                let _ = writeln!(
+                    s,
+                    "- {}: model peak {:.2} s against the measured {:.2} s ({:+.1} %, {:+.1} σ with σ = {:.2} s).",
+                    p.label, p.model_peak, p.measured, pct, z, p.sigma
+                );
+            }
+            if z.abs() <= 2.0 {
+                agree.push(p.label.clone());
+            }
+        }
+        let _ = writeln!(
+            s,
+            "\nWithin 2 σ of the nominal model's reading: {}.\n",
+            if agree.is_empty() { "none".to_string() } else { agree.join(", ") }
+        );
     }
 
     fn md_groups(&self, s: &mut String) {
