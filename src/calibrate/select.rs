@@ -436,7 +436,7 @@ pub fn select_confirmed(
                 (i, r)
             })
             .collect();
-        let mut fitted: Vec<(usize, Vec<Free>, State, Evaluation, Option<DMatrix<f64>>)> = Vec::new();
+        let mut fitted: Vec<(usize, Trial)> = Vec::new();
         for (i, r) in fits {
             let b = entries[i].effect;
             match r {
@@ -450,15 +450,15 @@ pub fn select_confirmed(
                         eval.chi2(),
                         ev.chi2()
                     ));
-                    fitted.push((i, f, s, ev, jac));
+                    fitted.push((i, (f, s, ev, jac)));
                 }
                 Err(e) => notes.push(format!("fit with {} failed: {e}", effects[b].name)),
             }
         }
-        fitted.sort_by(|a, b| a.3.chi2().total_cmp(&b.3.chi2()));
+        fitted.sort_by(|a, b| a.1.2.chi2().total_cmp(&b.1.2.chi2()));
         // The best fit that lowers the criterion on the fit model and, with a confirming
         // (reporting) model, there too; a winner that is not confirmed gives way to the next.
-        for (i, tfree, tstate, teval, tjac) in fitted {
+        for (i, (tfree, tstate, teval, tjac)) in fitted {
             let b = entries[i].effect;
             let mut tids = ids.clone();
             tids.push(b);

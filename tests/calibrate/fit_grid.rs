@@ -44,10 +44,10 @@ fn assert_nothing_added(seed: u64, noise: f64, stated: f64) {
     let s = setup(&[]);
     let obs = data(&s, &[], seed, noise, stated);
     let r = calibrate::calibrate(&default_input(s, obs)).expect("calibration runs");
-    report_and_check(seed, noise, stated, &r);
+    report_and_check(seed, noise, stated, r);
 }
 
-fn report_and_check(seed: u64, noise: f64, stated: f64, r: &floatbridge::calibrate::Report) {
+fn report_and_check(seed: u64, noise: f64, stated: f64, r: floatbridge::calibrate::Report) {
     eprintln!(
         "seed {seed}, noise {noise}, stated {stated}: χ² {:.2} (n = {}), effects {:?}, best rejected {:?}",
         r.error_before.chi2,
