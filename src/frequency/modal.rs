@@ -27,6 +27,7 @@ pub type RadiationFn<'a> = dyn Fn(f64) -> Result<(DMatrix<f64>, DMatrix<f64>)> +
 pub struct HydroAttachment<'a> {
     /// Node of each pontoon, in the order of the rows of the radiation matrices.
     pub nodes: Vec<usize>,
+    /// Added mass and radiation damping (A(ω), B(ω)) at ω [rad/s], see [`RadiationFn`].
     pub radiation: &'a RadiationFn<'a>,
     /// Infinite-frequency added mass (6P × 6P), if known.
     pub a_inf: Option<DMatrix<f64>>,
@@ -65,6 +66,7 @@ pub enum Dominant {
 }
 
 impl Dominant {
+    /// Short name used in mode labels: `"Y"`, `"Z"` or `"RX"`.
     pub fn name(&self) -> &'static str {
         match self {
             Dominant::Y => "Y",
@@ -84,13 +86,15 @@ impl Dominant {
 /// One mode of the hydroelastic system.
 #[derive(Debug, Clone)]
 pub struct Mode {
-    /// Undamped natural frequency with A(ω_n) [rad/s] and period [s].
+    /// Undamped natural frequency with A(ω_n) [rad/s].
     pub omega: f64,
+    /// Undamped natural period 2π/ω_n \[s\].
     pub period: f64,
-    /// Period with the starting added mass (A∞) [s].
+    /// Period with the starting added mass (A∞) \[s\].
     pub period_start: f64,
     /// Mode shape over all DOFs (girder frames), mass-normalised.
     pub shape: DVector<f64>,
+    /// Component with the largest share of the modal kinetic energy (see [`Mode::energy`]).
     pub dominant: Dominant,
     /// Number of half waves of the dominant component along the girder.
     pub half_waves: usize,
@@ -102,12 +106,13 @@ pub struct Mode {
     pub potential_damping_ratio: f64,
     /// Structural (Rayleigh) damping ratio.
     pub structural_damping_ratio: f64,
-    /// Damped pole: period 2π/ω_d [s] and damping ratio.
+    /// Damped period 2π/Im λ of the pole λ of the frequency-dependent system \[s\].
     pub damped_period: f64,
+    /// Total damping ratio of the pole, −Re λ / |λ| (potential plus structural).
     pub damping_ratio: f64,
     /// Added-mass iterations used.
     pub iterations: usize,
-    /// Period of the peak of the mode's forced response [s] (filled by
+    /// Period of the peak of the mode's forced response \[s\] (filled by
     /// [`analyse_bridge`] through the frequency-domain solver), if a peak exists.
     pub forced_peak_period: Option<f64>,
 }
@@ -124,13 +129,12 @@ impl FreeSystem {
     fn new(bridge: &Bridge) -> FreeSystem {
         let n = bridge.n_dof();
         let free: Vec<usize> = (0..n).filter(|d| !bridge.fixed.contains(d)).collect();
-        let pick = |bt: &BlockTridiag<f64>| {
-            let d = bt.to_dense();
-            DMatrix::from_fn(free.len(), free.len(), |i, j| d[(free[i], free[j])])
-        };
+        let pick_dense = |d: &DMatrix<f64>| DMatrix::from_fn(free.len(), free.len(), |i, j| d[(free[i], free[j])]);
+        let pick = |bt: &BlockTridiag<f64>| pick_dense(&bt.to_dense());
         let mut k = pick(&bridge.matrices.stiffness());
         k = (&k + k.transpose()) * 0.5;
-        FreeSystem { k, m: pick(&bridge.matrices.mass), c: pick(&bridge.matrices.damping), free }
+        let c = pick_dense(&bridge.matrices.damping_dense());
+        FreeSystem { k, m: pick(&bridge.matrices.mass), c, free }
     }
 
     /// Adds a 6P×6P pontoon matrix into a free-DOF matrix.
@@ -263,7 +267,26 @@ pub fn analyse(bridge: &Bridge, hydro: &HydroAttachment, opts: &ModalOptions) ->
         });
     }
     modes.sort_by(|a, b| b.period.total_cmp(&a.period));
+    unique_labels(&mut modes);
     Ok(modes)
+}
+
+/// Makes the labels unique: when several modes share a dominant direction and half-wave count
+/// (e.g. two `Y5` on a long bridge), the one with the longest period keeps the plain label and
+/// the others get a letter suffix in order of decreasing period: `Y5`, `Y5b`, `Y5c`, ...
+/// (after `z`: `Y5_27`, ...). `modes` must be sorted by decreasing period.
+pub fn unique_labels(modes: &mut [Mode]) {
+    let mut seen: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
+    for m in modes.iter_mut() {
+        let base = format!("{}{}", m.dominant.name(), m.half_waves);
+        let n = seen.entry(base.clone()).or_insert(0);
+        *n += 1;
+        m.label = match *n {
+            1 => base,
+            k if k <= 26 => format!("{base}{}", (b'a' + (k - 1) as u8) as char),
+            k => format!("{base}_{k}"),
+        };
+    }
 }
 
 fn shape_free(sys: &FreeSystem, shape: &DVector<f64>) -> DVector<f64> {

@@ -6,6 +6,9 @@
 //! error naming the file and the key. Any field can be overridden from the command line with
 //! `--set path.to.field=value` (array elements by index, e.g. `pontoons.3.mass=1353`).
 
+pub mod args;
+pub mod limits;
+
 use crate::error::{Error, Result};
 use crate::waves::Depth;
 use serde::{Deserialize, Serialize};
@@ -108,8 +111,10 @@ pub struct Ends {
     pub f_bc: f64,
 }
 
-/// Rayleigh damping C = μ M + λ K of the structure (girder, point masses, pontoon bodies; K is
-/// the elastic stiffness of the girder and end springs, not the hydrostatics).
+/// Structural damping: either Rayleigh, C = μ M + λ K (girder, point masses, pontoon bodies; K
+/// is the elastic stiffness of the girder and end springs, not the hydrostatics), or a constant
+/// modal damping ratio ζ on the structural modes (`structural_ratio`, with μ = λ = 0), see
+/// [`crate::structure::modal_damping`].
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Damping {
@@ -117,7 +122,18 @@ pub struct Damping {
     pub mass_coefficient: f64,
     /// Stiffness-proportional coefficient λ [s].
     pub stiffness_coefficient: f64,
+    /// Constant damping ratio ζ [-] of each of the first `structural_modes` structural modes
+    /// (instead of Rayleigh damping: the two coefficients must then be 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub structural_ratio: Option<f64>,
+    /// Number of structural modes (lowest first) that get `structural_ratio`; higher modes get
+    /// no structural damping. Default 60.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub structural_modes: Option<usize>,
 }
+
+/// Default number of structural modes damped by `damping.structural_ratio`.
+pub const DEFAULT_STRUCTURAL_MODES: usize = 60;
 
 /// Properties shared by all pontoons unless overridden per pontoon.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -327,7 +343,7 @@ pub struct ModelFile {
 impl ModelFile {
     /// Reads a model file, applies `--set` overrides and validates it.
     pub fn load(path: &Path, overrides: &[String]) -> Result<ModelFile> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let text = limits::read_text(path)?;
         let file = path.display().to_string();
         let mut table: toml::Table =
             text.parse().map_err(|e: toml::de::Error| Error::input(&file, "(syntax)", e.to_string()))?;
@@ -415,6 +431,7 @@ impl BridgeModel {
         positive(gd.arc_length, file, "girder.arc_length")?;
         check(gd.z.is_finite(), file, "girder.z", "must be finite")?;
         positive(gd.element_length, file, "girder.element_length")?;
+        self.validate_sizes(file)?;
         positive(gd.f_ei, file, "girder.f_ei")?;
         positive(gd.f_gj, file, "girder.f_gj")?;
         check(
@@ -430,9 +447,64 @@ impl BridgeModel {
         positive(ends.f_bc, file, "ends.f_bc")?;
         non_negative(self.damping.mass_coefficient, file, "damping.mass_coefficient")?;
         non_negative(self.damping.stiffness_coefficient, file, "damping.stiffness_coefficient")?;
+        self.validate_modal_damping(file)?;
         self.validate_pontoons(file)?;
         self.validate_masses(file)?;
         self.validate_analysis(file)
+    }
+
+    /// Counts that set the size of the problem, against [`limits`] (before anything is built).
+    fn validate_sizes(&self, file: &str) -> Result<()> {
+        let gd = &self.girder;
+        let elements = (gd.arc_length / gd.element_length).ceil();
+        let forced = self.pontoons.len() + self.point_masses.len() + 2 * self.gauges.len() + 2 * self.positions.len();
+        let nodes = if elements.is_finite() { elements + 1.0 + forced as f64 } else { f64::INFINITY };
+        check(
+            nodes <= limits::MAX_NODES as f64,
+            file,
+            "girder.element_length",
+            &format!(
+                "{} m on a {} m arc gives about {nodes:.3e} girder nodes, more than the limit of {} (floatbridge::model::limits)",
+                gd.element_length,
+                gd.arc_length,
+                limits::MAX_NODES
+            ),
+        )?;
+        for (field, n) in [
+            ("pontoons", self.pontoons.len()),
+            ("point_masses", self.point_masses.len()),
+            ("gauges", self.gauges.len()),
+            ("positions", self.positions.len()),
+            ("girder.sections", gd.sections.len()),
+        ] {
+            limits::count(n, limits::MAX_ITEMS, "entries").map_err(|m| Error::input(file, field, m))?;
+        }
+        Ok(())
+    }
+
+    fn validate_modal_damping(&self, file: &str) -> Result<()> {
+        let d = &self.damping;
+        if let Some(z) = d.structural_ratio {
+            check(
+                z.is_finite() && (0.0..1.0).contains(&z),
+                file,
+                "damping.structural_ratio",
+                &format!("must be a damping ratio in [0, 1), got {z}"),
+            )?;
+            check(
+                d.mass_coefficient == 0.0 && d.stiffness_coefficient == 0.0,
+                file,
+                "damping.structural_ratio",
+                "is an alternative to Rayleigh damping: set damping.mass_coefficient and damping.stiffness_coefficient to 0",
+            )?;
+        }
+        if let Some(n) = d.structural_modes {
+            check(d.structural_ratio.is_some(), file, "damping.structural_modes", "needs damping.structural_ratio")?;
+            check(n >= 1, file, "damping.structural_modes", "must be at least 1")?;
+            limits::count(n, limits::MAX_MODES, "structural modes")
+                .map_err(|m| Error::input(file, "damping.structural_modes", m))?;
+        }
+        Ok(())
     }
 
     fn on_arc(&self, s: f64) -> bool {
@@ -591,6 +663,8 @@ impl BridgeModel {
             "must be [low, high] with 0 < low < high",
         )?;
         check(a.n_omega >= 2, file, "analysis.n_omega", "must be at least 2")?;
+        limits::count(a.n_omega, limits::MAX_N_OMEGA, "frequencies of the analysis grid")
+            .map_err(|m| Error::input(file, "analysis.n_omega", m))?;
         check(a.direction_offset.is_finite(), file, "analysis.direction_offset", "must be finite")?;
         if let Some(s) = a.residual_spreading {
             positive(s, file, "analysis.residual_spreading")?;
