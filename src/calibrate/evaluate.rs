@@ -118,6 +118,7 @@ pub struct Evaluator<'a> {
     effects: &'a [Effect],
     obs: &'a [Observation],
     grid: Grid,
+    /// The analyses producing the observations.
     pub groups: Vec<Group>,
     /// Observation indices of each group.
     pub members: Vec<Vec<usize>>,

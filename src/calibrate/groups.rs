@@ -35,27 +35,38 @@ const REJECTED_SHOWN: usize = 3;
 /// One group's estimate of one parameter (physical values).
 #[derive(Debug, Clone, Serialize)]
 pub struct GroupEstimate {
+    /// Partition: `kind`, `test` or `response type`.
     pub partition: String,
+    /// Group within it, e.g. `kind=period`, `case=532`, `moments`.
     pub group: String,
+    /// Calibration observations in the group.
     pub n: usize,
+    /// The group's estimate (physical) and its one-σ uncertainty.
     pub value: f64,
+    /// One σ of `value` (physical).
     pub sigma: f64,
     /// Internal value and σ (the scale in which conflicts are judged).
     pub internal: f64,
+    /// One σ of `internal`.
     pub internal_sigma: f64,
 }
 
 /// Two groups of one partition that disagree.
 #[derive(Debug, Clone, Serialize)]
 pub struct Conflict {
+    /// Partition of the two sides.
     pub partition: String,
     /// The group that conflicts (largest deviation from the rest of its partition).
     pub group: String,
+    /// Its estimate (physical).
     pub value: f64,
+    /// One σ of `value`.
     pub sigma: f64,
     /// The rest of the partition: name(s) and weighted-mean value.
     pub others: String,
+    /// Weighted-mean estimate of the rest (physical).
     pub others_value: f64,
+    /// One σ of `others_value`.
     pub others_sigma: f64,
     /// |difference| / combined σ.
     pub z: f64,
@@ -64,12 +75,17 @@ pub struct Conflict {
 /// Per-group estimates of one parameter.
 #[derive(Debug, Clone, Serialize)]
 pub struct ParameterGroups {
+    /// Effect name.
     pub effect: String,
+    /// Parameter name.
     pub parameter: String,
     /// "fitted" (in the final model) or "rejected" (linearised at the nominal model).
     pub status: String,
+    /// Joint value (final model; nominal for a rejected candidate).
     pub joint: f64,
+    /// Per-group estimates.
     pub estimates: Vec<GroupEstimate>,
+    /// Conflicts found (at most one per partition).
     pub conflicts: Vec<Conflict>,
 }
 

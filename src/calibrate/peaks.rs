@@ -42,8 +42,9 @@ pub const READING: f64 = 0.01;
 /// A peak read from a curve.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Peak {
-    /// Frequency of the maximum [rad/s] and its period [s].
+    /// Frequency of the maximum [rad/s].
     pub omega: f64,
+    /// Its period [s].
     pub period: f64,
     /// Half-power width [rad/s] (see the module doc for an unresolved side).
     pub half_power_width: f64,
@@ -202,8 +203,11 @@ pub fn readings(
 /// nominal model.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct PeakReport {
+    /// Mode label.
     pub label: String,
+    /// Test the period was read from.
     pub case: String,
+    /// Measured period [s].
     pub measured: f64,
     /// Uncertainty stated in the measured file [s].
     pub stated_sigma: f64,
@@ -211,7 +215,9 @@ pub struct PeakReport {
     pub sigma: f64,
     /// The nominal model's peak [s] and its half-power width [rad/s].
     pub model_peak: f64,
+    /// Half-power width of the model's peak [rad/s].
     pub half_power_width: f64,
+    /// Both half-power points found.
     pub resolved: bool,
     /// The model shows a peak near the mode (false: no local maximum, the pole is used).
     pub visible: bool,
