@@ -7,9 +7,11 @@
 //! e.g. changing the drag never re-runs the modal analysis. Groups are evaluated in parallel.
 //!
 //! Like with like:
-//! * period: the damped pole period 2π/ω_d of the mode with the observation's label
-//!   ([`crate::frequency::modal::Mode::damped_period`]) — what a decay test measures, and the peak of a
-//!   response spectrum or RAO for a single mode; the undamped eigenperiod is not used.
+//! * period from a decay test (empty `case`): the damped pole period 2π/ω_d of the mode with the
+//!   observation's label ([`crate::frequency::modal::Mode::damped_period`]); the undamped
+//!   eigenperiod is not used.
+//! * period read from a peak of a test (`case` named): the model's peak of the same quantity in
+//!   the same test ([`super::peaks`]).
 //! * std: the standard deviation of the response spectrum in the test's sea state, the direction
 //!   offset by (declared − sea-state) direction; section forces are taken where the gauge sits
 //!   (`positions.force_s`).
@@ -67,15 +69,25 @@ pub type State = Vec<Option<Vec<f64>>>;
 #[derive(Debug, Clone, PartialEq)]
 pub enum Group {
     Modal,
+    /// Periods read from peaks of one test's RAOs / response spectra ([`super::peaks`]).
+    Peak {
+        case: String,
+        offset_deg: f64,
+    },
     Static,
     Rao,
-    Std { case: String, offset_deg: f64, current: bool },
+    Std {
+        case: String,
+        offset_deg: f64,
+        current: bool,
+    },
 }
 
 impl Group {
     pub fn name(&self) -> String {
         match self {
             Group::Modal => "modal".into(),
+            Group::Peak { case, offset_deg } => format!("peak {case} {offset_deg:+}"),
             Group::Static => "static".into(),
             Group::Rao => "rao".into(),
             Group::Std { case, offset_deg, .. } => format!("std {case} {offset_deg:+}"),
@@ -86,6 +98,7 @@ impl Group {
         let i = e.influence;
         match self {
             Group::Modal => i.modal,
+            Group::Peak { .. } => i.modal || i.std_still,
             Group::Static => i.statics,
             Group::Rao => i.rao,
             Group::Std { current, .. } => {
@@ -105,6 +118,7 @@ pub struct Evaluator<'a> {
     effects: &'a [Effect],
     obs: &'a [Observation],
     grid: Grid,
+    /// The analyses producing the observations.
     pub groups: Vec<Group>,
     /// Observation indices of each group.
     pub members: Vec<Vec<usize>>,
@@ -113,6 +127,9 @@ pub struct Evaluator<'a> {
     cache: Mutex<HashMap<String, Arc<Vec<f64>>>>,
     runs: AtomicUsize,
     notes: Mutex<BTreeSet<String>>,
+    /// Per observation: the nominal reference-grid value and this grid's nominal value, whose
+    /// difference is subtracted from every evaluation ([`Evaluator::set_reference`]).
+    offsets: Option<Vec<(f64, f64)>>,
 }
 
 impl<'a> Evaluator<'a> {
@@ -149,7 +166,38 @@ impl<'a> Evaluator<'a> {
             cache: Mutex::new(HashMap::new()),
             runs: AtomicUsize::new(0),
             notes: Mutex::new(BTreeSet::new()),
+            offsets: None,
         })
+    }
+
+    /// Subtracts the nominal fine-minus-coarse offset from every later evaluation: `reference`
+    /// are the nominal model's values on the reporting grid, `own` the same on this evaluator's
+    /// grid (both for every observation). An evaluation m on this grid becomes
+    /// (m + ε)·(ref + ε)/(own + ε) − ε for amplitudes (ε the instrument floor, so the residual's own
+    /// log scale is shifted by a constant) and m + ref − own for signed static values. The nominal
+    /// model then has exactly the reporting grid's residuals, and a coarse fit grid cannot create
+    /// an effect out of its own discretisation bias; what remains is the change of that bias with
+    /// the parameters, second order in the parameter change.
+    pub fn set_reference(&mut self, reference: &[f64], own: &[f64]) {
+        let ok = reference.len() == self.obs.len() && own.len() == self.obs.len();
+        self.offsets = ok.then(|| reference.iter().copied().zip(own.iter().copied()).collect());
+    }
+
+    fn corrected(&self, i: usize, m: f64) -> f64 {
+        let Some((r, c)) = self.offsets.as_ref().map(|o| o[i]) else { return m };
+        if !(r.is_finite() && c.is_finite() && m.is_finite()) {
+            return m;
+        }
+        let o = &self.obs[i];
+        if o.kind.log_scale() {
+            let eps = o.floor();
+            if c + eps <= 0.0 || r + eps <= 0.0 {
+                return m;
+            }
+            (m.max(0.0) + eps) * (r + eps) / (c + eps) - eps
+        } else {
+            m + r - c
+        }
     }
 
     /// Number of analyses actually run (cache misses).
@@ -194,7 +242,7 @@ impl<'a> Evaluator<'a> {
         for (g, r) in results.into_iter().enumerate() {
             if let Some(vals) = r? {
                 for (k, &i) in self.members[g].iter().enumerate() {
-                    out[i] = vals[k];
+                    out[i] = self.corrected(i, vals[k]);
                 }
             }
         }
@@ -213,6 +261,18 @@ impl<'a> Evaluator<'a> {
         let members: Vec<&Observation> = self.members[g].iter().map(|&i| &self.obs[i]).collect();
         let vals = match group {
             Group::Modal => self.modal_values(&bridge, &members, freq_dep)?,
+            Group::Peak { case, offset_deg } => super::peaks::readings(
+                &bridge,
+                &self.setup.seastates,
+                self.setup.n_modes,
+                case,
+                *offset_deg,
+                &members,
+                &self.grid.drag,
+            )?
+            .iter()
+            .map(|p| p.period)
+            .collect(),
             Group::Static => static_values(&bridge, &members)?,
             Group::Rao => rao_values(&bridge, &members)?,
             Group::Std { case, offset_deg, .. } => {
@@ -313,6 +373,17 @@ fn group_for(o: &Observation, setup: &Setup, bridge: &Bridge, set: &[Response]) 
         }
     };
     Ok(match o.kind {
+        Kind::Period if super::peaks::is_peak(o) => {
+            let sea = setup.seastates.case(&o.case).map_err(|e| Error::input(&o.source, "case", e.to_string()))?;
+            if sea.current.is_some_and(|c| c.speed_m_s > 0.0) {
+                return Err(Error::input(
+                    &o.source,
+                    "case",
+                    "periods are read from peaks of tests without current only",
+                ));
+            }
+            Group::Peak { case: o.case.clone(), offset_deg: 0.0 }
+        }
         Kind::Period => Group::Modal,
         Kind::Static => {
             need_response(o)?;

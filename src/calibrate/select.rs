@@ -18,6 +18,13 @@
 //!    by the overdispersion ĉ = max(1, χ²/(n − K)) of the larger model (quasi-likelihood, as in
 //!    QAIC): if the data scatter beyond their stated uncertainties, an effect must explain more than
 //!    that scatter to be added ([`criterion_change`]).
+//! 4. Guards on the winner of a round (the next fitted candidate is tried if it fails):
+//!    cross-validation — with each group of calibration observations (each test's stds, the
+//!    periods) left out in turn and predicted from the others, the larger model must predict
+//!    the left-out groups better than the current one ([`cv_chi2`], linearised); confirmation —
+//!    evaluated on the reporting model, it must lower the criterion there too
+//!    ([`select_confirmed`]). An effect that one group wants and another refuses thus does not
+//!    enter, and a fit grid's bias cannot.
 
 use super::effects::Effect;
 use super::evaluate::State;
@@ -39,11 +46,21 @@ pub struct SelectOptions {
     pub progress: bool,
     /// Divide χ² differences by the overdispersion ĉ in the criterion ([`criterion_change`]).
     pub overdispersion: bool,
+    /// Accept an effect only if it also predicts each left-out group of calibration observations
+    /// (each test's stds, the periods) better, from the others ([`cv_chi2`]).
+    pub cross_validate: bool,
 }
 
 impl Default for SelectOptions {
     fn default() -> Self {
-        SelectOptions { fits_per_round: 2, max_effects: 6, alias_threshold: 0.9, progress: false, overdispersion: true }
+        SelectOptions {
+            fits_per_round: 2,
+            max_effects: 6,
+            alias_threshold: 0.9,
+            progress: false,
+            overdispersion: true,
+            cross_validate: true,
+        }
     }
 }
 
@@ -67,6 +84,8 @@ pub struct Chosen {
     pub delta_chi2: f64,
     /// EBIC change when it was added.
     pub delta_ebic: f64,
+    /// EBIC change on the confirming (reporting) model, if there was one.
+    pub confirmed_delta_ebic: Option<f64>,
 }
 
 /// A candidate that was not accepted, with the best improvement it offered in the last round.
@@ -133,6 +152,11 @@ pub struct Selection {
     pub aliases: Vec<(usize, usize, f64)>,
     /// Evaluations that failed (their sensitivity is reported as zero).
     pub notes: Vec<String>,
+    /// χ² of the calibration observations on the confirming model, nominal and final.
+    pub confirmed_chi2: Option<(f64, f64)>,
+    /// Jacobian of the calibration residuals w.r.t. the internal values of `free` at the final
+    /// model (n_cal × k).
+    pub jacobian: Option<DMatrix<f64>>,
 }
 
 fn ln_choose(p: usize, m: usize) -> f64 {
@@ -337,14 +361,29 @@ impl Ctx<'_, '_> {
 }
 
 /// A fitted trial model: its free parameters, state and evaluation.
-type Trial = (Vec<Free>, State, Evaluation);
+type Trial = (Vec<Free>, State, Evaluation, Option<DMatrix<f64>>);
 
 fn k_of(effects: &[Effect], chosen: &[usize]) -> usize {
     chosen.iter().map(|&e| effects[e].dof()).sum()
 }
 
-/// Traces the residuals to effects and selects them (see the module doc).
+/// χ² of the calibration observations of a state on the reporting model (for confirmation).
+pub type Confirm<'c> = dyn Fn(&State) -> Result<f64> + Sync + 'c;
+
+/// Traces the residuals to effects and selects them (see the module doc), without confirmation.
 pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Result<Selection> {
+    select_confirmed(prob, effects, opts, None)
+}
+
+/// [`select`] with every accepted effect confirmed on a second (reporting) model: the effect must
+/// lower the criterion there as well (its χ² from `confirm`), or it is rejected and the next
+/// fitted candidate of the round is tried.
+pub fn select_confirmed(
+    prob: &Problem,
+    effects: &[Effect],
+    opts: &SelectOptions,
+    confirm: Option<&Confirm>,
+) -> Result<Selection> {
     let ctx = Ctx { prob, effects, opts: opts.clone() };
     let n = prob.n_cal();
     let p = effects.iter().filter(|e| e.writable).count();
@@ -363,6 +402,14 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
     let mut rounds: Vec<Round> = Vec::new();
     let mut free: Vec<Free> = Vec::new();
     let mut last_is_final = false;
+    let mut unconfirmed: Vec<(usize, String)> = Vec::new();
+    let mut cur_jac: Option<DMatrix<f64>> = None;
+    let (folds, fold_names) = prob.folds();
+    let mut confirmed_chi2 = match confirm {
+        Some(c) => Some(c(&off)?),
+        None => None,
+    };
+    let confirmed_nominal = confirmed_chi2;
     while chosen.len() < ctx.opts.max_effects {
         let ids: Vec<usize> = chosen.iter().map(|c| c.effect).collect();
         let mut entries = ctx.rank(&state, &eval, &sensitivity, &ids);
@@ -382,18 +429,18 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
                 let mut tids = ids.clone();
                 tids.push(b);
                 let r = if tids.iter().any(|&e| !effects[e].is_switch()) {
-                    ctx.joint(&trial, &tids).map(|(f, r)| (f, r.state, r.eval))
+                    ctx.joint(&trial, &tids).map(|(f, r)| (f, r.state, r.eval, Some(r.jacobian)))
                 } else {
-                    prob.evaluate(&trial).map(|ev| (Vec::new(), trial.clone(), ev))
+                    prob.evaluate(&trial).map(|ev| (Vec::new(), trial.clone(), ev, None))
                 };
                 (i, r)
             })
             .collect();
-        let mut best: Option<(usize, Vec<Free>, State, Evaluation)> = None;
+        let mut fitted: Vec<(usize, Trial)> = Vec::new();
         for (i, r) in fits {
             let b = entries[i].effect;
             match r {
-                Ok((f, s, ev)) => {
+                Ok((f, s, ev, jac)) => {
                     entries[i].fitted = Some(eval.chi2() - ev.chi2());
                     entries[i].params = s[b].clone().unwrap_or_default();
                     ctx.say(&format!(
@@ -403,42 +450,104 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
                         eval.chi2(),
                         ev.chi2()
                     ));
-                    if best.as_ref().is_none_or(|x| ev.chi2() < x.3.chi2()) {
-                        best = Some((i, f, s, ev));
-                    }
+                    fitted.push((i, (f, s, ev, jac)));
                 }
                 Err(e) => notes.push(format!("fit with {} failed: {e}", effects[b].name)),
             }
         }
-        if let Some((i, tfree, tstate, teval)) = best {
+        fitted.sort_by(|a, b| a.1.2.chi2().total_cmp(&b.1.2.chi2()));
+        // The best fit that lowers the criterion on the fit model and, with a confirming
+        // (reporting) model, there too; a winner that is not confirmed gives way to the next.
+        for (i, (tfree, tstate, teval, tjac)) in fitted {
             let b = entries[i].effect;
             let mut tids = ids.clone();
             tids.push(b);
-            let d_ebic = criterion_change(
-                (eval.chi2(), k_of(effects, &ids)),
-                (teval.chi2(), k_of(effects, &tids)),
-                ids.len(),
-                n,
-                p,
-                ctx.opts.overdispersion,
-            );
-            let accept = d_ebic < 0.0;
+            let (k_cur, k_new) = (k_of(effects, &ids), k_of(effects, &tids));
+            let d_ebic =
+                criterion_change((eval.chi2(), k_cur), (teval.chi2(), k_new), ids.len(), n, p, ctx.opts.overdispersion);
+            if d_ebic >= 0.0 {
+                ctx.say(&format!(
+                    "round {}: best {}, ΔEBIC {:+.1}: rejected ({} analyses so far)",
+                    rounds.len() + 1,
+                    effects[b].name,
+                    d_ebic,
+                    prob.eval.runs()
+                ));
+                if round.winner.is_none() {
+                    round.winner = Some((b, d_ebic, false));
+                }
+                break;
+            }
+            if ctx.opts.cross_validate && folds.iter().max().is_some_and(|m| *m > 0) {
+                let cv_cur = cv_chi2(&eval.r, cur_jac.as_ref(), effects, &free, &folds);
+                let cv_new = cv_chi2(&teval.r, tjac.as_ref(), effects, &tfree, &folds);
+                if cv_new >= cv_cur {
+                    ctx.say(&format!(
+                        "round {}: {} predicts the left-out groups worse (cross-validated χ² {cv_cur:.1} → {cv_new:.1}): rejected",
+                        rounds.len() + 1,
+                        effects[b].name
+                    ));
+                    unconfirmed.push((
+                        b,
+                        format!(
+                            "fails cross-validation: ΔEBIC {d_ebic:+.1}, but with each group ({}) left out in turn and predicted from the others the χ² of the left-out groups goes {cv_cur:.1} → {cv_new:.1}",
+                            fold_names.join(", ")
+                        ),
+                    ));
+                    if round.winner.is_none() {
+                        round.winner = Some((b, d_ebic, false));
+                    }
+                    continue;
+                }
+            }
+            let mut d_confirm = None;
+            if let (Some(conf), Some(cur)) = (confirm, confirmed_chi2) {
+                let new = conf(&tstate)?;
+                let d = criterion_change((cur, k_cur), (new, k_new), ids.len(), n, p, ctx.opts.overdispersion);
+                d_confirm = Some((d, cur, new));
+            }
+            if let Some((d, cur, new)) = d_confirm.filter(|x| x.0 >= 0.0) {
+                ctx.say(&format!(
+                    "round {}: {} lowers EBIC by {:.1} on the fit model but not on the reporting model (χ² {cur:.1} → {new:.1}, ΔEBIC {d:+.1}): rejected",
+                    rounds.len() + 1,
+                    effects[b].name,
+                    -d_ebic
+                ));
+                unconfirmed.push((
+                    b,
+                    format!(
+                        "not confirmed on the reporting model: ΔEBIC {d_ebic:+.1} on the fit grid, but χ² {cur:.1} → {new:.1} (ΔEBIC {d:+.1}) on the reporting grid"
+                    ),
+                ));
+                if round.winner.is_none() {
+                    round.winner = Some((b, d, false));
+                }
+                continue;
+            }
             ctx.say(&format!(
-                "round {}: best {}, ΔEBIC {:+.1}: {} ({} analyses so far)",
+                "round {}: best {}, ΔEBIC {:+.1}{}: accepted ({} analyses so far)",
                 rounds.len() + 1,
                 effects[b].name,
                 d_ebic,
-                if accept { "accepted" } else { "rejected" },
+                d_confirm.map_or(String::new(), |(d, _, _)| format!(" (reporting model {d:+.1})")),
                 prob.eval.runs()
             ));
-            round.winner = Some((b, d_ebic, accept));
-            if accept {
-                chosen.push(Chosen { effect: b, delta_chi2: eval.chi2() - teval.chi2(), delta_ebic: d_ebic });
-                state = tstate;
-                eval = teval;
-                free = tfree;
-                accepted = true;
+            round.winner = Some((b, d_ebic, true));
+            chosen.push(Chosen {
+                effect: b,
+                delta_chi2: eval.chi2() - teval.chi2(),
+                delta_ebic: d_ebic,
+                confirmed_delta_ebic: d_confirm.map(|x| x.0),
+            });
+            if let Some((_, _, new)) = d_confirm {
+                confirmed_chi2 = Some(new);
             }
+            state = tstate;
+            eval = teval;
+            free = tfree;
+            cur_jac = tjac;
+            accepted = true;
+            break;
         }
         round.entries = entries;
         rounds.push(round);
@@ -456,14 +565,19 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
     let crit = |delta: f64, dof: usize| {
         criterion_change((eval.chi2(), k), (eval.chi2() - delta, k + dof), chosen_ids.len(), n, p, opts.overdispersion)
     };
-    let rejected = rejections(effects, &last, &sensitivity, &crit);
+    let mut rejected = rejections(effects, &last, &sensitivity, &crit);
+    for r in &mut rejected {
+        if let Some((_, why)) = unconfirmed.iter().rev().find(|(e, _)| *e == r.effect) {
+            r.reason = why.clone();
+        }
+    }
     let birge = if n > k { (eval.chi2() / (n - k) as f64).sqrt().max(1.0) } else { 1.0 };
-    let covariance = if free.is_empty() {
-        None
+    let (covariance, jacobian) = if free.is_empty() {
+        (None, None)
     } else {
         let x = prob.internal(&state, &free);
         let j = prob.jacobian(&state, &free, &x, &eval)?;
-        covariance(&j, effects, &free).map(|c| c * (birge * birge))
+        (covariance(&j, effects, &free).map(|c| c * (birge * birge)), Some(j))
     };
     let aliases = alias_pairs(&sensitivity, opts.alias_threshold);
     Ok(Selection {
@@ -479,7 +593,42 @@ pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Resul
         birge,
         aliases,
         notes,
+        confirmed_chi2: confirmed_nominal.zip(confirmed_chi2),
+        jacobian,
     })
+}
+
+/// Linearised leave-one-group-out χ²: for each fold f of the calibration residuals, the model's
+/// parameters refitted without f by one Newton step from the joint optimum,
+/// δ_f = (H − J_fᵀJ_f)⁻¹ J_fᵀ r_f with H = JᵀJ + diag σ_prior⁻² (the least-squares influence of
+/// the fold), and the fold's residuals predicted as r_f + J_f δ_f; the sum of their squares over
+/// all folds. Without fitted parameters (or Jacobian) it is χ² itself. `folds[i]` is the fold of
+/// calibration residual i.
+pub fn cv_chi2(r: &[f64], jac: Option<&DMatrix<f64>>, effects: &[Effect], free: &[Free], folds: &[usize]) -> f64 {
+    let chi2: f64 = r.iter().map(|x| x * x).sum();
+    let Some(j) = jac.filter(|j| j.ncols() == free.len() && j.nrows() == r.len() && !free.is_empty()) else {
+        return chi2;
+    };
+    let k = free.len();
+    let mut h = j.transpose() * j;
+    for (i, f) in free.iter().enumerate() {
+        h[(i, i)] += effects[f.effect].params[f.param].prior_sigma.powi(-2);
+    }
+    let n_folds = folds.iter().max().map_or(0, |m| m + 1);
+    let mut total = 0.0;
+    for fold in 0..n_folds {
+        let rows: Vec<usize> = (0..r.len()).filter(|&i| folds[i] == fold).collect();
+        let jf = DMatrix::from_fn(rows.len(), k, |a, c| j[(rows[a], c)]);
+        let rf = nalgebra::DVector::from_iterator(rows.len(), rows.iter().map(|&i| r[i]));
+        let hf = &h - jf.transpose() * &jf;
+        let pred = match hf.clone().cholesky() {
+            Some(ch) => &rf + &jf * ch.solve(&(jf.transpose() * &rf)),
+            // The other groups do not determine the parameters: no prediction beyond the fit.
+            None => rf.clone(),
+        };
+        total += pred.norm_squared();
+    }
+    total
 }
 
 fn rejections(
