@@ -236,7 +236,7 @@ impl Effect {
             EffectKind::AddedMass { dof } => vec![format!("hydrodynamics.added_mass_scale.{dof}={}", v(0))],
             EffectKind::HeaveStiffness => vec![format!("hydrodynamics.heave_stiffness_scale={}", v(0))],
             EffectKind::Interaction { on, omega_range } => {
-                let mut o = vec![format!("hydrodynamics.interaction={on}")];
+                let mut o = vec![format!("hydrodynamics.interaction={}", if *on { "scattering" } else { "none" })];
                 if *on {
                     o.push(format!("analysis.omega_range=[{}, {}]", fmt_f64(omega_range[0]), fmt_f64(omega_range[1])));
                 }
@@ -385,12 +385,12 @@ pub fn library(file: &ModelFile, coupled_range: Option<(f64, f64)>) -> Vec<Effec
         vec![factor("scale", m.hydrodynamics.heave_stiffness_scale, 0.5, 2.0, 0.1, 0.02)],
         structure,
     ));
-    if let (Some(_), Some((lo, hi))) = (&m.hydrodynamics.coupled, coupled_range) {
-        let on = !m.hydrodynamics.interaction;
+    if let (Some(_), Some((lo, hi))) = (&m.hydrodynamics.farfield, coupled_range) {
+        let on = !m.hydrodynamics.interaction.is_on();
         let a = m.analysis.omega_range;
         lib.push(Effect::new(
             "hydrodynamic_interaction",
-            "switch between the single-pontoon databases and the coupled multi-body database (hydrodynamics.interaction); with it on, the analysis grid is restricted to the coupled database's frequency range",
+            "switch the inter-pontoon hydrodynamic interaction on or off (hydrodynamics.interaction = \"scattering\": multiple scattering from the single pontoon's far field, any layout, src/hydro/interaction); with it on, the analysis grid is restricted to the frequency range of the hydrodynamic data",
             EffectKind::Interaction { on, omega_range: [a[0].max(lo * (1.0 + 1e-9)), a[1].min(hi * (1.0 - 1e-9))] },
             Vec::new(),
             Influence::DYNAMIC,

@@ -76,9 +76,10 @@ impl Input {
     }
 }
 
-/// Frequency range of the coupled database if the model names one.
+/// Frequency range of the hydrodynamics with the interaction model on (if the model names its
+/// far-field file).
 fn coupled_range(setup: &Setup) -> Option<(f64, f64)> {
-    let file = setup.load(&["hydrodynamics.interaction=true".into()]).ok()?;
+    let file = setup.load(&["hydrodynamics.interaction=scattering".into()]).ok()?;
     let bridge = Bridge::build(&file).ok()?;
     PontoonHydro::load(&bridge).ok().map(|h| h.omega_range())
 }
@@ -87,7 +88,7 @@ fn coupled_range(setup: &Setup) -> Option<(f64, f64)> {
 pub fn candidates(input: &Input) -> Result<Vec<Effect>> {
     let file = input.setup.load(&[])?;
     let lib =
-        effects::library(&file, file.model.hydrodynamics.coupled.as_ref().and_then(|_| coupled_range(&input.setup)));
+        effects::library(&file, file.model.hydrodynamics.farfield.as_ref().and_then(|_| coupled_range(&input.setup)));
     let names: Vec<String> = if input.effects.is_empty() {
         effects::DEFAULT_EFFECTS.iter().map(|s| s.to_string()).collect()
     } else {

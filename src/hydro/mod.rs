@@ -26,6 +26,7 @@
 //!   X [kN/m, kN·m/m]; angles in radians in the code, degrees in the files.
 
 pub mod database;
+pub mod interaction;
 mod interp;
 pub mod pontoons;
 pub mod props;
@@ -33,7 +34,7 @@ pub mod transform;
 pub mod wamit;
 
 pub use database::{ExcitationAtOmega, ExcitationTable, HeadingWeights, HydroData, HydroDatabase, RadiationPoint};
-pub use pontoons::{DirectionPlan, PontoonExcitation, PontoonHydro, Radiation};
+pub use pontoons::{DirectionPlan, InteractionAtOmega, PontoonExcitation, PontoonHydro, Radiation};
 pub use props::PontoonProps;
 pub use transform::BodyPose;
 pub use wamit::{FirstColumn, Scaling, WamitConvention};

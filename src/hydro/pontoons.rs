@@ -6,7 +6,9 @@
 use crate::C64;
 use crate::error::{Error, Result};
 use crate::frames::body_rotation;
+use crate::hydro::interaction::{self, ArrayBody, ArraySolution, FarField};
 use crate::hydro::{HeadingWeights, HydroDatabase, WamitConvention};
+use crate::model::Interaction;
 #[cfg(target_arch = "x86_64")]
 use crate::numeric::blocktri::has_avx2_fma;
 use crate::structure::Bridge;
@@ -34,10 +36,28 @@ struct Attached {
 pub struct PontoonHydro {
     pontoons: Vec<Attached>,
     coupled: Option<Arc<HydroDatabase>>,
+    scattering: Option<Arc<Scattering>>,
     /// Node of each pontoon.
     pub nodes: Vec<usize>,
     /// √ of the per-DOF added-mass scale, applied symmetrically in pontoon axes.
     scale_sqrt: [f64; 6],
+}
+
+/// The multiple-scattering interaction model of the layout ([`interaction`]).
+#[derive(Debug, Clone)]
+struct Scattering {
+    farfield: FarField,
+    bodies: Vec<ArrayBody>,
+    /// SI (kg, N, at the far field's ρ) → t, kN at the model's ρ.
+    unit: f64,
+}
+
+/// The interaction solved at one frequency, with the weight of [`interaction::taper`].
+#[derive(Debug, Clone)]
+pub struct InteractionAtOmega {
+    pub solution: ArraySolution,
+    pub weight: f64,
+    unit: f64,
 }
 
 /// Radiation matrices (6P × 6P, node DOFs).
@@ -94,8 +114,8 @@ impl PontoonHydro {
             });
         }
         let h = &bridge.model().hydrodynamics;
-        let coupled = match (&h.interaction, &h.coupled) {
-            (true, Some(stem)) => {
+        let coupled = match (h.interaction, &h.coupled) {
+            (Interaction::Database, Some(stem)) => {
                 let db = read(&bridge.file.resolve(stem), &conv)?;
                 if db.n_modes() != 6 * pontoons.len() {
                     return Err(Error::input(
@@ -112,10 +132,15 @@ impl PontoonHydro {
             }
             _ => None,
         };
+        let scattering = match (h.interaction, &h.farfield) {
+            (Interaction::Scattering, Some(file)) => Some(Arc::new(load_scattering(bridge, file, &pontoons)?)),
+            _ => None,
+        };
         let s = h.added_mass_scale;
         Ok(PontoonHydro {
             pontoons,
             coupled,
+            scattering,
             nodes: bridge.pontoons.iter().map(|p| p.node).collect(),
             scale_sqrt: s.map(f64::sqrt),
         })
@@ -125,8 +150,31 @@ impl PontoonHydro {
         self.pontoons.len()
     }
 
+    /// True with any inter-pontoon interaction (coupled database or scattering model).
     pub fn is_coupled(&self) -> bool {
-        self.coupled.is_some()
+        self.coupled.is_some() || self.scattering.is_some()
+    }
+
+    /// The frequencies [rad/s] at which the inter-pontoon terms are known exactly: the coupled
+    /// database's grid, or for the scattering model (computed at any ω) a grid of step
+    /// `step` over its range; `None` without interaction.
+    pub fn interaction_knots(&self, step: f64) -> Option<Vec<f64>> {
+        if let Some(db) = &self.coupled {
+            return Some(db.radiation_points().iter().map(|p| p.omega).filter(|w| w.is_finite() && *w > 0.0).collect());
+        }
+        self.scattering.as_ref()?;
+        let (lo, hi) = self.omega_range();
+        let n = ((hi - lo) / step).ceil().max(1.0) as usize;
+        Some((0..=n).map(|i| lo + (hi - lo) * i as f64 / n as f64).collect())
+    }
+
+    /// The scattering interaction solved at ω, `None` without the model or outside its data.
+    pub fn interaction_at(&self, omega: f64) -> Result<Option<InteractionAtOmega>> {
+        let Some(s) = &self.scattering else { return Ok(None) };
+        let weight = interaction::taper(omega, s.farfield.omega_range().1);
+        let Some(frame) = s.farfield.at(omega).filter(|_| weight > 0.0) else { return Ok(None) };
+        let solution = ArraySolution::new(frame, s.farfield.g, &s.bodies)?;
+        Ok(Some(InteractionAtOmega { solution, weight, unit: s.unit }))
     }
 
     /// Frequency range covered by all databases [rad/s].
@@ -170,9 +218,30 @@ impl PontoonHydro {
                         .copy_from(&(p.link.transpose() * self.scaled(&al, 0, 0) * p.link));
                     b.view_mut((6 * i, 6 * i), (6, 6)).copy_from(&(p.link.transpose() * bl * p.link));
                 }
+                if let Some(ia) = self.interaction_at(omega)? {
+                    self.add_interaction(&ia, &mut a, &mut b);
+                }
             }
         }
         Ok(Radiation { added_mass: a, damping: b })
+    }
+
+    /// Adds the scattering model's inter-pontoon blocks and diagonal changes (pontoon axes,
+    /// symmetrised, tapered) to node-DOF radiation matrices.
+    fn add_interaction(&self, ia: &InteractionAtOmega, a: &mut DMatrix<f64>, b: &mut DMatrix<f64>) {
+        let (da, db) = ia.solution.radiation();
+        let f = ia.weight * ia.unit;
+        let (da, db) = (symmetric(da) * f, symmetric(db) * f);
+        for (i, pi) in self.pontoons.iter().enumerate() {
+            for (j, pj) in self.pontoons.iter().enumerate() {
+                let gi = pi.link.transpose();
+                let dbij = Matrix6::from_fn(|r, c| db[(6 * i + r, 6 * j + c)]);
+                let mut blk = a.fixed_view_mut::<6, 6>(6 * i, 6 * j);
+                blk += gi * self.scaled(&da, i, j) * pj.link;
+                let mut blk = b.fixed_view_mut::<6, 6>(6 * i, 6 * j);
+                blk += gi * dbij * pj.link;
+            }
+        }
     }
 
     /// Infinite-frequency added mass (6P × 6P node DOFs), if every database has it.
@@ -199,6 +268,22 @@ impl PontoonHydro {
         }
         Some(a)
     }
+}
+
+/// The scattering model of the model's layout: the far-field file and every pontoon's
+/// water-plane centre and heading (one pontoon type: all pontoons share the far field).
+fn load_scattering(bridge: &Bridge, file: &str, pontoons: &[Attached]) -> Result<Scattering> {
+    let farfield = FarField::read(&bridge.file.resolve(file))?;
+    let m = bridge.model();
+    if (farfield.g - m.environment.g).abs() > 1e-6 * m.environment.g {
+        return Err(Error::input(
+            file,
+            "g",
+            format!("the far field was computed with g = {}, the model has {}", farfield.g, m.environment.g),
+        ));
+    }
+    let bodies = pontoons.iter().map(|p| ArrayBody { x: p.x, y: p.y, heading: p.heading }).collect();
+    Ok(Scattering { unit: m.environment.rho / farfield.rho, farfield, bodies })
 }
 
 /// (X + Xᵀ)/2: radiation coefficients are symmetric in exact theory (A_ij = A_ji, B_ij = B_ji);
@@ -229,6 +314,8 @@ impl DirectionPlan {
 /// All pontoons' excitation at one frequency ([`PontoonHydro::excitation_at`]).
 pub struct PontoonExcitation<'a> {
     hydro: &'a PontoonHydro,
+    /// The scattering model at this ω (its excitation is added per direction).
+    interaction: Option<InteractionAtOmega>,
     /// Per pontoon and heading knot ib (index ib·6 + r): the force at node DOF r for the knot's
     /// heading, phase relative to the database origin. The link to the node is applied on the
     /// knots, once per frequency, rather than on every direction.
@@ -285,7 +372,7 @@ impl PontoonHydro {
                 out
             }
         };
-        Ok(PontoonExcitation { hydro: self, node_knots })
+        Ok(PontoonExcitation { hydro: self, interaction: self.interaction_at(omega)?, node_knots })
     }
 }
 
@@ -319,12 +406,34 @@ impl PontoonExcitation<'_> {
     /// of `plan` into the columns of `out` (6P × n_dir). `k` holds the wave number [rad/m] of
     /// each direction, or one for all.
     pub fn fill(&self, plan: &DirectionPlan, k: &[f64], out: &mut DMatrix<C64>) {
+        self.fill_isolated(plan, k, out);
+        if let Some(ia) = &self.interaction {
+            self.add_interaction(ia, plan, out);
+        }
+    }
+
+    fn fill_isolated(&self, plan: &DirectionPlan, k: &[f64], out: &mut DMatrix<C64>) {
         #[cfg(target_arch = "x86_64")]
         if has_avx2_fma() {
             // SAFETY: the CPU supports the features the function is compiled for (checked above).
             return unsafe { self.fill_avx2(plan, k, out) };
         }
         self.fill_kernel(plan, k, out);
+    }
+
+    /// Adds the scattering model's interaction excitation (e^{−iωt} → e^{+iωt}: conjugate; SI →
+    /// kN; pontoon axes → node DOFs) for every direction of `plan`.
+    fn add_interaction(&self, ia: &InteractionAtOmega, plan: &DirectionPlan, out: &mut DMatrix<C64>) {
+        let x = ia.solution.excitation_interaction(&plan.directions);
+        let f = ia.weight * ia.unit;
+        for (j, col) in x.column_iter().enumerate() {
+            for (p, a) in self.hydro.pontoons.iter().enumerate() {
+                for r in 0..6 {
+                    let v: C64 = (0..6).map(|d| col[6 * p + d].conj() * a.link[(d, r)]).sum();
+                    out[(6 * p + r, j)] += v * f;
+                }
+            }
+        }
     }
 
     /// [`Self::fill`] compiled for AVX2 and FMA.

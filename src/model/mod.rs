@@ -227,16 +227,80 @@ pub struct PositionEntry {
     pub force_s: Option<f64>,
 }
 
+/// How the hydrodynamic interaction between the pontoons is modelled (`hydrodynamics.interaction`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Interaction {
+    /// None: every pontoon as an isolated body.
+    #[default]
+    None,
+    /// The coupled multi-body database (`hydrodynamics.coupled`), fixed layout, interpolated in ω.
+    Database,
+    /// Multiple scattering from the single pontoon's far field (`hydrodynamics.farfield`).
+    Scattering,
+}
+
+impl Interaction {
+    /// Any interaction model on.
+    pub fn is_on(self) -> bool {
+        self != Interaction::None
+    }
+
+    /// The value as written in a model file.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Interaction::None => "none",
+            Interaction::Database => "database",
+            Interaction::Scattering => "scattering",
+        }
+    }
+}
+
+impl Serialize for Interaction {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        s.serialize_str(self.as_str())
+    }
+}
+
+impl<'de> Deserialize<'de> for Interaction {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum Raw {
+            Flag(bool),
+            Name(String),
+        }
+        match Raw::deserialize(d)? {
+            Raw::Flag(false) => Ok(Interaction::None),
+            Raw::Flag(true) => Ok(Interaction::Database),
+            Raw::Name(n) => match n.as_str() {
+                "none" => Ok(Interaction::None),
+                "database" => Ok(Interaction::Database),
+                "scattering" => Ok(Interaction::Scattering),
+                other => Err(serde::de::Error::custom(format!(
+                    "unknown interaction `{other}`: expected false/\"none\", true/\"database\" or \"scattering\""
+                ))),
+            },
+        }
+    }
+}
+
 /// Hydrodynamic options.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Hydrodynamics {
-    /// Use the coupled multi-body database (inter-pontoon interaction) instead of single bodies.
+    /// Inter-pontoon hydrodynamic interaction: `false`/"none" (single bodies, the paper's
+    /// assumption), `true`/"database" (the coupled multi-body database `coupled`) or
+    /// "scattering" (computed from the single pontoon's far field `farfield` for the model's
+    /// layout at every frequency, [`crate::hydro::interaction`]).
     #[serde(default)]
-    pub interaction: bool,
+    pub interaction: Interaction,
     /// WAMIT stem of the coupled database, relative to the model file.
     #[serde(default)]
     pub coupled: Option<String>,
+    /// Single-pontoon far-field file (JSON, `inputs/hydro/interaction/README.md`) of the
+    /// "scattering" interaction, relative to the model file.
+    #[serde(default)]
+    pub farfield: Option<String>,
     /// Per-DOF multiplier on the pontoons' added mass (surge, sway, heave, roll, pitch, yaw).
     #[serde(default = "ones6")]
     pub added_mass_scale: [f64; 6],
@@ -254,8 +318,9 @@ pub struct Hydrodynamics {
 impl Default for Hydrodynamics {
     fn default() -> Self {
         Hydrodynamics {
-            interaction: false,
+            interaction: Interaction::None,
             coupled: None,
+            farfield: None,
             added_mass_scale: [1.0; 6],
             heave_stiffness_scale: 1.0,
             ulen: 1.0,
@@ -526,10 +591,16 @@ impl BridgeModel {
         positive(h.heave_stiffness_scale, file, "hydrodynamics.heave_stiffness_scale")?;
         positive(h.ulen, file, "hydrodynamics.ulen")?;
         check(
-            !h.interaction || h.coupled.is_some(),
+            h.interaction != Interaction::Database || h.coupled.is_some(),
             file,
             "hydrodynamics.coupled",
-            "interaction = true needs the coupled database stem",
+            "interaction = true (\"database\") needs the coupled database stem",
+        )?;
+        check(
+            h.interaction != Interaction::Scattering || h.farfield.is_some(),
+            file,
+            "hydrodynamics.farfield",
+            "interaction = \"scattering\" needs the single-pontoon far-field file",
         )
     }
 

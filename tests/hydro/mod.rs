@@ -5,3 +5,4 @@ mod pontoon;
 mod transform;
 mod wamit_errors;
 mod wamit_roundtrip;
+mod interaction;
