@@ -14,6 +14,7 @@ use crate::error::{Error, Result};
 use crate::frequency::response::Response;
 use crate::hydro::pontoons::{DirectionPlan, PontoonHydro, Radiation};
 use crate::numeric::blocktri::{BlockLu, BlockTridiag, PlanarRhs};
+use crate::numeric::dense;
 use crate::structure::Bridge;
 use nalgebra::{DMatrix, DVector, Matrix6};
 use rayon::prelude::*;
@@ -154,18 +155,16 @@ impl System<'_> {
         // Woodbury: u_p = W f with W = (I + G_p H_off)⁻¹ G_p; u = G (I − H_off W) f.
         let (e, w) = match off {
             Some(h) => {
-                let lhs = DMatrix::<C64>::identity(np6, np6) + &gp * &h;
-                let w = lhs
-                    .lu()
-                    .solve(&gp)
+                let lhs = DMatrix::<C64>::identity(np6, np6) + dense::matmul(&gp, &h);
+                let w = dense::lu_solve(&lhs, &gp)
                     .ok_or_else(|| Error::Numerical(format!("singular interaction system at ω = {omega}")))?;
-                (Some(DMatrix::<C64>::identity(np6, np6) - h * &w), w)
+                (Some(DMatrix::<C64>::identity(np6, np6) - dense::matmul(&h, &w)), w)
             }
             None => (None, gp),
         };
         let rg = response_rows(self.responses, g, omega);
         let z = match e {
-            Some(e) => rg * e,
+            Some(e) => dense::matmul(&rg, &e),
             None => rg,
         };
         if z.iter().any(|v| !v.re.is_finite() || !v.im.is_finite()) {

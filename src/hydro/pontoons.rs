@@ -16,7 +16,7 @@ use crate::waves::phase::cis;
 use nalgebra::{DMatrix, DVector, Matrix6};
 use std::collections::HashMap;
 use std::path::Path;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 /// One pontoon's link to its database.
 #[derive(Debug, Clone)]
@@ -37,6 +37,9 @@ pub struct PontoonHydro {
     pontoons: Vec<Attached>,
     coupled: Option<Arc<HydroDatabase>>,
     scattering: Option<Arc<Scattering>>,
+    /// The scattering model solved per frequency, kept: the drag linearisation and the modal
+    /// iterations ask for the same frequencies again and again.
+    interaction_cache: Arc<Mutex<HashMap<u64, Arc<InteractionAtOmega>>>>,
     /// Node of each pontoon.
     pub nodes: Vec<usize>,
     /// √ of the per-DOF added-mass scale, applied symmetrically in pontoon axes.
@@ -52,12 +55,18 @@ struct Scattering {
     unit: f64,
 }
 
+/// Frequencies kept by the interaction cache before it is emptied (≈ 0.3 MB each).
+const INTERACTION_CACHE_MAX: usize = 4096;
+
 /// The interaction solved at one frequency, with the weight of [`interaction::taper`].
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct InteractionAtOmega {
     pub solution: ArraySolution,
     pub weight: f64,
     unit: f64,
+    /// The last direction set's interaction excitation in node DOFs (kN/m, e^{+iωt}, 6P × n_dir):
+    /// the drag iterations ask for the same directions at every pass.
+    excitation: Mutex<Option<(Vec<f64>, DMatrix<C64>)>>,
 }
 
 /// Radiation matrices (6P × 6P, node DOFs).
@@ -141,6 +150,7 @@ impl PontoonHydro {
             pontoons,
             coupled,
             scattering,
+            interaction_cache: Arc::default(),
             nodes: bridge.pontoons.iter().map(|p| p.node).collect(),
             scale_sqrt: s.map(f64::sqrt),
         })
@@ -169,12 +179,23 @@ impl PontoonHydro {
     }
 
     /// The scattering interaction solved at ω, `None` without the model or outside its data.
-    pub fn interaction_at(&self, omega: f64) -> Result<Option<InteractionAtOmega>> {
+    pub fn interaction_at(&self, omega: f64) -> Result<Option<Arc<InteractionAtOmega>>> {
         let Some(s) = &self.scattering else { return Ok(None) };
         let weight = interaction::taper(omega, s.farfield.omega_range().1);
         let Some(frame) = s.farfield.at(omega).filter(|_| weight > 0.0) else { return Ok(None) };
+        let key = omega.to_bits();
+        if let Some(hit) = self.interaction_cache.lock().ok().and_then(|c| c.get(&key).cloned()) {
+            return Ok(Some(hit));
+        }
         let solution = ArraySolution::new(frame, s.farfield.g, &s.bodies)?;
-        Ok(Some(InteractionAtOmega { solution, weight, unit: s.unit }))
+        let entry = Arc::new(InteractionAtOmega { solution, weight, unit: s.unit, excitation: Mutex::new(None) });
+        if let Ok(mut c) = self.interaction_cache.lock() {
+            if c.len() >= INTERACTION_CACHE_MAX {
+                c.clear();
+            }
+            c.insert(key, entry.clone());
+        }
+        Ok(Some(entry))
     }
 
     /// Frequency range covered by all databases [rad/s].
@@ -315,7 +336,7 @@ impl DirectionPlan {
 pub struct PontoonExcitation<'a> {
     hydro: &'a PontoonHydro,
     /// The scattering model at this ω (its excitation is added per direction).
-    interaction: Option<InteractionAtOmega>,
+    interaction: Option<Arc<InteractionAtOmega>>,
     /// Per pontoon and heading knot ib (index ib·6 + r): the force at node DOF r for the knot's
     /// heading, phase relative to the database origin. The link to the node is applied on the
     /// knots, once per frequency, rather than on every direction.
@@ -424,16 +445,34 @@ impl PontoonExcitation<'_> {
     /// Adds the scattering model's interaction excitation (e^{−iωt} → e^{+iωt}: conjugate; SI →
     /// kN; pontoon axes → node DOFs) for every direction of `plan`.
     fn add_interaction(&self, ia: &InteractionAtOmega, plan: &DirectionPlan, out: &mut DMatrix<C64>) {
-        let x = ia.solution.excitation_interaction(&plan.directions);
+        let mut cache = ia.excitation.lock().unwrap_or_else(|e| e.into_inner());
+        if cache.as_ref().is_none_or(|(d, _)| d != &plan.directions) {
+            *cache = Some((plan.directions.clone(), self.interaction_nodes(ia, &plan.directions)));
+        }
+        if let Some((_, x)) = cache.as_ref() {
+            let n = x.nrows();
+            for j in 0..x.ncols() {
+                for r in 0..n {
+                    out[(r, j)] += x[(r, j)];
+                }
+            }
+        }
+    }
+
+    fn interaction_nodes(&self, ia: &InteractionAtOmega, directions: &[f64]) -> DMatrix<C64> {
+        let x = ia.solution.excitation_interaction(directions);
         let f = ia.weight * ia.unit;
+        let np = self.hydro.pontoons.len();
+        let mut out = DMatrix::zeros(6 * np, directions.len());
         for (j, col) in x.column_iter().enumerate() {
             for (p, a) in self.hydro.pontoons.iter().enumerate() {
                 for r in 0..6 {
                     let v: C64 = (0..6).map(|d| col[6 * p + d].conj() * a.link[(d, r)]).sum();
-                    out[(6 * p + r, j)] += v * f;
+                    out[(6 * p + r, j)] = v * f;
                 }
             }
         }
+        out
     }
 
     /// [`Self::fill`] compiled for AVX2 and FMA.

@@ -71,6 +71,118 @@ fn graf_addition_theorem_moves_outgoing_waves() {
     }
 }
 
+/// The bridge's layout (the direct reference's positions and headings).
+fn layout() -> Vec<ArrayBody> {
+    direct().bodies
+}
+
+#[test]
+fn far_field_data_conserve_energy() {
+    // B_dd = 2ρ Σ|R_dn|²/(ωk) (radiated power) and |I + 2·DTM| unitary (no loss on a fixed body).
+    let ff = coarse();
+    for &w in ff.omegas().iter().filter(|w| **w <= 1.4) {
+        let f = ff.at(w).expect("frame");
+        let k = w * w / ff.g;
+        for d in 0..6 {
+            let flux: f64 = f.radiated.row(d).iter().map(|c| c.norm_sqr()).sum();
+            let ratio = 2.0 * ff.rho * flux / (w * k) / f.damping[(d, d)];
+            assert!((ratio - 1.0).abs() < 0.02, "ω = {w}, mode {d}: energy ratio {ratio}");
+        }
+        let s = nalgebra::DMatrix::<C64>::identity(f.n_terms(), f.n_terms()) + &f.dtm * C64::from(2.0);
+        let err = (s.adjoint() * &s - nalgebra::DMatrix::<C64>::identity(f.n_terms(), f.n_terms())).norm();
+        assert!(err < 0.1, "ω = {w}: |SᴴS − I| = {err}");
+    }
+}
+
+#[test]
+fn reciprocity_and_mirror_symmetry() {
+    let (ff, bodies) = (coarse(), layout());
+    for w in [0.63, 0.81, 1.13] {
+        let sol = ArraySolution::new(ff.at(w).unwrap(), ff.g, &bodies).unwrap();
+        let (a, b) = sol.radiation();
+        let h = |i: usize| 6 * i + 2;
+        let scale_a = a[(h(3), h(3))].abs().max(ff.at(w).unwrap().added_mass[(2, 2)]);
+        let scale_b = ff.at(w).unwrap().damping[(2, 2)];
+        for i in 0..8 {
+            for j in 0..8 {
+                // A_ij = A_ji (heave, the terms that matter), within 1 % of the diagonal scale.
+                assert!((a[(h(i), h(j))] - a[(h(j), h(i))]).abs() < 0.01 * scale_a, "A ω = {w} ({i}, {j})");
+                assert!((b[(h(i), h(j))] - b[(h(j), h(i))]).abs() < 0.01 * scale_b, "B ω = {w} ({i}, {j})");
+                // Mirror image about x = 0: pontoon p ↔ 9 − p has the same heave terms.
+                let (mi, mj) = (7 - i, 7 - j);
+                assert!((a[(h(i), h(j))] - a[(h(mi), h(mj))]).abs() < 1e-3 * scale_a, "mirror A ω = {w}");
+                assert!((b[(h(i), h(j))] - b[(h(mi), h(mj))]).abs() < 1e-3 * scale_b, "mirror B ω = {w}");
+            }
+        }
+        // The interaction is not small: neighbours couple by ≥ 5 % of the diagonal in heave.
+        let nb = (0..7).map(|i| (a[(h(i), h(i + 1))] / scale_a).abs().max((b[(h(i), h(i + 1))] / scale_b).abs()));
+        assert!(nb.fold(0.0, f64::max) > 0.05, "ω = {w}: neighbour coupling unexpectedly weak");
+    }
+}
+
+#[test]
+fn array_energy_balance() {
+    // B_ij = kω/(4πρg²) ∫ Re(X_i X_j*) dθ for the whole array (heave block): the radiation and
+    // the diffraction parts of the model agree with each other.
+    let (ff, bodies) = (coarse(), layout());
+    for w in [0.65, 0.93, 1.21] {
+        let sol = ArraySolution::new(ff.at(w).unwrap(), ff.g, &bodies).unwrap();
+        let (_, db) = sol.radiation();
+        let iso = ff.at(w).unwrap().damping;
+        let n_dir = 2880;
+        let thetas: Vec<f64> = (0..n_dir).map(|i| std::f64::consts::TAU * i as f64 / n_dir as f64).collect();
+        let xi = sol.excitation_interaction(&thetas);
+        // Total excitation per direction: isolated part + interaction part.
+        let x: Vec<Vec<C64>> = thetas
+            .iter()
+            .enumerate()
+            .map(|(t, &th)| {
+                let (iso_x, _) = sol.excitation(th);
+                (0..8).map(|i| iso_x[6 * i + 2] + xi[(6 * i + 2, t)]).collect()
+            })
+            .collect();
+        let k = w * w / ff.g;
+        let c = k * w / (4.0 * std::f64::consts::PI * ff.rho * ff.g * ff.g) * std::f64::consts::TAU / n_dir as f64;
+        let h = |i: usize| 6 * i + 2;
+        let mut worst: f64 = 0.0;
+        for i in 0..8 {
+            for j in 0..8 {
+                let from_x = c * x.iter().map(|xt| (xt[i] * xt[j].conj()).re).sum::<f64>();
+                let from_r = db[(h(i), h(j))] + if i == j { iso[(2, 2)] } else { 0.0 };
+                worst = worst.max((from_x - from_r).abs() / iso[(2, 2)]);
+            }
+        }
+        println!("ω = {w}: worst heave energy-balance error {:.2} % of the diagonal", 100.0 * worst);
+        assert!(worst < 0.03, "ω = {w}: energy balance off by {:.2} % of B33", 100.0 * worst);
+    }
+}
+
+#[test]
+fn single_body_limit() {
+    // Far apart, each body is the isolated one: the change of the diagonal blocks (double
+    // scattering) vanishes like 1/(kL), the cross blocks like 1/√(kL) (cylindrical spreading).
+    let ff = coarse();
+    for w in [0.7, 1.2] {
+        let f = ff.at(w).unwrap();
+        let cross = |l: f64| {
+            let pair = [ArrayBody { x: 0.0, y: 0.0, heading: 0.0 }, ArrayBody { x: 0.8 * l, y: 0.6 * l, heading: 0.4 }];
+            let sol = ArraySolution::new(f.clone(), ff.g, &pair).unwrap();
+            let (a, b) = sol.radiation();
+            for d in 0..6 {
+                let scale = f.added_mass[(d, d)].abs() + f.damping[(d, d)] / w;
+                assert!(a[(d, d)].abs() + b[(d, d)].abs() / w < 2e-3 * scale, "ω = {w}, L = {l}, mode {d}");
+            }
+            let (iso, int) = sol.excitation(0.3);
+            assert!(int.norm() < 0.05 * iso.norm(), "L = {l}: interaction excitation {} vs {}", int.norm(), iso.norm());
+            // |F| of the cross block, F = ω²ΔA + iωΔB (the phase turns with kL).
+            (a.view((0, 6), (6, 6)) * (w * w)).norm().hypot((b.view((0, 6), (6, 6)) * w).norm())
+        };
+        let (near, far) = (cross(1.0e5), cross(4.0e5));
+        let ratio = near / far;
+        assert!((ratio - 2.0).abs() < 0.1, "ω = {w}: cross block decays by {ratio} over 4× the distance");
+    }
+}
+
 #[test]
 fn direct_reference_comparison() {
     let ff = coarse();
@@ -96,4 +208,8 @@ fn direct_reference_comparison() {
         worst.heave_diag_b = worst.heave_diag_b.max(e.heave_diag_b);
     }
     println!("{worst:?}");
+    // Targets of issue 12: heave cross terms within 5 % of the diagonal scale, diagonal within 2 %.
+    assert!(worst.heave_cross_a < 0.05 && worst.heave_cross_b < 0.05, "{worst:?}");
+    assert!(worst.heave_diag_a < 0.02 && worst.heave_diag_b < 0.02, "{worst:?}");
+    assert!(r.spots.len() >= 8, "spot frequencies: {}", r.spots.len());
 }

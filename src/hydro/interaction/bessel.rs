@@ -29,5 +29,7 @@ pub fn hankel1(n: i32, x: f64) -> C64 {
 pub fn hankel1_orders(q_max: usize, x: f64) -> Vec<C64> {
     let q_max = q_max as i32;
     let pos: Vec<C64> = (0..=q_max).map(|q| hankel1(q, x)).collect();
-    (-q_max..=q_max).map(|q| if q < 0 && q % 2 != 0 { -pos[(-q) as usize] } else { pos[q.unsigned_abs() as usize] }).collect()
+    (-q_max..=q_max)
+        .map(|q| if q < 0 && q % 2 != 0 { -pos[(-q) as usize] } else { pos[q.unsigned_abs() as usize] })
+        .collect()
 }

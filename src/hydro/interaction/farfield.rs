@@ -59,6 +59,21 @@ impl FarFieldFrame {
         2 * self.order + 1
     }
 
+    /// The same data truncated to a lower order.
+    pub fn truncated(&self, order: usize) -> FarFieldFrame {
+        if order >= self.order {
+            return self.clone();
+        }
+        let (n, s) = (2 * order + 1, self.order - order);
+        FarFieldFrame {
+            order,
+            radiated: self.radiated.view((0, s), (6, n)).into_owned(),
+            dtm: self.dtm.view((s, s), (n, n)).into_owned(),
+            force: self.force.view((0, s), (6, n)).into_owned(),
+            ..self.clone()
+        }
+    }
+
     /// The same data padded with zeros to a higher order.
     fn padded(&self, order: usize) -> FarFieldFrame {
         let (n, s) = (2 * order + 1, order - self.order);
@@ -109,15 +124,20 @@ impl FarField {
     pub fn read(path: &Path) -> Result<FarField> {
         let file = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-        let raw: RawFile =
-            serde_json::from_str(&text).map_err(|e| Error::Parse { file: file.clone(), line: e.line(), message: e.to_string() })?;
+        let raw: RawFile = serde_json::from_str(&text).map_err(|e| Error::Parse {
+            file: file.clone(),
+            line: e.line(),
+            message: e.to_string(),
+        })?;
         if !(raw.rho > 0.0 && raw.g > 0.0) {
             return Err(Error::input(&file, "rho/g", "must be positive"));
         }
         let mut frames = Vec::with_capacity(raw.frequencies.len());
         for (i, f) in raw.frequencies.iter().enumerate() {
             let field = |n: &str| format!("frequencies.{i}.{n}");
-            if !(f.omega.is_finite() && f.omega > 0.0) || frames.last().is_some_and(|p: &FarFieldFrame| p.omega >= f.omega) {
+            if !(f.omega.is_finite() && f.omega > 0.0)
+                || frames.last().is_some_and(|p: &FarFieldFrame| p.omega >= f.omega)
+            {
                 return Err(Error::input(&file, field("omega"), "frequencies must be positive and increasing"));
             }
             let n = 2 * f.m + 1;
@@ -166,6 +186,9 @@ impl FarField {
         let t = (omega - f0.omega) / (f1.omega - f0.omega);
         let order = f0.order.max(f1.order);
         let (p0, p1) = (f0.padded(order), f1.padded(order));
+        let use_order = super::truncation(omega * omega / self.g, order);
+        let (p0, p1) = (p0.truncated(use_order), p1.truncated(use_order));
+        let order = use_order;
         let mix = |a: &DMatrix<C64>, b: &DMatrix<C64>| a * C64::from(1.0 - t) + b * C64::from(t);
         Some(FarFieldFrame {
             omega,

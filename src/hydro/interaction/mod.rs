@@ -35,8 +35,8 @@
 //!   far-pair phases (d·2ω/g per rad/s) are never aliased, unlike a database on a fixed grid.
 //!
 //! # Truncation and accuracy
-//! M = ⌈k·25.04 + 8⌉ (at most 31): the partial waves above M are smaller than J_M(k·25 m) ≲ 10⁻⁶
-//! of the leading ones. The single-body data are smooth in ω (their phases are referred to the
+//! The data hold M = ⌈k·25.04 + 8⌉ (at most 31) orders; the model uses ⌈k·25.04 + 6⌉
+//! ([`truncation`]): the partial waves above are below J_M(k·25 m) ≈ 10⁻⁴ of the leading ones. The single-body data are smooth in ω (their phases are referred to the
 //! body's own centre) and are interpolated linearly on a 0.02 rad/s grid. Measured against a
 //! direct 8-body BEM solution on the same mesh at frequencies between the grid points, see
 //! `tests/hydro/interaction.rs` and `validation/interaction.md`.
@@ -44,9 +44,9 @@
 //! # Limits
 //! - Deep water (k = ω²/g). The excitation uses this k even where the bridge analysis changes the
 //!   wave number (Doppler shift by a current); the interaction correction is then approximate.
-//! - Outside the far-field data (0.1–2.5 rad/s) the interaction is zero; between 2.3 and 2.5
-//!   rad/s it is tapered linearly to zero, so A(ω), B(ω) stay continuous. Periods below 2.5 s
-//!   carry no energy in the paper's sea states.
+//! - Outside 0.1–2.0 rad/s ([`OMEGA_MAX`]) the interaction is zero; between 1.8 and 2.0 rad/s it
+//!   is tapered linearly to zero, so A(ω), B(ω) stay continuous. Periods below 3.1 s carry no
+//!   energy in the paper's sea states, and the far-field mesh is not accurate there.
 //! - The ω → 0 and ω → ∞ limits are those of the isolated body: at ω → ∞ the interaction
 //!   vanishes (the coupled BEM gives 0.3 % on the collective heave added mass), and the ω → 0
 //!   limit is not used by the analyses (the modal analysis and the time domain use A(ω) at
@@ -66,8 +66,23 @@ pub mod system;
 pub use farfield::{FarField, FarFieldFrame};
 pub use system::{ArrayBody, ArraySolution};
 
-/// Weight of the interaction at ω near the top of the far-field data `omega_max`: 1 up to
-/// `omega_max − 0.2`, then linear to 0 (see the module documentation).
+/// Highest frequency at which the interaction is applied [rad/s]: the per-pontoon mesh of the
+/// far field (ds = 1.5 m) is accurate to ~2 % up to 2.0 rad/s only (its energy check falls to
+/// 0.8–0.9 in heave above), and the wave spectra of the paper carry no energy there.
+pub const OMEGA_MAX: f64 = 2.0;
+
+/// Width of the linear taper below [`OMEGA_MAX`] [rad/s].
+pub const TAPER: f64 = 0.2;
+
+/// Weight of the interaction at ω: 1 up to `omega_max − TAPER`, then linear to 0 at `omega_max`
+/// (the smaller of [`OMEGA_MAX`] and the top of the data), so A(ω), B(ω) stay continuous.
 pub fn taper(omega: f64, omega_max: f64) -> f64 {
-    ((omega_max - omega) / 0.2).clamp(0.0, 1.0)
+    ((omega_max.min(OMEGA_MAX) - omega) / TAPER).clamp(0.0, 1.0)
+}
+
+/// Truncation order used at wave number k [rad/m]: ⌈k·25.04 m + 6⌉, at most the data's order.
+/// The partial waves above it are below J_M(k·25 m) ≈ 10⁻⁴ of the leading ones at the body's
+/// edge, and less at the centre; measured effect on the spot comparison < 0.01 % of the diagonal.
+pub fn truncation(k: f64, data_order: usize) -> usize {
+    ((k * 25.04 + 6.0).ceil() as usize).min(data_order)
 }

@@ -6,8 +6,8 @@
 //! (translations along global X, Y, Z, rotations about global axes through the pontoon's water-plane
 //! centre), modes 6(p−1)+d, excitation phase at the global origin.
 
-use super::system::{ArrayBody, ArraySolution};
 use super::farfield::FarField;
+use super::system::{ArrayBody, ArraySolution};
 use crate::C64;
 use crate::error::{Error, Result};
 use crate::frames::body_rotation;
@@ -64,8 +64,11 @@ impl DirectReference {
     pub fn read(path: &Path) -> Result<DirectReference> {
         let file = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-        let raw: RawReference =
-            serde_json::from_str(&text).map_err(|e| Error::Parse { file: file.clone(), line: e.line(), message: e.to_string() })?;
+        let raw: RawReference = serde_json::from_str(&text).map_err(|e| Error::Parse {
+            file: file.clone(),
+            line: e.line(),
+            message: e.to_string(),
+        })?;
         let bodies: Vec<ArrayBody> =
             raw.positions.iter().map(|p| ArrayBody { x: p.x, y: p.y, heading: p.h.to_radians() }).collect();
         let n = 6 * bodies.len();

@@ -17,6 +17,7 @@ use super::bessel::hankel1_orders;
 use super::farfield::FarFieldFrame;
 use crate::C64;
 use crate::error::{Error, Result};
+use crate::numeric::dense::{lu_solve, matmul};
 use nalgebra::{DMatrix, DVector};
 
 /// A body of the array: water-plane centre (x, y) [m] and heading ψ [rad] of its x axis, global.
@@ -38,8 +39,8 @@ pub struct ArraySolution {
     bodies: Vec<ArrayBody>,
     /// e^{−i n ψ_j} per body (index n + order): local → global angular basis.
     rot: Vec<Vec<C64>>,
-    /// V = W S⁻¹ (6P × P·N): forces per outgoing-wave source term.
-    v: DMatrix<C64>,
+    /// Interaction radiation force as (ΔA, ΔB), see [`Self::radiation`].
+    radiation: (DMatrix<f64>, DMatrix<f64>),
     /// G = V·diag(B_j) (6P × P·N): interaction forces per incident coefficient.
     g_op: DMatrix<C64>,
 }
@@ -63,7 +64,10 @@ impl ArraySolution {
         let (omega, order) = (frame.omega, frame.order);
         let k = omega * omega / g;
         let (p, n) = (bodies.len(), frame.n_terms());
-        let min_gap = bodies.iter().enumerate().flat_map(|(i, a)| bodies[i + 1..].iter().map(move |b| (a.x - b.x).hypot(a.y - b.y)));
+        let min_gap = bodies
+            .iter()
+            .enumerate()
+            .flat_map(|(i, a)| bodies[i + 1..].iter().map(move |b| (a.x - b.x).hypot(a.y - b.y)));
         if min_gap.fold(f64::INFINITY, f64::min) <= 0.0 {
             return Err(Error::Numerical("interaction: two bodies at the same position".into()));
         }
@@ -81,21 +85,20 @@ impl ArraySolution {
             let fi = DMatrix::from_fn(6, n, |d, m| frame.force[(d, m)] * rot[i][m].conj());
             for j in (0..p).filter(|&j| j != i) {
                 let t = translation(k, &bodies[i], &bodies[j], order);
-                s.view_mut((i * n, j * n), (n, n)).copy_from(&(-(&bg[i] * &t)));
-                w.view_mut((6 * i, j * n), (6, n)).copy_from(&(&fi * &t));
+                s.view_mut((i * n, j * n), (n, n)).copy_from(&(-matmul(&bg[i], &t)));
+                w.view_mut((6 * i, j * n), (6, n)).copy_from(&matmul(&fi, &t));
             }
         }
         // V = W S⁻¹  ⇔  Sᵀ Vᵀ = Wᵀ.
-        let lu = s.transpose().lu();
-        let vt = lu
-            .solve(&w.transpose())
+        let vt = lu_solve(&s.transpose(), &w.transpose())
             .ok_or_else(|| Error::Numerical(format!("singular interaction system at ω = {omega}")))?;
         let v = vt.transpose();
         let mut g_op = DMatrix::<C64>::zeros(6 * p, p * n);
         for (j, b) in bg.iter().enumerate() {
-            g_op.view_mut((0, j * n), (6 * p, n)).copy_from(&(v.view((0, j * n), (6 * p, n)) * b));
+            g_op.view_mut((0, j * n), (6 * p, n)).copy_from(&matmul(&v.columns(j * n, n).into_owned(), b));
         }
-        Ok(ArraySolution { omega, k, g, frame, bodies: bodies.to_vec(), rot, v, g_op })
+        let radiation = radiation_from(&v, &frame, &rot, omega);
+        Ok(ArraySolution { omega, k, g, frame, bodies: bodies.to_vec(), rot, radiation, g_op })
     }
 
     fn p(&self) -> usize {
@@ -110,18 +113,7 @@ impl ArraySolution {
     /// body i in mode d' per unit displacement of body l in mode d) as (ΔA [kg...], ΔB [N·s/m...]):
     /// F = ω² ΔA + iω ΔB. On the diagonal blocks it is the change from the isolated body.
     pub fn radiation(&self) -> (DMatrix<f64>, DMatrix<f64>) {
-        let (p, n) = (self.p(), self.n());
-        let mut rhs = DMatrix::<C64>::zeros(p * n, 6 * p);
-        for l in 0..p {
-            for d in 0..6 {
-                for m in 0..n {
-                    rhs[(l * n + m, 6 * l + d)] = self.rot[l][m] * self.frame.radiated[(d, m)];
-                }
-            }
-        }
-        let f = &self.v * rhs;
-        let w2 = self.omega * self.omega;
-        (f.map(|z| z.re / w2), f.map(|z| z.im / self.omega))
+        self.radiation.clone()
     }
 
     /// Incident plane wave of direction θ [rad] ("towards", unit amplitude, phase at the global
@@ -133,7 +125,8 @@ impl ArraySolution {
             let (j, m) = (r / n, r % n);
             let b = &self.bodies[j];
             let mm = m as i64 - order;
-            let phase = self.k * (b.x * theta.cos() + b.y * theta.sin()) + mm as f64 * (std::f64::consts::FRAC_PI_2 - theta);
+            let phase =
+                self.k * (b.x * theta.cos() + b.y * theta.sin()) + mm as f64 * (std::f64::consts::FRAC_PI_2 - theta);
             amp * C64::from_polar(1.0, phase)
         })
     }
@@ -147,7 +140,8 @@ impl ArraySolution {
         let mut isolated = DVector::zeros(6 * p);
         for i in 0..p {
             for d in 0..6 {
-                isolated[6 * i + d] = (0..n).map(|m| self.frame.force[(d, m)] * self.rot[i][m].conj() * a[i * n + m]).sum();
+                isolated[6 * i + d] =
+                    (0..n).map(|m| self.frame.force[(d, m)] * self.rot[i][m].conj() * a[i * n + m]).sum();
             }
         }
         (isolated, interaction)
@@ -160,11 +154,32 @@ impl ArraySolution {
         for (c, &t) in thetas.iter().enumerate() {
             a.set_column(c, &self.incident(t));
         }
-        &self.g_op * a
+        matmul(&self.g_op, &a)
     }
 
     /// The isolated body's data on the far-field mesh (for comparisons on the same mesh).
     pub fn frame(&self) -> &FarFieldFrame {
         &self.frame
     }
+}
+
+/// V · (radiated waves of every body and mode): the interaction radiation force, F = ω²ΔA + iωΔB.
+fn radiation_from(
+    v: &DMatrix<C64>,
+    frame: &FarFieldFrame,
+    rot: &[Vec<C64>],
+    omega: f64,
+) -> (DMatrix<f64>, DMatrix<f64>) {
+    let (p, n) = (rot.len(), frame.n_terms());
+    let mut rhs = DMatrix::<C64>::zeros(p * n, 6 * p);
+    for (l, d_l) in rot.iter().enumerate() {
+        for d in 0..6 {
+            for m in 0..n {
+                rhs[(l * n + m, 6 * l + d)] = d_l[m] * frame.radiated[(d, m)];
+            }
+        }
+    }
+    let f = matmul(v, &rhs);
+    let w2 = omega * omega;
+    (f.map(|z| z.re / w2), f.map(|z| z.im / omega))
 }
