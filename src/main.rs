@@ -38,6 +38,8 @@ enum Command {
     Time(cli::time::Args),
     /// Calibrate against measured data: residuals, missing effects, refit, before/after report.
     Calibrate(cli::calibrate::Args),
+    /// Inter-pontoon hydrodynamic interaction report (validation/interaction.md).
+    Interaction(cli::interaction::Args),
 }
 
 fn run(cli: &Cli) -> floatbridge::Result<()> {
@@ -53,6 +55,7 @@ fn run(cli: &Cli) -> floatbridge::Result<()> {
         Command::Matrices(a) => cli::matrices::run(a),
         Command::Time(a) => cli::time::run(a),
         Command::Calibrate(a) => cli::calibrate::run(a),
+        Command::Interaction(a) => cli::interaction::run(a),
     }
 }
 

@@ -3,6 +3,7 @@
 
 pub mod bench;
 pub mod calibrate;
+pub mod interaction;
 pub mod layout;
 pub mod matrices;
 pub mod modes;

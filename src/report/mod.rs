@@ -3,6 +3,7 @@
 //! ([`paper`]).
 
 pub mod figures;
+pub mod interaction;
 pub mod output;
 pub mod paper;
 pub mod plot;

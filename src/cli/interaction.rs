@@ -1,0 +1,45 @@
+//! `floatbridge interaction`: writes `validation/interaction.md` (what the inter-pontoon
+//! hydrodynamic interaction changes, [`floatbridge::report::interaction`]).
+
+use super::ModelArgs;
+use floatbridge::Result;
+use floatbridge::report::interaction::{InteractionReportInputs, interaction_markdown};
+use floatbridge::report::output::write_text_atomic;
+use floatbridge::waves::SeaStates;
+use std::path::PathBuf;
+
+/// Interaction report: the model against the direct 8-body BEM reference, Z1–Z3, spectral peaks
+/// and the paper's Tables 6 and 8 with and without interaction.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Sea-state file. Default: inputs/seastates.toml.
+    #[arg(long)]
+    pub seastates: Option<PathBuf>,
+    /// Directory of the paper's tables. Default: validation/paper.
+    #[arg(long)]
+    pub paper: Option<PathBuf>,
+    /// Output directory for the report.
+    #[arg(long, default_value = "validation")]
+    pub validation: PathBuf,
+}
+
+pub fn run(args: &Args) -> Result<()> {
+    let file = args.model.load()?;
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let paper = args.paper.clone().unwrap_or_else(|| root.join("validation/paper"));
+    let seas = SeaStates::load(args.seastates.clone().unwrap_or_else(super::stats::default_seastates))?;
+    let data = root.join("inputs/hydro/interaction");
+    let md = interaction_markdown(&InteractionReportInputs {
+        model: &file.path,
+        overrides: &args.model.set,
+        paper: &paper,
+        seastates: &seas,
+        data: &data,
+    })?;
+    let path = args.validation.join("interaction.md");
+    write_text_atomic(&path, &md)?;
+    println!("wrote {}", path.display());
+    Ok(())
+}
