@@ -8,8 +8,8 @@ use crate::C64;
 use crate::error::Result;
 use crate::frequency::modal::{self, Mode};
 use crate::frequency::response;
-use crate::hydro::interaction::reference::{self, DirectReference, Spot, SpotErrors};
 use crate::hydro::interaction::FarField;
+use crate::hydro::interaction::reference::{self, DirectReference, Spot, SpotErrors};
 use crate::hydro::{HydroDatabase, PontoonHydro, WamitConvention};
 use crate::model::ModelFile;
 use crate::report::paper::{self, Table5Row, Table6Row, Table8Row};
@@ -188,7 +188,9 @@ fn tables_section(b0: &Bridge, b1: &Bridge, inp: &InteractionReportInputs<'_>) -
     let t6: Vec<Table6Row> = paper::read_csv(&inp.paper.join("table6_test532_std.csv"))?;
     let t8: Vec<Table8Row> = paper::read_csv(&inp.paper.join("table8_std_per_hs_530_533.csv"))?;
     let hs = |c: &str| inp.seastates.case(c).map(|s| s.hs());
-    let mut s = String::from("## Spectral peaks, test 532 at −89.5°\n\n| response | position | std none | std scattering | ratio | peak T none [s] | peak T scattering [s] |\n|---|---|---|---|---|---|---|\n");
+    let mut s = String::from(
+        "## Spectral peaks, test 532 at −89.5°\n\n| response | position | std none | std scattering | ratio | peak T none [s] | peak T scattering [s] |\n|---|---|---|---|---|---|---|\n",
+    );
     let (r0, r1) = (run(b0, &h0, "532", -89.5)?, run(b1, &h1, "532", -89.5)?);
     for (i, resp) in r0.responses.iter().enumerate() {
         let (a, b) = (r0.stats[i].std, r1.stats[i].std);
@@ -206,8 +208,7 @@ fn tables_section(b0: &Bridge, b1: &Bridge, inp: &InteractionReportInputs<'_>) -
     }
     let mut misfit = Vec::new();
     for (name, b, h) in [("none", b0, &h0), ("scattering", b1, &h1)] {
-        let r: Vec<SeaResponse> =
-            [-89.0, -89.5, -90.0].iter().map(|d| run(b, h, "532", *d)).collect::<Result<_>>()?;
+        let r: Vec<SeaResponse> = [-89.0, -89.5, -90.0].iter().map(|d| run(b, h, "532", *d)).collect::<Result<_>>()?;
         misfit.push(table6_misfit(&t6, &r[1]));
         let _ = write!(s, "\n## Table 6 (test 532), interaction = {name}\n\n");
         s += &paper::table6_markdown(&t6, [&r[0], &r[1], &r[2]]);

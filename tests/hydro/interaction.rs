@@ -213,3 +213,34 @@ fn direct_reference_comparison() {
     assert!(worst.heave_diag_a < 0.02 && worst.heave_diag_b < 0.02, "{worst:?}");
     assert!(r.spots.len() >= 8, "spot frequencies: {}", r.spots.len());
 }
+
+#[test]
+fn bridge_with_scattering_interaction() {
+    use crate::support::common::default_bridge;
+    use floatbridge::hydro::PontoonHydro;
+    let bridge = default_bridge(&["hydrodynamics.interaction=scattering"]);
+    let (hydro, none) = (PontoonHydro::load(&bridge).unwrap(), PontoonHydro::load(&default_bridge(&[])).unwrap());
+    assert!(hydro.is_coupled() && !none.is_coupled());
+    for w in [0.5, 0.8, 1.1, 1.5] {
+        let (r, r0) = (hydro.radiation(w).unwrap(), none.radiation(w).unwrap());
+        let scale = r0.added_mass.norm();
+        assert!((&r.added_mass - r.added_mass.transpose()).norm() < 1e-9 * scale, "A symmetric at ω = {w}");
+        assert!((&r.damping - r.damping.transpose()).norm() < 1e-9 * r0.damping.norm(), "B symmetric at ω = {w}");
+        let off = r.added_mass.view((0, 6), (6, 6)).norm() + r.damping.view((0, 6), (6, 6)).norm();
+        assert!(off > 1e-3 * scale, "ω = {w}: no inter-pontoon block");
+        // Passive: the coupled damping matrix is positive semi-definite (radiated power ≥ 0).
+        let eig = nalgebra::SymmetricEigen::new(r.damping.clone()).eigenvalues;
+        assert!(eig.min() > -1e-3 * eig.max(), "ω = {w}: B has eigenvalue {}", eig.min());
+    }
+    // Above the taper the isolated database is recovered exactly.
+    let (r, r0) = (hydro.radiation(2.5).unwrap(), none.radiation(2.5).unwrap());
+    assert_eq!(r.added_mass, r0.added_mass);
+    // The excitation changes (interaction) but stays of the same order.
+    let (k, th) = (0.8f64.powi(2) / 9.81, -std::f64::consts::FRAC_PI_2);
+    let (x, x0) = (hydro.excitation(0.8, th, k).unwrap(), none.excitation(0.8, th, k).unwrap());
+    let rel = (&x - &x0).norm() / x0.norm();
+    assert!(rel > 1e-3 && rel < 1.0, "relative excitation change {rel}");
+    // The modal analysis (Cholesky of M + A(ω)) works and finds the vertical modes.
+    let modes = floatbridge::frequency::modal::analyse_bridge(&bridge, 12, true).expect("modes with interaction");
+    assert!(modes.iter().any(|m| m.label == "Z1") && modes.iter().all(|m| m.period.is_finite() && m.period > 0.0));
+}

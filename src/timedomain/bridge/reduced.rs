@@ -42,7 +42,6 @@ use crate::frames::rotation_z;
 use crate::frequency::modal::{Mode, generalized_symmetric};
 use crate::frequency::response::Response;
 use crate::hydro::PontoonHydro;
-use crate::hydro::{HydroDatabase, WamitConvention};
 use crate::statistics::sea_response::PontoonDragState;
 use crate::structure::Bridge;
 use crate::structure::rigid;
@@ -163,7 +162,11 @@ impl ReducedBridge {
         let links = Links::new(bridge)?;
         let transform = block_diag(&links.force_transform);
         let (fit_data, radiation) = if hydro.is_coupled() {
-            let knots = coupled_knots(bridge)?;
+            // The frequencies at which the inter-pontoon terms are exact: the coupled database's
+            // grid, or a 0.01 rad/s grid for the scattering model (computed at any ω).
+            let knots = hydro
+                .interaction_knots(0.01)
+                .ok_or_else(|| Error::input("model", "hydrodynamics.interaction", "no interaction model"))?;
             let fit_data = fitdata::prepare_coupled(hydro, &transform, &knots, &opts.fit_data)?;
             let a_inf = prepared_a_inf(&fit_data)?;
             let band = fit_data.omega_data_max;
@@ -276,23 +279,6 @@ impl ReducedBridge {
     pub fn mean_current(&self, sea: Option<&SeaState>) -> Vec<[f64; 3]> {
         self.drag.iter().map(|d| crate::statistics::sea_response::current_in_axes(sea, &d.frame)).collect()
     }
-}
-
-/// Finite frequencies [rad/s] of the coupled database's radiation rows (its own grid).
-fn coupled_knots(bridge: &Bridge) -> Result<Vec<f64>> {
-    let m = bridge.model();
-    let h = &m.hydrodynamics;
-    let stem = h
-        .coupled
-        .as_ref()
-        .ok_or_else(|| Error::input("model", "hydrodynamics.coupled", "interaction needs the coupled database"))?;
-    let conv = if h.dimensional {
-        WamitConvention::dimensional()
-    } else {
-        WamitConvention::nondimensional(m.environment.rho, m.environment.g, h.ulen)
-    };
-    let db = HydroDatabase::read_wamit(&bridge.file.resolve(stem), &conv)?;
-    Ok(db.radiation_points().iter().map(|p| p.omega).filter(|w| w.is_finite() && *w > 0.0).collect())
 }
 
 /// A∞ of prepared fit data (always set by [`fitdata`]).
