@@ -244,3 +244,34 @@ fn bridge_with_scattering_interaction() {
     let modes = floatbridge::frequency::modal::analyse_bridge(&bridge, 12, true).expect("modes with interaction");
     assert!(modes.iter().any(|m| m.label == "Z1") && modes.iter().all(|m| m.period.is_finite() && m.period > 0.0));
 }
+
+#[test]
+fn kramers_kronig_heave_block() {
+    // ΔA(ω) = (2/π) PV∫ ΔB(ν)/(ν² − ω²) dν (ΔA∞ = 0: the interaction vanishes at ω → ∞), with
+    // the data's range 0.1–2.5 rad/s; the singularity subtracted and integrated analytically.
+    let (ff, bodies) = (coarse(), layout());
+    let (lo, hi) = ff.omega_range();
+    let n = ((hi - lo) / 0.0025).round() as usize;
+    let nu: Vec<f64> = (0..=n).map(|i| lo + (hi - lo) * i as f64 / n as f64).collect();
+    let h = |i: usize| 6 * i + 2;
+    let heave = |w: f64| {
+        let (a, b) = ArraySolution::new(ff.at(w).unwrap(), ff.g, &bodies).unwrap().radiation();
+        let pick = |m: &nalgebra::DMatrix<f64>| nalgebra::DMatrix::from_fn(8, 8, |i, j| m[(h(i), h(j))]);
+        (pick(&a), pick(&b))
+    };
+    let bs: Vec<nalgebra::DMatrix<f64>> = nu.iter().map(|&w| heave(w).1).collect();
+    for w in [0.7013, 1.0013, 1.2987] {
+        let (a_model, b_w) = heave(w);
+        let pv = ((hi - w) * (lo + w) / ((hi + w) * (w - lo))).abs().ln() / (2.0 * w);
+        let mut a_kk = &b_w * pv;
+        for (k, (&v, b)) in nu.iter().zip(&bs).enumerate() {
+            let wt = if k == 0 || k == n { 0.5 } else { 1.0 } * (hi - lo) / n as f64;
+            a_kk += (b - &b_w) * (wt / (v * v - w * w));
+        }
+        a_kk *= 2.0 / std::f64::consts::PI;
+        let scale = ff.at(w).unwrap().added_mass[(2, 2)];
+        let worst = (&a_kk - &a_model).iter().fold(0.0f64, |m, d| m.max(d.abs())) / scale;
+        println!("ω = {w}: worst Kramers–Kronig error of the heave block {:.2} % of A33", 100.0 * worst);
+        assert!(worst < 0.02, "ω = {w}: KK error {:.2} % of A33", 100.0 * worst);
+    }
+}
