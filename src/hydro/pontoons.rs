@@ -174,6 +174,7 @@ impl PontoonHydro {
         }
         self.scattering.as_ref()?;
         let (lo, hi) = self.omega_range();
+        let lo = lo.max(step);
         let n = ((hi - lo) / step).ceil().max(1.0) as usize;
         Some((0..=n).map(|i| lo + (hi - lo) * i as f64 / n as f64).collect())
     }
