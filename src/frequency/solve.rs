@@ -21,8 +21,12 @@ use rayon::prelude::*;
 
 /// Everything a frequency-domain solve needs.
 pub struct System<'a> {
+    /// Structural model: M, C, K and the constrained DOFs.
     pub bridge: &'a Bridge,
+    /// Pontoon hydrodynamics: A(ω), B(ω), restoring and excitation per pontoon, and any
+    /// inter-pontoon coupling.
     pub hydro: &'a PontoonHydro,
+    /// Responses to recover; the rows of [`FrequencySolution::z`] follow this order.
     pub responses: &'a [Response],
     /// Additional linear damping on the pontoon DOFs (6P × 6P, node DOFs), e.g. linearised drag.
     pub extra_damping: Option<&'a DMatrix<f64>>,
@@ -44,6 +48,7 @@ impl Default for Workspace {
 /// The solution at one frequency.
 #[derive(Debug, Clone)]
 pub struct FrequencySolution {
+    /// Wave frequency ω [rad/s].
     pub omega: f64,
     /// Response per unit force at each pontoon DOF (n_resp × 6P).
     pub z: DMatrix<C64>,
@@ -54,7 +59,9 @@ pub struct FrequencySolution {
 /// Transfer functions per unit pontoon force over the frequency grid.
 #[derive(Debug, Clone)]
 pub struct TransferFunctions {
+    /// The responses, in the order of the rows of every [`FrequencySolution::z`].
     pub responses: Vec<Response>,
+    /// One solution per ω, in the order of the frequency grid solved.
     pub frequencies: Vec<FrequencySolution>,
 }
 
@@ -62,9 +69,13 @@ pub struct TransferFunctions {
 /// amplitudes per metre of wave amplitude.
 #[derive(Debug, Clone, Default)]
 pub struct DirectionalTransfer {
+    /// Frequency grid [rad/s].
     pub omegas: Vec<f64>,
-    /// Wave directions [rad].
+    /// Wave directions θ ("towards", counter-clockwise from global +X) \[rad\].
     pub directions: Vec<f64>,
+    /// Per ω (same index as [`DirectionalTransfer::omegas`]), the n_resp × n_dir matrix H(ω, θ)
+    /// of complex response amplitudes per metre of wave amplitude, e^{+iωt}, phase relative to
+    /// the crest at the global origin; units of each row those of its response per metre.
     pub values: Vec<DMatrix<C64>>,
 }
 
@@ -107,13 +118,13 @@ impl System<'_> {
     }
 
     /// G = S⁻¹P (n × 6P), zero at constrained DOFs.
-    fn unit_load_solution(&self, s: &BlockTridiag<C64>) -> Result<DMatrix<C64>> {
-        let g = self.unit_load_planar(s)?;
+    fn unit_load_solution(&self, s: &BlockTridiag<C64>, omega: f64) -> Result<DMatrix<C64>> {
+        let g = self.unit_load_planar(s, omega)?;
         Ok(DMatrix::from_fn(s.n_dof(), g.k, |d, j| g.get(d, j)))
     }
 
     /// G = S⁻¹P in planar storage (see [`PlanarRhs`]), written into `g`.
-    fn unit_load_planar_into(&self, s: BlockTridiag<C64>, g: &mut PlanarRhs) -> Result<()> {
+    fn unit_load_planar_into(&self, s: BlockTridiag<C64>, omega: f64, g: &mut PlanarRhs) -> Result<()> {
         let lu = BlockLu::factor_owned(s)?;
         let dofs = self.pontoon_dofs();
         g.reset(lu.n_dof(), dofs.len());
@@ -127,17 +138,21 @@ impl System<'_> {
         let first: Vec<usize> = dofs.iter().map(|d| d / 6).collect();
         let sorted = first.windows(2).all(|w| w[0] <= w[1]);
         lu.solve_planar(g, sorted.then_some(&first[..]));
+        if let Some(md) = &self.bridge.matrices.modal_damping {
+            crate::frequency::structural_modal::correct(&lu, md, omega, g)?;
+        }
         Ok(())
     }
 
     /// G = S⁻¹P in planar storage (see [`PlanarRhs`]).
-    fn unit_load_planar(&self, s: &BlockTridiag<C64>) -> Result<PlanarRhs> {
+    fn unit_load_planar(&self, s: &BlockTridiag<C64>, omega: f64) -> Result<PlanarRhs> {
         let mut g = PlanarRhs::zeros(0, 0);
-        self.unit_load_planar_into(s.clone(), &mut g)?;
+        self.unit_load_planar_into(s.clone(), omega, &mut g)?;
         Ok(g)
     }
 
-    /// Solves one frequency.
+    /// Solves one frequency ω [rad/s] (fresh scratch storage; use [`Self::solve_frequency_in`]
+    /// in a loop over frequencies).
     pub fn solve_frequency(&self, omega: f64) -> Result<FrequencySolution> {
         self.solve_frequency_in(&mut Workspace::default(), omega)
     }
@@ -146,7 +161,7 @@ impl System<'_> {
     pub fn solve_frequency_in(&self, ws: &mut Workspace, omega: f64) -> Result<FrequencySolution> {
         let rad = self.hydro.radiation(omega)?;
         let (s, off) = self.assemble(omega, &rad);
-        self.unit_load_planar_into(s, &mut ws.g)?;
+        self.unit_load_planar_into(s, omega, &mut ws.g).map_err(|e| at_frequency(e, omega))?;
         let g = &ws.g;
         let dofs = self.pontoon_dofs();
         let np6 = dofs.len();
@@ -192,11 +207,19 @@ impl System<'_> {
         for &d in &self.bridge.fixed {
             rhs[d] = C64::new(0.0, 0.0);
         }
-        let lu = BlockLu::factor(&s)?;
-        let u0 = lu.solve(&rhs);
+        let lu = BlockLu::factor(&s).map_err(|e| at_frequency(e, omega))?;
+        let mut u0 = lu.solve(&rhs);
+        if let Some(md) = &self.bridge.matrices.modal_damping {
+            let mut p = PlanarRhs::zeros(u0.len(), 1);
+            for (d, v) in u0.iter().enumerate() {
+                p.set(d, 0, *v);
+            }
+            crate::frequency::structural_modal::correct(&lu, md, omega, &mut p).map_err(|e| at_frequency(e, omega))?;
+            u0 = DVector::from_iterator(u0.len(), (0..u0.len()).map(|d| p.get(d, 0)));
+        }
         let Some(h) = off else { return Ok(u0) };
         // Woodbury: u = u0 − G y with (I + H G_p) y = H u0_p.
-        let g = self.unit_load_solution(&s)?;
+        let g = self.unit_load_solution(&s, omega)?;
         let dofs = self.pontoon_dofs();
         let gp = DMatrix::from_fn(dofs.len(), dofs.len(), |r, c| g[(dofs[r], c)]);
         let u0p = DVector::from_iterator(dofs.len(), dofs.iter().map(|&d| u0[d]));
@@ -214,6 +237,16 @@ impl System<'_> {
         let rad = self.hydro.radiation(omega)?;
         let (s, off) = self.assemble(omega, &rad);
         let mut a = s.to_dense();
+        if let Some(md) = &self.bridge.matrices.modal_damping {
+            let c = md.dense();
+            for r in 0..a.nrows() {
+                for col in 0..a.ncols() {
+                    if !self.bridge.fixed.contains(&r) && !self.bridge.fixed.contains(&col) {
+                        a[(r, col)] += C64::new(0.0, omega * c[(r, col)]);
+                    }
+                }
+            }
+        }
         let dofs = self.pontoon_dofs();
         if let Some(h) = off {
             for (r, &dr) in dofs.iter().enumerate() {
@@ -235,6 +268,7 @@ impl System<'_> {
 }
 
 impl TransferFunctions {
+    /// The frequency grid ω [rad/s] of [`TransferFunctions::frequencies`].
     pub fn omegas(&self) -> Vec<f64> {
         self.frequencies.iter().map(|f| f.omega).collect()
     }
@@ -257,6 +291,13 @@ impl TransferFunctions {
     ) -> Result<()> {
         let directions = excitation.directions();
         let nd = directions.len();
+        let values = self.frequencies.len().saturating_mul(self.responses.len()).saturating_mul(nd);
+        crate::model::limits::count(
+            values,
+            crate::model::limits::MAX_TRANSFER_VALUES,
+            "frequencies × responses × directions",
+        )
+        .map_err(Error::Usage)?;
         out.values.resize_with(self.frequencies.len(), || DMatrix::zeros(0, 0));
         out.values.par_iter_mut().zip(self.frequencies.par_iter()).try_for_each_init(
             || DMatrix::<C64>::zeros(0, 0),
@@ -269,10 +310,8 @@ impl TransferFunctions {
                     *h = DMatrix::zeros(nr, nd);
                 }
                 excitation.fill(fs.omega, f)?;
-                let z = faer::MatRef::from_column_major_slice(fs.z.as_slice(), nr, np6);
-                let fm = faer::MatRef::from_column_major_slice(f.as_slice(), np6, nd);
-                let hm = faer::MatMut::from_column_major_slice_mut(h.as_mut_slice(), nr, nd);
-                faer::linalg::matmul::matmul(hm, faer::Accum::Replace, z, fm, C64::new(1.0, 0.0), faer::Par::Seq);
+                // Fixed summation order: the same bits on every CPU (see numeric::simd).
+                crate::numeric::cgemm::matmul(h, &fs.z, f);
                 Ok(())
             },
         )?;
@@ -284,7 +323,7 @@ impl TransferFunctions {
 
 /// Wave excitation of a fixed set of directions, evaluated one frequency at a time.
 pub trait DirectionalExcitation: Sync {
-    /// The wave directions θ [rad], one per column of [`Self::fill`].
+    /// The wave directions θ \[rad\], one per column of [`Self::fill`].
     fn directions(&self) -> &[f64];
     /// Writes the pontoon forces (6P node DOFs) per metre of wave amplitude at ω [rad/s] into the
     /// columns of `out` (6P × n_dir), overwriting every entry (the buffer is reused across
@@ -302,7 +341,7 @@ pub struct IncidentExcitation<'a> {
 }
 
 impl<'a> IncidentExcitation<'a> {
-    /// Directions θ [rad]; depth and g [m/s²] from the model's environment.
+    /// Directions θ \[rad\]; depth and g [m/s²] from the model's environment.
     pub fn new(hydro: &'a PontoonHydro, directions: &[f64], depth: crate::waves::Depth, g: f64) -> Result<Self> {
         Ok(IncidentExcitation { hydro, plan: hydro.direction_plan(directions)?, depth, g })
     }
@@ -337,7 +376,7 @@ pub fn check_frequencies(hydro: &PontoonHydro, omegas: &[f64]) -> Result<()> {
     }
 }
 
-/// RAOs of `responses` at wave periods `periods` [s] for directions `dirs_deg` [deg] (the model's
+/// RAOs of `responses` at wave periods `periods` \[s\] for directions `dirs_deg` \[deg\] (the model's
 /// direction offset added), without current.
 pub fn raos(bridge: &Bridge, responses: &[Response], periods: &[f64], dirs_deg: &[f64]) -> Result<DirectionalTransfer> {
     if periods.iter().any(|&t| !(t > 0.0 && t.is_finite())) {
@@ -356,7 +395,7 @@ pub fn raos(bridge: &Bridge, responses: &[Response], periods: &[f64], dirs_deg: 
 }
 
 impl System<'_> {
-    /// Period [s] of the peak of a mode's forced response: the modal coordinate φᵀM u under a
+    /// Period \[s\] of the peak of a mode's forced response: the modal coordinate φᵀM u under a
     /// harmonic force distributed like the mode's inertia, f = M φ, scanned over 0.75–1.3 ω_n and
     /// refined by a parabola through the highest three points. This is the model counterpart of
     /// a period read from a resonance peak (RAO or spectrum), damping and frequency-dependent
@@ -387,6 +426,17 @@ impl System<'_> {
             let w = if d < 0.0 { grid[k] + 0.5 * h * (y0 - y2) / d } else { grid[k] };
             2.0 * std::f64::consts::PI / w
         }))
+    }
+}
+
+/// Adds the frequency to a numerical error of the solve at ω [rad/s].
+fn at_frequency(e: Error, omega: f64) -> Error {
+    match e {
+        Error::Numerical(m) => Error::Numerical(format!(
+            "at ω = {omega:.6} rad/s (period {:.4} s): {m}",
+            2.0 * std::f64::consts::PI / omega
+        )),
+        other => other,
     }
 }
 
