@@ -1,6 +1,6 @@
 //! Numerical building blocks with no physics in them: the block-tridiagonal complex LU of the
 //! girder chain ([`blocktri`]), a complex matrix product with a fixed summation order
-//! ([`cgemm`]), dense complex products and solves through faer ([`dense`]), the choice of SIMD
+//! ([`cgemm`]), the dense products and solves of the interaction ([`dense`]), the choice of SIMD
 //! build and why it changes no result ([`simd`]), and the one frequency quadrature rule
 //! ([`quadrature`]).
 
