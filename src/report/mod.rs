@@ -6,6 +6,7 @@
 //! ([`measure`]).
 
 pub mod figures;
+pub mod interaction;
 pub mod interrupt;
 pub mod measure;
 pub mod output;

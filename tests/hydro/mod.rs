@@ -1,5 +1,6 @@
 //! Integration tests of the `hydro` stage.
 
+mod interaction;
 mod interpolation;
 mod pontoon;
 mod transform;
