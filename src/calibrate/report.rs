@@ -655,75 +655,7 @@ impl Report {
     }
 
     fn md_peaks(&self, s: &mut String) {
-        if self.peak_periods.is_empty() {
-            return;
-        }
-        let _ = writeln!(s, "## Periods read from peaks\n");
-        let _ = writeln!(
-            s,
-            "Model: the peak of the same quantity in the same test (RAO S_r/S_η of ZG, RXG or response spectrum of YG, summed over Pos1–Pos5), nearest the labelled mode. σ: identification uncertainty from the nominal model's half-power width and the spectral resolution (replacing the stated value).\n"
-        );
-        let _ = writeln!(
-            s,
-            "| mode | test | measured [s] | stated σ [s] | derived σ [s] | nominal model peak [s] | half-power width [rad/s] | peak separated | (model − measured)/σ |"
-        );
-        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
-        for p in &self.peak_periods {
-            let _ = writeln!(
-                s,
-                "| {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.3} | {} | {:+.1} |",
-                p.label,
-                p.case,
-                p.measured,
-                p.stated_sigma,
-                p.sigma,
-                p.model_peak,
-                p.half_power_width,
-                if !p.visible {
-                    "no peak in the model: pole used"
-                } else if p.resolved {
-                    "yes"
-                } else {
-                    "no (valley)"
-                },
-                (p.model_peak - p.measured) / p.sigma
-            );
-        }
-        s.push('\n');
-        let mut agree = Vec::new();
-        for p in &self.peak_periods {
-            let z = (p.model_peak - p.measured) / p.sigma;
-            let pct = 100.0 * (p.model_peak / p.measured - 1.0);
-            if !p.visible {
-                let _ = writeln!(
-                    s,
-                    "- {}: the nominal model shows no peak near this mode in test {} (its pole, {:.2} s, is heavily damped: half-power width {:.3} rad/s); the measured peak at {:.2} s is {:+.1} % and {:+.1} σ from the pole, so as a peak reading it carries σ = {:.2} s ({:.0} % of the period).",
-                    p.label,
-                    p.case,
-                    p.model_peak,
-                    p.half_power_width,
-                    p.measured,
-                    -pct,
-                    -z,
-                    p.sigma,
-                    100.0 * p.sigma / p.measured
-                );
-            } else {
-                let _ = writeln!(
-                    s,
-                    "- {}: model peak {:.2} s against the measured {:.2} s ({:+.1} %, {:+.1} σ with σ = {:.2} s).",
-                    p.label, p.model_peak, p.measured, pct, z, p.sigma
-                );
-            }
-            if z.abs() <= 2.0 {
-                agree.push(p.label.clone());
-            }
-        }
-        let _ = writeln!(
-            s,
-            "\nWithin 2 σ of the nominal model's reading: {}.\n",
-            if agree.is_empty() { "none".to_string() } else { agree.join(", ") }
-        );
+        s.push_str(&peaks_markdown(&self.peak_periods));
     }
 
     fn md_groups(&self, s: &mut String) {
@@ -1142,4 +1074,85 @@ fn rebased(from_dir: &Path, rel: &str, to_dir: &Path) -> Result<String> {
 fn display_path(p: &Path) -> String {
     let cwd = std::env::current_dir().unwrap_or_default();
     p.strip_prefix(&cwd).unwrap_or(p).display().to_string()
+}
+
+/// The Markdown section "Periods read from peaks" for `peaks` (empty without peaks): the table
+/// of measured and model peak periods with the derived identification uncertainty, and one line
+/// per mode. Used by `report.md` and by `floatbridge reproduce` for `validation/modes.md`.
+pub fn peaks_markdown(peaks: &[super::peaks::PeakReport]) -> String {
+    let mut s = String::new();
+    peaks_markdown_into(peaks, &mut s);
+    s
+}
+
+fn peaks_markdown_into(peaks: &[super::peaks::PeakReport], s: &mut String) {
+    if peaks.is_empty() {
+        return;
+    }
+    let _ = writeln!(s, "## Periods read from peaks\n");
+    let _ = writeln!(
+        s,
+        "Model: the peak of the same quantity in the same test (RAO S_r/S_η of ZG, RXG or response spectrum of YG, summed over Pos1–Pos5), nearest the labelled mode. σ: identification uncertainty from the nominal model's half-power width and the spectral resolution (replacing the stated value).\n"
+    );
+    let _ = writeln!(
+        s,
+        "| mode | test | measured [s] | stated σ [s] | derived σ [s] | nominal model peak [s] | half-power width [rad/s] | peak separated | (model − measured)/σ |"
+    );
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
+    for p in peaks {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.3} | {} | {:+.1} |",
+            p.label,
+            p.case,
+            p.measured,
+            p.stated_sigma,
+            p.sigma,
+            p.model_peak,
+            p.half_power_width,
+            if !p.visible {
+                "no peak in the model: pole used"
+            } else if p.resolved {
+                "yes"
+            } else {
+                "no (valley)"
+            },
+            (p.model_peak - p.measured) / p.sigma
+        );
+    }
+    s.push('\n');
+    let mut agree = Vec::new();
+    for p in peaks {
+        let z = (p.model_peak - p.measured) / p.sigma;
+        let pct = 100.0 * (p.model_peak / p.measured - 1.0);
+        if !p.visible {
+            let _ = writeln!(
+                s,
+                "- {}: the nominal model shows no peak near this mode in test {} (its pole, {:.2} s, is heavily damped: half-power width {:.3} rad/s); the measured peak at {:.2} s is {:+.1} % and {:+.1} σ from the pole, so as a peak reading it carries σ = {:.2} s ({:.0} % of the period).",
+                p.label,
+                p.case,
+                p.model_peak,
+                p.half_power_width,
+                p.measured,
+                -pct,
+                -z,
+                p.sigma,
+                100.0 * p.sigma / p.measured
+            );
+        } else {
+            let _ = writeln!(
+                s,
+                "- {}: model peak {:.2} s against the measured {:.2} s ({:+.1} %, {:+.1} σ with σ = {:.2} s).",
+                p.label, p.model_peak, p.measured, pct, z, p.sigma
+            );
+        }
+        if z.abs() <= 2.0 {
+            agree.push(p.label.clone());
+        }
+    }
+    let _ = writeln!(
+        s,
+        "\nWithin 2 σ of the nominal model's reading: {}.\n",
+        if agree.is_empty() { "none".to_string() } else { agree.join(", ") }
+    );
 }

@@ -153,6 +153,19 @@ pub fn run(args: &Args) -> Result<()> {
     write_text_atomic(&val.join("blind.md"), &blind_md(&results, &seas)?)?;
     step("validation tables", t0);
 
+    // Inter-pontoon interaction (issue 12): the scattering model against the direct BEM reference.
+    let inter = floatbridge::report::interaction::interaction_markdown(
+        &floatbridge::report::interaction::InteractionReportInputs {
+            model: &file.path,
+            overrides: &args.model.set,
+            paper: &paper,
+            seastates: &seas,
+            data: &PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/inputs/hydro/interaction")),
+        },
+    )?;
+    write_text_atomic(&val.join("interaction.md"), &inter)?;
+    step("interaction report", t0);
+
     // Direction sweep.
     let sea = seas.case("532")?;
     let sdirs = super::rao::parse_range("-95:-85:0.1", "dirs", floatbridge::model::limits::MAX_DIRECTIONS)?;
