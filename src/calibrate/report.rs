@@ -19,7 +19,7 @@ use std::path::{Component, Path, PathBuf};
 /// An accepted effect.
 #[derive(Debug, Clone, Serialize)]
 pub struct EffectReport {
-    /// Effect name as in the candidate library (e.g. `mooring_stiffness`).
+    /// Unique effect name as in the candidate library (e.g. `girder_bending_stiffness`).
     pub name: String,
     /// One-line description of the effect from the library.
     pub description: String,
