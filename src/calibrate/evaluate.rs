@@ -37,9 +37,11 @@ use std::sync::{Arc, Mutex};
 /// The input model and the data the analyses need.
 #[derive(Debug, Clone)]
 pub struct Setup {
+    /// Path of the input model file.
     pub model_path: PathBuf,
     /// The user's own overrides (`--set`), applied before any effect.
     pub overrides: Vec<String>,
+    /// The sea states (test cases) the response observations refer to.
     pub seastates: SeaStates,
     /// Modes computed for the period observations.
     pub n_modes: usize,
@@ -57,7 +59,9 @@ impl Setup {
 /// fit) and the drag-linearisation options.
 #[derive(Debug, Clone)]
 pub struct Grid {
+    /// Overrides applied after the user's (`analysis.n_omega=…` etc.).
     pub overrides: Vec<String>,
+    /// Drag-linearisation options of the sea-state analyses.
     pub drag: DragOptions,
 }
 
@@ -68,22 +72,32 @@ pub type State = Vec<Option<Vec<f64>>>;
 /// An analysis producing a group of observations.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Group {
+    /// Natural periods from the modal analysis.
     Modal,
     /// Periods read from peaks of one test's RAOs / response spectra ([`super::peaks`]).
     Peak {
+        /// Sea-state case (test) name.
         case: String,
+        /// Wave-direction offset of the test from its nominal heading \[deg\].
         offset_deg: f64,
     },
+    /// Static responses (displacements, forces) of the static analysis.
     Static,
+    /// Response amplitude operators from the frequency-domain analysis.
     Rao,
+    /// Response standard deviations of one test in irregular sea.
     Std {
+        /// Sea-state case (test) name.
         case: String,
+        /// Wave-direction offset of the test from its nominal heading \[deg\].
         offset_deg: f64,
+        /// Whether the test includes current (selects the current-influence flag of effects).
         current: bool,
     },
 }
 
 impl Group {
+    /// Short label of the group, e.g. `modal`, `peak <case> <offset>`, `std <case> <offset>`.
     pub fn name(&self) -> String {
         match self {
             Group::Modal => "modal".into(),

@@ -16,14 +16,19 @@ type Point = (Vec<f64>, Evaluation);
 /// A fitted parameter: parameter `param` of effect `effect`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Free {
+    /// Index into the effect list.
     pub effect: usize,
+    /// Index of the parameter within that effect.
     pub param: usize,
 }
 
 /// The calibration problem: observations, which of them calibrate, and the evaluator.
 pub struct Problem<'a> {
+    /// Evaluator running the analyses for a state.
     pub eval: &'a Evaluator<'a>,
+    /// The candidate effects, indexed like [`State`].
     pub effects: &'a [Effect],
+    /// All observations (calibration and holdout), in residual order.
     pub obs: &'a [Observation],
     /// True for calibration observations (false: held out).
     pub mask: &'a [bool],
@@ -35,11 +40,14 @@ pub struct Problem<'a> {
 /// calibration observations.
 #[derive(Debug, Clone)]
 pub struct Evaluation {
+    /// Model value of each observation (NaN where its group was not evaluated).
     pub model: Vec<f64>,
+    /// Weighted residuals (model − measured)/uncertainty of the calibration observations.
     pub r: Vec<f64>,
 }
 
 impl Evaluation {
+    /// χ² = Σ r² of the calibration residuals (without prior).
     pub fn chi2(&self) -> f64 {
         self.r.iter().map(|x| x * x).sum()
     }
@@ -50,16 +58,20 @@ impl Evaluation {
 pub struct FitResult {
     /// Internal values of the free parameters.
     pub x: Vec<f64>,
+    /// Effect state at the optimum (physical parameters).
     pub state: State,
+    /// Evaluation at the optimum.
     pub eval: Evaluation,
     /// Σ prior pseudo-residual².
     pub prior: f64,
     /// Jacobian of the calibration residuals w.r.t. x at the optimum (n × k).
     pub jacobian: DMatrix<f64>,
+    /// Number of optimiser iterations used.
     pub iterations: usize,
 }
 
 impl<'a> Problem<'a> {
+    /// Builds the problem; the groups to evaluate follow from `mask`.
     pub fn new(
         eval: &'a Evaluator<'a>,
         effects: &'a [Effect],
@@ -90,6 +102,7 @@ impl<'a> Problem<'a> {
         (out, names)
     }
 
+    /// Number of calibration (non-holdout) observations.
     pub fn n_cal(&self) -> usize {
         self.mask.iter().filter(|m| **m).count()
     }

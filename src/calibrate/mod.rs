@@ -41,7 +41,9 @@ use fit::Problem;
 /// Everything a calibration run needs.
 #[derive(Debug, Clone)]
 pub struct Input {
+    /// The input model, user overrides and sea states the analyses run on.
     pub setup: Setup,
+    /// The measured observations, calibration and holdout alike.
     pub observations: Vec<Observation>,
     /// Measured files read (for the report).
     pub sources: Vec<String>,
@@ -53,6 +55,7 @@ pub struct Input {
     pub fit_grid: Grid,
     /// Settings of the reported before/after values (the model's own grid); `None`: as fitted.
     pub report_grid: Option<Grid>,
+    /// Forward-selection settings (criterion, stopping rules).
     pub select: SelectOptions,
     /// Named extra models to report on all observations: (name, overrides).
     pub comparisons: Vec<(String, Vec<String>)>,

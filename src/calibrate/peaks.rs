@@ -44,7 +44,7 @@ pub const READING: f64 = 0.01;
 pub struct Peak {
     /// Frequency of the maximum [rad/s].
     pub omega: f64,
-    /// Its period [s].
+    /// Its period \[s\].
     pub period: f64,
     /// Half-power width [rad/s] (see the module doc for an unresolved side).
     pub half_power_width: f64,
@@ -59,7 +59,7 @@ pub struct Peak {
 pub const WINDOW: f64 = 1.25;
 
 impl Peak {
-    /// One-σ identification uncertainty of the period [s] for a record of `duration_s`.
+    /// One-σ identification uncertainty of the period \[s\] for a record of `duration_s`.
     pub fn period_sigma(&self, duration_s: f64) -> f64 {
         let d_omega = TAU * SEGMENTS / duration_s;
         let s_omega = ((self.half_power_width / 4.0).powi(2) + d_omega * d_omega / 12.0).sqrt();
@@ -207,13 +207,13 @@ pub struct PeakReport {
     pub label: String,
     /// Test the period was read from.
     pub case: String,
-    /// Measured period [s].
+    /// Measured period \[s\].
     pub measured: f64,
-    /// Uncertainty stated in the measured file [s].
+    /// Uncertainty stated in the measured file \[s\].
     pub stated_sigma: f64,
-    /// Derived identification uncertainty used instead [s] (module doc).
+    /// Derived identification uncertainty used instead \[s\] (module doc).
     pub sigma: f64,
-    /// The nominal model's peak [s] and its half-power width [rad/s].
+    /// The nominal model's peak \[s\] and its half-power width \[rad/s\].
     pub model_peak: f64,
     /// Half-power width of the model's peak [rad/s].
     pub half_power_width: f64,

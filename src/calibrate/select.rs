@@ -67,6 +67,7 @@ impl Default for SelectOptions {
 /// Sensitivity of the calibration residuals to one effect parameter (or switch).
 #[derive(Debug, Clone)]
 pub struct Sensitivity {
+    /// Index into the effect list.
     pub effect: usize,
     /// Parameter index, `None` for a switch.
     pub param: Option<usize>,
@@ -79,6 +80,7 @@ pub struct Sensitivity {
 /// An accepted effect.
 #[derive(Debug, Clone)]
 pub struct Chosen {
+    /// Index into the effect list.
     pub effect: usize,
     /// χ² reduction when it was added (after the joint refit).
     pub delta_chi2: f64,
@@ -91,19 +93,23 @@ pub struct Chosen {
 /// A candidate that was not accepted, with the best improvement it offered in the last round.
 #[derive(Debug, Clone)]
 pub struct Rejection {
+    /// Index into the effect list.
     pub effect: usize,
+    /// Best χ² reduction it offered in the last round.
     pub delta_chi2: f64,
     /// Physical parameters of its best fit (or linearised optimum).
     pub params: Vec<f64>,
     /// "fitted" (joint bounded least squares), "exact" (switch toggled), "one step" (evaluated at
     /// the linearised optimum or the best scan value) or "linearised".
     pub method: &'static str,
+    /// Why it was not accepted, as shown in the report.
     pub reason: String,
 }
 
 /// One candidate's standing in one round (Δχ² relative to the round's starting model).
 #[derive(Debug, Clone)]
 pub struct RoundEntry {
+    /// Index into the effect list.
     pub effect: usize,
     /// Linearised, from the nominal sensitivities.
     pub predicted: f64,
@@ -125,7 +131,9 @@ impl RoundEntry {
 /// Log of one selection round.
 #[derive(Debug, Clone)]
 pub struct Round {
+    /// χ² of the round's starting model.
     pub chi2_before: f64,
+    /// Standing of every candidate examined in the round.
     pub entries: Vec<RoundEntry>,
     /// Winner, its EBIC change and whether it was accepted.
     pub winner: Option<(usize, f64, bool)>,
@@ -134,16 +142,24 @@ pub struct Round {
 /// Outcome of tracing and selection.
 #[derive(Debug, Clone)]
 pub struct Selection {
+    /// Effect state of the final model (physical parameters).
     pub state: State,
+    /// Evaluation of the final model.
     pub eval: Evaluation,
+    /// Evaluation of the input model (all effects off).
     pub nominal: Evaluation,
+    /// Accepted effects, in the order they were added.
     pub chosen: Vec<Chosen>,
+    /// Candidates that were not accepted.
     pub rejected: Vec<Rejection>,
+    /// Sensitivities at the input model, one per effect parameter or switch.
     pub sensitivity: Vec<Sensitivity>,
+    /// Log of the selection rounds, in order.
     pub rounds: Vec<Round>,
     /// Free parameters of the final model and their posterior covariance (internal variables,
     /// scaled by the Birge factor²).
     pub free: Vec<Free>,
+    /// Posterior covariance of `free` in internal variables (×Birge factor²); `None` if not computed.
     pub covariance: Option<DMatrix<f64>>,
     /// max(1, √(χ²/(n − K))): parameter uncertainties are inflated by it when the residual
     /// scatter exceeds the stated uncertainties.

@@ -61,7 +61,9 @@ const INTERACTION_CACHE_MAX: usize = 4096;
 /// The interaction solved at one frequency, with the weight of [`interaction::taper`].
 #[derive(Debug)]
 pub struct InteractionAtOmega {
+    /// The array interaction solution at this frequency (pontoon-local far-field form).
     pub solution: ArraySolution,
+    /// Blend weight in \[0, 1\] from [`interaction::taper`] given to the interaction at this frequency.
     pub weight: f64,
     unit: f64,
     /// The last direction set's interaction excitation in node DOFs (kN/m, e^{+iωt}, 6P × n_dir):
@@ -72,7 +74,9 @@ pub struct InteractionAtOmega {
 /// Radiation matrices (6P × 6P, node DOFs).
 #[derive(Debug, Clone)]
 pub struct Radiation {
+    /// Added mass in node DOFs \[t, t·m, t·m²\].
     pub added_mass: DMatrix<f64>,
+    /// Radiation damping in node DOFs \[kN·s/m, kN·s, kN·m·s\].
     pub damping: DMatrix<f64>,
 }
 
@@ -156,6 +160,7 @@ impl PontoonHydro {
         })
     }
 
+    /// Number of pontoons P (node DOF blocks are 6P).
     pub fn n_pontoons(&self) -> usize {
         self.pontoons.len()
     }
@@ -328,6 +333,7 @@ pub struct DirectionPlan {
 }
 
 impl DirectionPlan {
+    /// The wave directions θ \[rad\] of this plan, in column order.
     pub fn directions(&self) -> &[f64] {
         &self.directions
     }
@@ -345,7 +351,7 @@ pub struct PontoonExcitation<'a> {
 }
 
 impl PontoonHydro {
-    /// The plan of [`PontoonExcitation::fill`] for wave directions θ [rad]; an out-of-range
+    /// The plan of [`PontoonExcitation::fill`] for wave directions θ \[rad\]; an out-of-range
     /// error if a pontoon's database does not cover a heading.
     pub fn direction_plan(&self, directions: &[f64]) -> Result<DirectionPlan> {
         let mut entries = Vec::with_capacity(directions.len() * self.pontoons.len());
@@ -364,7 +370,7 @@ impl PontoonHydro {
         Ok(DirectionPlan { directions: directions.to_vec(), entries })
     }
 
-    /// Wave excitation (6P node DOFs) per metre of wave amplitude for wave direction θ [rad]
+    /// Wave excitation (6P node DOFs) per metre of wave amplitude for wave direction θ \[rad\]
     /// with wave number k [rad/m], phase relative to the incident crest at the global origin.
     pub fn excitation(&self, omega: f64, theta: f64, k: f64) -> Result<DVector<C64>> {
         self.excitation_at(omega)?.eval(theta, k)
@@ -415,7 +421,7 @@ fn to_node_knots(t: &crate::hydro::ExcitationAtOmega<'_>, first: usize, g: &Matr
 }
 
 impl PontoonExcitation<'_> {
-    /// Pontoon forces (6P node DOFs) per metre of wave amplitude for direction θ [rad] and wave
+    /// Pontoon forces (6P node DOFs) per metre of wave amplitude for direction θ \[rad\] and wave
     /// number k [rad/m].
     pub fn eval(&self, theta: f64, k: f64) -> Result<DVector<C64>> {
         let plan = self.hydro.direction_plan(&[theta])?;

@@ -22,9 +22,13 @@ use std::path::Path;
 
 /// Where the inputs of the report are.
 pub struct InteractionReportInputs<'a> {
+    /// Path of the input model file.
     pub model: &'a Path,
+    /// User overrides (`--set`) applied to the model.
     pub overrides: &'a [String],
+    /// Directory of the paper's tabulated values (Tables 5, 6 and 8) compared against.
     pub paper: &'a Path,
+    /// The sea states of the response-spectrum comparison.
     pub seastates: &'a SeaStates,
     /// `inputs/hydro/interaction` (far field on the reference's mesh and the direct reference).
     pub data: &'a Path,

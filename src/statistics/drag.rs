@@ -1,13 +1,13 @@
 //! Statistical (equivalent) linearisation of quadratic drag f = c·u|u| for a Gaussian relative
 //! velocity u with mean μ and standard deviation σ (z = μ/σ, Φ, φ the standard normal cdf, pdf):
 //!
-//! * mean force E[f] = c[(μ² + σ²)(2Φ(z) − 1) + 2μσφ(z)]            ([`mean_signed_square`])
+//! * mean force E\[f\] = c[(μ² + σ²)(2Φ(z) − 1) + 2μσφ(z)]            ([`mean_signed_square`])
 //! * linear coefficient b = E[∂f/∂u] = 2c E|u|,
 //!   E|u| = σ√(2/π) e^{−z²/2} + μ(2Φ(z) − 1)                        ([`mean_abs`])
 //!
-//! so f ≈ E[f] + b (u − μ). b also equals E[f·(u − μ)]/σ² (Stein's lemma: the least-squares
-//! optimal linear fit) and ∂E[f]/∂μ. μ = 0 gives b = √(8/π) σ c; σ → 0 gives b = 2c|μ|,
-//! E[f] = cμ|μ| (handled without NaN).
+//! so f ≈ E\[f\] + b (u − μ). b also equals E[f·(u − μ)]/σ² (Stein's lemma: the least-squares
+//! optimal linear fit) and ∂E\[f\]/∂μ. μ = 0 gives b = √(8/π) σ c; σ → 0 gives b = 2c|μ|,
+//! E\[f\] = cμ|μ| (handled without NaN).
 //!
 //! Paper Eq. 5 per pontoon axis j: c_j = ½ ρ C_j A_j with the relative velocity component u_j
 //! (water minus pontoon) in pontoon axes; see [`PontoonDrag`].
@@ -35,7 +35,7 @@ pub fn mean_abs(mean: f64, std: f64) -> f64 {
 /// Result of linearising f = c·u|u| about a Gaussian u ~ N(μ, σ²).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LinearisedDrag {
-    /// Mean force E[f] [kN] (a static load).
+    /// Mean force E\[f\] \[kN\] (a static load).
     pub mean_force: f64,
     /// Equivalent linear damping b = E[∂f/∂u] [kN·s/m], multiplying the velocity fluctuation u − μ.
     pub damping: f64,
@@ -54,13 +54,13 @@ pub fn linearise_drag(c: f64, mean: f64, std: f64) -> LinearisedDrag {
 pub struct PontoonDrag {
     /// Drag coefficients (C_x, C_y, C_z) [-].
     pub cd: [f64; 3],
-    /// Reference areas (A_x, A_y, A_z) [m²] normal to each axis.
+    /// Reference areas (A_x, A_y, A_z) \[m²\] normal to each axis.
     pub area_m2: [f64; 3],
 }
 
 impl PontoonDrag {
     /// Areas of a stadium-shaped pontoon (a rectangle with two half circles on its short sides),
-    /// with `length` [m] along Y_P, `width` [m] along X_P and `draft` [m]:
+    /// with `length` \[m\] along Y_P, `width` \[m\] along X_P and `draft` \[m\]:
     /// A_x = length·draft (flow along X_P meets the long side), A_y = width·draft,
     /// A_z = water-plane area (length − width)·width + π width²/4.
     pub fn stadium(cd: [f64; 3], length: f64, width: f64, draft: f64) -> Self {

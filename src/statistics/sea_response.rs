@@ -37,6 +37,7 @@ pub struct DragOptions {
     pub enabled: bool,
     /// Relative tolerance on the linear damping coefficients.
     pub tol: f64,
+    /// Maximum number of fixed-point linearisation iterations before giving up.
     pub max_iterations: usize,
 }
 
@@ -55,33 +56,41 @@ pub struct PontoonDragState {
     pub std_velocity: [f64; 3],
     /// Equivalent linear damping [kN·s/m].
     pub damping: [f64; 3],
-    /// Mean drag force [kN].
+    /// Mean drag force \[kN\].
     pub mean_force: [f64; 3],
 }
 
 /// Convergence record of the drag linearisation.
 #[derive(Debug, Clone)]
 pub struct DragReport {
+    /// Number of linearisation iterations performed.
     pub iterations: usize,
+    /// Whether the damping coefficients met the tolerance `tol` within `max_iterations`.
     pub converged: bool,
     /// Largest relative change of a damping coefficient in the last iteration.
     pub last_change: f64,
+    /// Final linearised drag state, one per pontoon in model order.
     pub pontoons: Vec<PontoonDragState>,
 }
 
 /// Results for one sea state.
 #[derive(Debug, Clone)]
 pub struct SeaResponse {
+    /// Name of the sea-state case.
     pub case: String,
+    /// Angular frequencies ω of the response grid \[rad/s\].
     pub omegas: Vec<f64>,
+    /// The responses evaluated, in the order of `spectra` and `stats`.
     pub responses: Vec<Response>,
     /// Response spectra, one per response, on `omegas` [unit²·s/rad].
     pub spectra: Vec<Vec<f64>>,
+    /// Spectral statistics (standard deviation, zero-crossing period, …) per response.
     pub stats: Vec<ResponseStats>,
     /// Mean (static) response to the mean drag force of the current.
     pub mean: Vec<f64>,
+    /// Convergence record of the drag linearisation for this sea state.
     pub drag: DragReport,
-    /// Wave directions used [rad] with their weights.
+    /// Wave directions used \[rad\] with their weights.
     pub directions: Vec<DirectionWeight>,
     /// Transfer functions per unit pontoon force (with the converged drag damping), for sweeps.
     pub transfer: TransferFunctions,
@@ -450,7 +459,7 @@ fn mean_response(
 
 /// Standard deviations of every response for many main directions, reusing the transfer
 /// functions of `base` (the drag damping stays that of the base analysis): the direction sweep.
-/// All directions of all offsets go through one combination pass. Returns [offset][response].
+/// All directions of all offsets go through one combination pass. Returns \[offset\]\[response\].
 pub fn sweep(
     bridge: &Bridge,
     hydro: &PontoonHydro,

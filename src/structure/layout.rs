@@ -9,15 +9,16 @@ use crate::numeric::blocktri::BlockLu;
 use crate::structure::Bridge;
 use nalgebra::DVector;
 
-/// Load carried by one support [t].
+/// Load carried by one support \[t\].
 #[derive(Debug, Clone)]
 pub struct SupportLoad {
+    /// Name of the support (node or column label of the model).
     pub name: String,
-    /// Arc position [m].
+    /// Arc position \[m\].
     pub s: f64,
     /// Superstructure weight carried, in tonnes (reaction / g).
     pub carried: f64,
-    /// What the mass balance asks of it [t] (displacement − own mass − own ballast; 0 at ends).
+    /// What the mass balance asks of it \[t\] (displacement − own mass − own ballast; 0 at ends).
     pub target: f64,
 }
 

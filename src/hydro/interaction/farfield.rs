@@ -40,7 +40,9 @@ struct RawFrequency {
 /// Far-field data at one frequency, truncated at |n| ≤ `order` (index n + order).
 #[derive(Debug, Clone)]
 pub struct FarFieldFrame {
+    /// Angular frequency ω \[rad/s\] of this frame.
     pub omega: f64,
+    /// Truncation order N of the partial-wave expansion (modes n = −N..=N).
     pub order: usize,
     /// R[(d, n)]: outgoing coefficient b_n radiated by unit displacement in local mode d.
     pub radiated: DMatrix<C64>,
@@ -50,6 +52,7 @@ pub struct FarFieldFrame {
     pub force: DMatrix<C64>,
     /// The isolated body's added mass [kg...] and damping [N·s/m...] on the same mesh.
     pub added_mass: Matrix6<f64>,
+    /// Isolated-body radiation damping, 6×6 in local modes (see `added_mass` for units).
     pub damping: Matrix6<f64>,
 }
 
@@ -92,7 +95,9 @@ impl FarFieldFrame {
 #[derive(Debug, Clone)]
 pub struct FarField {
     source: String,
+    /// Water density ρ used by the far-field solver \[kg/m³\].
     pub rho: f64,
+    /// Gravitational acceleration g used by the far-field solver \[m/s²\].
     pub g: f64,
     frames: Vec<FarFieldFrame>,
 }
@@ -160,6 +165,7 @@ impl FarField {
         Ok(FarField { source: file, rho: raw.rho, g: raw.g, frames })
     }
 
+    /// The file the far field was read from (for error messages and reports).
     pub fn source(&self) -> &str {
         &self.source
     }

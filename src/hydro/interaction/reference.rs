@@ -44,8 +44,11 @@ struct RawReference {
 /// One spot frequency of the reference (or of a model evaluated in the same form).
 #[derive(Debug, Clone)]
 pub struct Spot {
+    /// Angular frequency ω \[rad/s\] of this spot.
     pub omega: f64,
+    /// Array added mass, 6n×6n over the bodies in order \[kg, kg·m, kg·m²\].
     pub added_mass: DMatrix<f64>,
+    /// Array radiation damping, 6n×6n over the bodies in order \[N·s/m, N·s, N·m·s\].
     pub damping: DMatrix<f64>,
     /// Excitation per heading (columns in the order of [`DirectReference::headings`]).
     pub excitation: DMatrix<C64>,
@@ -54,13 +57,16 @@ pub struct Spot {
 /// The direct reference.
 #[derive(Debug, Clone)]
 pub struct DirectReference {
+    /// The bodies of the array, in the order of the 6-DOF blocks of each [`Spot`].
     pub bodies: Vec<ArrayBody>,
-    /// Wave directions θ [rad] of the excitation columns.
+    /// Wave directions θ \[rad\] of the excitation columns.
     pub headings: Vec<f64>,
+    /// The spot frequencies at which the reference is given.
     pub spots: Vec<Spot>,
 }
 
 impl DirectReference {
+    /// Reads a direct (fully coupled) reference from a JSON file at `path`.
     pub fn read(path: &Path) -> Result<DirectReference> {
         let file = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
@@ -135,12 +141,15 @@ pub fn global_rotation(bodies: &[ArrayBody]) -> DMatrix<f64> {
 /// Errors of a model against the reference at one frequency (fractions).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct SpotErrors {
+    /// Angular frequency ω \[rad/s\] of the compared spot.
     pub omega: f64,
     /// max over pairs i ≠ j of |A33_ij − ref| / √(ref A33_ii · ref A33_jj); the same for B.
     pub heave_cross_a: f64,
+    /// As `heave_cross_a`, for the damping B33.
     pub heave_cross_b: f64,
     /// max over i of |A33_ii − ref| / ref A33_ii; the same for B.
     pub heave_diag_a: f64,
+    /// As `heave_diag_a`, for the damping B33.
     pub heave_diag_b: f64,
     /// Per heading: max over DOFs of |X − ref| / max over the DOFs of the same kind (forces,
     /// moments) of |ref|.

@@ -20,17 +20,21 @@ use crate::error::{Error, Result};
 use crate::numeric::dense::{lu_solve, matmul};
 use nalgebra::{DMatrix, DVector};
 
-/// A body of the array: water-plane centre (x, y) [m] and heading ψ [rad] of its x axis, global.
+/// A body of the array: water-plane centre (x, y) \[m\] and heading ψ \[rad\] of its x axis, global.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ArrayBody {
+    /// Global x of the water-plane centre \[m\].
     pub x: f64,
+    /// Global y of the water-plane centre \[m\].
     pub y: f64,
+    /// Heading ψ of the body's x axis from the global x axis \[rad\].
     pub heading: f64,
 }
 
 /// The solved interaction at one frequency.
 #[derive(Debug, Clone)]
 pub struct ArraySolution {
+    /// Angular frequency ω \[rad/s\] of this solution.
     pub omega: f64,
     /// Deep-water wave number ω²/g [rad/m].
     pub k: f64,
@@ -116,7 +120,7 @@ impl ArraySolution {
         self.radiation.clone()
     }
 
-    /// Incident plane wave of direction θ [rad] ("towards", unit amplitude, phase at the global
+    /// Incident plane wave of direction θ \[rad\] ("towards", unit amplitude, phase at the global
     /// origin) as regular coefficients about every body (global basis, P·N).
     pub fn incident(&self, theta: f64) -> DVector<C64> {
         let (p, n, order) = (self.p(), self.n(), self.frame.order as i64);
