@@ -75,7 +75,9 @@ pub fn run(args: &Args) -> Result<()> {
     super::modes::write_csv(&m116, &out.join("modes/modes_fei116.csv"))?;
     figures::mode_shapes_figure(&bridge, &m100[..m100.len().min(12)]).write_svg(&out.join("modes/modes.svg"))?;
     let t5: Vec<Table5Row> = paper::read_csv(&paper.join("table5_modes.csv"))?;
-    write_text_atomic(&val.join("modes.md"), &modes_md(&t5, &m100, &m116, &mcpl, &hydro, &bridge)?)?;
+    let mut modes_text = modes_md(&t5, &m100, &m116, &mcpl, &hydro, &bridge)?;
+    modes_text += &peaks_md(&file.path, &args.model.set, &seas)?;
+    write_text_atomic(&val.join("modes.md"), &modes_text)?;
     step("modal analyses (f_EI 1.00, 1.16, coupled database)", t0);
 
     // RAOs.
@@ -379,4 +381,19 @@ fn blind_md(results: &[(String, f64, SeaResponse)], seas: &SeaStates) -> Result<
         s += "\n";
     }
     Ok(s)
+}
+
+/// The periods of Table 5 read from peaks, compared like with like: the nominal model's peak of the
+/// same quantity in the same test, with the identification uncertainty (issue 11).
+fn peaks_md(model: &std::path::Path, overrides: &[String], seas: &SeaStates) -> Result<String> {
+    use floatbridge::calibrate::{Setup, measured, peaks};
+    let obs =
+        measured::read(&PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/validation/measured/table5_periods.csv")))?;
+    let setup =
+        Setup { model_path: model.to_path_buf(), overrides: overrides.to_vec(), seastates: seas.clone(), n_modes: 16 };
+    let (_, reports) = peaks::with_identification(&setup, &[], &obs, &DragOptions::default())?;
+    Ok(format!(
+        "\nHow the Table 5 periods read from peaks compare, like with like: the model's value is the peak of the same quantity in the same test (`src/calibrate/peaks.rs`); Y2 is a decay test and is compared with the damped pole above.\n\n{}",
+        floatbridge::calibrate::report::peaks_markdown(&reports)
+    ))
 }
