@@ -457,11 +457,6 @@ impl ModelFile {
         let p = Path::new(rel);
         if p.is_absolute() { p.to_path_buf() } else { self.path.parent().unwrap_or(Path::new(".")).join(p) }
     }
-
-    /// Writes the model (e.g. a calibrated one) as TOML.
-    pub fn to_toml(&self) -> Result<String> {
-        toml::to_string_pretty(&self.model).map_err(|e| Error::Numerical(format!("serialising model: {e}")))
-    }
 }
 
 /// Sets `a.b.3.c = value` in a TOML table; the value is parsed as a TOML literal if possible,

@@ -53,16 +53,6 @@ impl<T: ComplexField + Copy> BlockTridiag<T> {
         6 * self.diag.len()
     }
 
-    /// Adds `blk` to block (i, j); |i − j| must be ≤ 1.
-    pub fn add_block(&mut self, i: usize, j: usize, blk: &Matrix6<T>) {
-        match j as isize - i as isize {
-            0 => self.diag[i] += blk,
-            1 => self.upper[i] += blk,
-            -1 => self.lower[j] += blk,
-            _ => panic!("block ({i}, {j}) outside the tridiagonal band"),
-        }
-    }
-
     /// Adds the 12×12 element matrix coupling consecutive nodes `i`, `i + 1`.
     pub fn add_element(&mut self, i: usize, ke: &nalgebra::SMatrix<T, 12, 12>) {
         self.diag[i] += ke.fixed_view::<6, 6>(0, 0);
