@@ -18,8 +18,8 @@
 //! 6. [`calibrate`]: the loop with measured data;
 //! 7. [`report`]: result files, figures and the validation reports.
 //!
-//! [`numeric`] (block-tridiagonal LU, quadrature) and [`frames`] (rotations, rigid offsets) sit
-//! below every stage; [`analysis`] sits above them all.
+//! [`numeric`] (block-tridiagonal LU, quadrature), [`frames`] (rotations, rigid offsets) and
+//! [`io`] (atomic file writes, clean interruption) sit below every stage; [`analysis`] sits above them all.
 //!
 //! # Front door
 //! [`Analysis`] holds a model, its pontoon hydrodynamics and the sea states; each analysis is one
@@ -50,6 +50,7 @@
 pub mod analysis;
 pub mod error;
 pub mod frames;
+pub mod io;
 pub mod numeric;
 
 pub mod model;

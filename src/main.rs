@@ -60,7 +60,7 @@ fn run(cli: &Cli) -> floatbridge::Result<()> {
 }
 
 fn main() -> ExitCode {
-    floatbridge::report::interrupt::install();
+    floatbridge::io::interrupt::install();
     let cli = Cli::parse();
     match run(&cli) {
         Ok(()) => ExitCode::SUCCESS,

@@ -519,7 +519,7 @@ impl HydroDatabase {
         conv.validate()?;
         let write = |ext: &str, text: String| {
             let path = with_suffix(stem, ext);
-            crate::report::output::write_text_atomic(&path, &text)
+            crate::io::atomic::write_text_atomic(&path, &text)
         };
         write("1", self.format_1(conv))?;
         write("3", self.format_3(conv))?;

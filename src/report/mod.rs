@@ -1,5 +1,5 @@
-//! Reports: result files written atomically ([`output`]; temporary files removed on SIGINT/SIGTERM
-//! by [`interrupt`]), result tables streamed as CSV or Parquet ([`table`], the transfer-function
+//! Reports: result files written atomically ([`output`], on top of [`crate::io::atomic`];
+//! temporary files removed on SIGINT/SIGTERM by [`crate::io::interrupt`]), result tables streamed as CSV or Parquet ([`table`], the transfer-function
 //! table in [`transfer`]), the SVG plotting layer ([`plot`]), the figures built from results
 //! ([`figures`]), the Markdown comparisons with the paper ([`paper`]), the result files of the
 //! time-domain checks ([`timedomain`]) and the wall-time/peak-memory measurement of a child run
@@ -7,7 +7,7 @@
 
 pub mod figures;
 pub mod interaction;
-pub mod interrupt;
+pub use crate::io::interrupt;
 pub mod measure;
 pub mod output;
 pub mod paper;

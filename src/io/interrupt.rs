@@ -1,7 +1,7 @@
 //! Clean interruption: SIGINT/SIGTERM remove the temporary files of writes in progress, and a
 //! closed stdout (`floatbridge … | head`) ends the process quietly.
 //!
-//! [`crate::report::output::write_atomic`] writes every result to a hidden temporary file and
+//! [`crate::io::atomic::write_atomic`] writes every result to a hidden temporary file and
 //! renames it over the final name, so an interrupted run never leaves a partial file under a
 //! final name. Without a handler, a signal arriving during a write would still leave the hidden
 //! temporary file behind; [`install`] sets a handler that unlinks the temporary files registered
