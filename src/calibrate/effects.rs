@@ -481,7 +481,7 @@ pub fn choose(lib: &[Effect], list: &[String]) -> Result<Vec<Effect>> {
         if hits.is_empty() {
             let known: Vec<&str> = lib.iter().map(|e| e.name.as_str()).collect();
             return Err(Error::Usage(format!(
-                "--effects: unknown or unavailable effect `{name}` (available: {})",
+                "effects list: unknown or unavailable effect `{name}` (available: {})",
                 known.join(", ")
             )));
         }

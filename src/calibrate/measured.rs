@@ -338,7 +338,7 @@ impl Filter {
     pub fn parse(spec: &str) -> Result<Filter> {
         let bad = |m: &str| {
             Error::Usage(format!(
-                "--holdout `{spec}`: {m} (expected KEY=V1|V2 or KEY~TEXT, KEY in kind, case, response, position, label, unit)"
+                "holdout filter `{spec}`: {m} (expected KEY=V1|V2 or KEY~TEXT, KEY in kind, case, response, position, label, unit)"
             ))
         };
         let (key, rest, contains) = match (spec.split_once('='), spec.split_once('~')) {

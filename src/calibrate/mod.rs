@@ -147,7 +147,7 @@ pub fn calibrate(input: &Input) -> Result<Report> {
     let (held, holdout_text) = holdout_mask(input);
     let cal: Vec<bool> = held.iter().map(|h| !h).collect();
     if !cal.iter().any(|c| *c) {
-        return Err(Error::Usage(format!("--holdout {holdout_text}: no calibration observations left")));
+        return Err(Error::Usage(format!("holdout filter {holdout_text}: no calibration observations left")));
     }
     let obs = &input.observations;
     let all_groups = |ev: &Evaluator| vec![true; ev.groups.len()];

@@ -128,7 +128,7 @@ pub fn run(args: &Args) -> Result<()> {
     let mut input = Input::new(setup(args)?, observations, fit_n);
     input.sources = args.measured.iter().map(|p| p.display().to_string()).collect();
     input.effects = args.effects.clone();
-    input.holdout = args.holdout.iter().map(|h| Filter::parse(h)).collect::<Result<_>>()?;
+    input.holdout = args.holdout.iter().map(|h| Filter::parse(h)).collect::<Result<_>>().map_err(name_flags)?;
     input.select.max_effects = args.max_effects;
     input.select.overdispersion = !args.plain_ebic;
     input.select.cross_validate = !args.no_cross_validation;
@@ -142,7 +142,7 @@ pub fn run(args: &Args) -> Result<()> {
         input.references.push((name.trim().to_string(), measured::read(std::path::Path::new(file.trim()))?));
     }
     input.select.progress = true;
-    let report = calibrate::calibrate(&input)?;
+    let report = calibrate::calibrate(&input).map_err(name_flags)?;
     report.write(&args.out, &input)?;
     if let Some(md) = &args.markdown {
         let mut text = if args.append { std::fs::read_to_string(md).unwrap_or_default() } else { String::new() };
@@ -256,6 +256,22 @@ pub fn summary(runs: &[(String, serde_json::Value)]) -> String {
     }
     s.push('\n');
     s
+}
+
+/// The library names the option it refuses (`effects list`, `holdout filter`); on the command
+/// line these are the `--effects` and `--holdout` flags, so usage errors name the flag.
+fn name_flags(e: Error) -> Error {
+    match e {
+        Error::Usage(m) => {
+            let m = match (m.strip_prefix("effects list"), m.strip_prefix("holdout filter")) {
+                (Some(rest), _) => format!("--effects{rest}"),
+                (_, Some(rest)) => format!("--holdout{rest}"),
+                _ => m,
+            };
+            Error::Usage(m)
+        }
+        other => other,
+    }
 }
 
 fn run_summary(args: &Args) -> Result<()> {

@@ -58,3 +58,17 @@ fn bad_command_line_values_exit_with_2() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--n-dir"), "{err}");
 }
+
+/// The library names the option it refuses (`effects list`, `holdout filter`); the CLI names its
+/// flag.
+#[test]
+fn calibrate_option_errors_name_the_flag() {
+    let measured = concat!(env!("CARGO_MANIFEST_DIR"), "/validation/measured/table5_periods.csv");
+    let out = std::env::temp_dir().join("fb-err-calibrate").display().to_string();
+    let (code, err) = run(&["calibrate", "--measured", measured, "--holdout", "colour=red", "--out", &out]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--holdout `colour=red`"), "{err}");
+    let (code, err) = run(&["calibrate", "--measured", measured, "--effects", "no_such_effect", "--out", &out]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--effects: unknown or unavailable effect `no_such_effect`"), "{err}");
+}
