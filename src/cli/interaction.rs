@@ -1,7 +1,6 @@
 //! `floatbridge interaction`: writes `validation/interaction.md` (what the inter-pontoon
 //! hydrodynamic interaction changes, [`floatbridge::report::interaction`]).
 
-use super::ModelArgs;
 use floatbridge::Result;
 use floatbridge::report::interaction::{InteractionReportInputs, interaction_markdown};
 use floatbridge::report::output::write_text_atomic;
@@ -9,21 +8,9 @@ use floatbridge::waves::SeaStates;
 use std::path::PathBuf;
 
 /// Interaction report: the model against the direct 8-body BEM reference, Z1–Z3, spectral peaks
-/// and the paper's Tables 6 and 8 with and without interaction.
-#[derive(Debug, clap::Args)]
-pub struct Args {
-    #[command(flatten)]
-    pub model: ModelArgs,
-    /// Sea-state file. Default: inputs/seastates.toml.
-    #[arg(long)]
-    pub seastates: Option<PathBuf>,
-    /// Directory of the paper's tables. Default: validation/paper.
-    #[arg(long)]
-    pub paper: Option<PathBuf>,
-    /// Output directory for the report.
-    #[arg(long, default_value = "validation")]
-    pub validation: PathBuf,
-}
+/// and the paper's Tables 6 and 8 with and without interaction. The options are those of
+/// `reproduce` without its `--out`.
+pub type Args = super::ValidationArgs;
 
 pub fn run(args: &Args) -> Result<()> {
     let file = args.model.load()?;

@@ -34,6 +34,22 @@ pub struct ModelArgs {
     pub set: Vec<String>,
 }
 
+/// Options of the commands that write validation reports (`reproduce`, `interaction`).
+#[derive(Debug, Clone, clap::Args)]
+pub struct ValidationArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Sea-state file. Default: inputs/seastates.toml.
+    #[arg(long)]
+    pub seastates: Option<PathBuf>,
+    /// Directory of the paper's tables. Default: validation/paper.
+    #[arg(long)]
+    pub paper: Option<PathBuf>,
+    /// Output directory for the validation reports.
+    #[arg(long, default_value = "validation")]
+    pub validation: PathBuf,
+}
+
 impl ModelArgs {
     pub fn load(&self) -> Result<ModelFile> {
         ModelFile::load(&self.model.clone().unwrap_or_else(default_model), &self.set)

@@ -51,12 +51,6 @@ pub struct Args {
 /// each chunk interpolates the excitation database at every frequency again.
 const CHUNK_VALUES: usize = 1 << 20;
 
-/// Parses START:STOP:STEP into an ascending list of at most `limit` values (see
-/// [`floatbridge::model::args::parse_range`]).
-pub fn parse_range(spec: &str, what: &str, limit: usize) -> Result<Vec<f64>> {
-    floatbridge::model::args::parse_range(spec, what, limit)
-}
-
 /// The whole in-memory result as the rao table (the in-memory path; `run` streams instead).
 pub fn table<'a>(responses: &'a [Response], rao: &'a DirectionalTransfer) -> TransferTable<'a> {
     let provenance = Provenance::of_run(None).unwrap_or_default();
@@ -87,10 +81,10 @@ pub fn stream_table(
 }
 
 pub fn run(args: &Args) -> Result<()> {
-    let periods = parse_range(&args.periods, "--periods", limits::MAX_PERIODS)?;
+    let periods = check_args::parse_range(&args.periods, "--periods", limits::MAX_PERIODS)?;
     let mut dirs = args.dirs.clone();
     if let Some(spec) = &args.dir_range {
-        dirs.extend(parse_range(spec, "--dirs", limits::MAX_DIRECTIONS)?);
+        dirs.extend(check_args::parse_range(spec, "--dirs", limits::MAX_DIRECTIONS)?);
     }
     check_args::directions(&dirs, "--dir/--dirs")?;
     check_args::output_dir(&args.out)?;

@@ -1,7 +1,7 @@
 //! `floatbridge reproduce`: the main job. Runs the paper's analyses on the model and writes
 //! outputs/ (results and figures) and validation/ (comparisons with the paper's tables).
 
-use super::ModelArgs;
+use super::{ModelArgs, ValidationArgs};
 use floatbridge::Result;
 use floatbridge::frequency::modal;
 use floatbridge::frequency::response;
@@ -24,19 +24,10 @@ use std::time::Instant;
 #[derive(Debug, clap::Args)]
 pub struct Args {
     #[command(flatten)]
-    pub model: ModelArgs,
-    /// Sea-state file. Default: inputs/seastates.toml.
-    #[arg(long)]
-    pub seastates: Option<PathBuf>,
-    /// Directory of the paper's tables. Default: validation/paper.
-    #[arg(long)]
-    pub paper: Option<PathBuf>,
+    pub common: ValidationArgs,
     /// Output directory for results and figures.
     #[arg(long, default_value = "outputs")]
     pub out: PathBuf,
-    /// Output directory for the validation reports.
-    #[arg(long, default_value = "validation")]
-    pub validation: PathBuf,
 }
 
 fn step(name: &str, t0: Instant) {
@@ -45,17 +36,20 @@ fn step(name: &str, t0: Instant) {
 
 pub fn run(args: &Args) -> Result<()> {
     let t0 = Instant::now();
-    let file = args.model.load()?;
+    let file = args.common.model.load()?;
     let bridge = Bridge::build(&file)?;
-    let paper =
-        args.paper.clone().unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/validation/paper")));
-    let seas = SeaStates::load(args.seastates.clone().unwrap_or_else(super::stats::default_seastates))?;
+    let paper = args
+        .common
+        .paper
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/validation/paper")));
+    let seas = SeaStates::load(args.common.seastates.clone().unwrap_or_else(super::stats::default_seastates))?;
     let hydro = PontoonHydro::load(&bridge)?;
     let out = &args.out;
-    let val = &args.validation;
+    let val = &args.common.validation;
 
     // Layout and statics.
-    write_text_atomic(&val.join("layout.md"), &layout_md(&args.model)?)?;
+    write_text_atomic(&val.join("layout.md"), &layout_md(&args.common.model)?)?;
     write_text_atomic(&val.join("static.md"), &static_md(&bridge)?)?;
     step("layout and static tests", t0);
 
@@ -63,12 +57,12 @@ pub fn run(args: &Args) -> Result<()> {
     let m100 = modal::analyse_bridge(&bridge, 16, true)?;
     let b116 = Bridge::build(&floatbridge::model::ModelFile::load(
         &file.path,
-        &[args.model.set.clone(), vec!["girder.f_ei=1.16".into()]].concat(),
+        &[args.common.model.set.clone(), vec!["girder.f_ei=1.16".into()]].concat(),
     )?)?;
     let m116 = modal::analyse_bridge(&b116, 16, true)?;
     let bcpl = Bridge::build(&floatbridge::model::ModelFile::load(
         &file.path,
-        &[args.model.set.clone(), vec!["hydrodynamics.interaction=true".into()]].concat(),
+        &[args.common.model.set.clone(), vec!["hydrodynamics.interaction=true".into()]].concat(),
     )?)?;
     let mcpl = modal::analyse_bridge(&bcpl, 12, true)?;
     super::modes::write_csv(&m100, &out.join("modes/modes.csv"))?;
@@ -76,13 +70,14 @@ pub fn run(args: &Args) -> Result<()> {
     figures::mode_shapes_figure(&bridge, &m100[..m100.len().min(12)]).write_svg(&out.join("modes/modes.svg"))?;
     let t5: Vec<Table5Row> = paper::read_csv(&paper.join("table5_modes.csv"))?;
     let mut modes_text = modes_md(&t5, &m100, &m116, &mcpl, &hydro, &bridge)?;
-    modes_text += &peaks_md(&file.path, &args.model.set, &seas)?;
+    modes_text += &peaks_md(&file.path, &args.common.model.set, &seas)?;
     write_text_atomic(&val.join("modes.md"), &modes_text)?;
     step("modal analyses (f_EI 1.00, 1.16, coupled database)", t0);
 
     // RAOs.
     let resp = response::standard_set(&bridge);
-    let periods = super::rao::parse_range("3:16:0.05", "periods", floatbridge::model::limits::MAX_PERIODS)?;
+    let periods =
+        floatbridge::model::args::parse_range("3:16:0.05", "periods", floatbridge::model::limits::MAX_PERIODS)?;
     let dirs = [-90.0, -89.5, -67.5];
     let rao = solve::raos(&bridge, &resp, &periods, &dirs)?;
     super::rao::table(&resp, &rao).write(&out.join("rao/rao.csv"))?;
@@ -159,7 +154,7 @@ pub fn run(args: &Args) -> Result<()> {
     let inter = floatbridge::report::interaction::interaction_markdown(
         &floatbridge::report::interaction::InteractionReportInputs {
             model: &file.path,
-            overrides: &args.model.set,
+            overrides: &args.common.model.set,
             paper: &paper,
             seastates: &seas,
             data: &PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/inputs/hydro/interaction")),
@@ -170,7 +165,8 @@ pub fn run(args: &Args) -> Result<()> {
 
     // Direction sweep.
     let sea = seas.case("532")?;
-    let sdirs = super::rao::parse_range("-95:-85:0.1", "dirs", floatbridge::model::limits::MAX_DIRECTIONS)?;
+    let sdirs =
+        floatbridge::model::args::parse_range("-95:-85:0.1", "dirs", floatbridge::model::limits::MAX_DIRECTIONS)?;
     let base = get("532", -90.0);
     let ts = Instant::now();
     let stds = sea_response::sweep(

@@ -178,7 +178,7 @@ pub struct SweepArgs {
 }
 
 pub fn run_sweep(args: &SweepArgs) -> Result<()> {
-    let dirs = super::rao::parse_range(&args.dirs, "--dirs", limits::MAX_DIRECTIONS)?;
+    let dirs = floatbridge::model::args::parse_range(&args.dirs, "--dirs", limits::MAX_DIRECTIONS)?;
     check_args::output_dir(&args.out)?;
     let (bridge, hydro, seas) = args.sea.load()?;
     let sea = seas.case(&args.case)?;
