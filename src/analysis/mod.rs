@@ -18,7 +18,7 @@ pub mod options;
 
 use std::path::{Path, PathBuf};
 
-pub use options::{ModeOptions, RaoOptions, Responses, SeaOptions, TimeDomainOptions};
+pub use options::{ModeOptions, RaoOptions, Responses, SeaOptions, TimeCheck, TimeDomainOptions};
 
 use crate::calibrate::{self, Input, Observation, Report, Setup};
 use crate::error::Result;

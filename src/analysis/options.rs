@@ -2,12 +2,13 @@
 //! reproduces what the CLI does without flags. Units: periods in s, directions in degrees
 //! (propagation, counter-clockwise from global +X), frequencies in rad/s.
 
+use crate::error::{Error, Result};
 use crate::frequency::response::{self, Response};
 use crate::statistics::sea_response::DragOptions;
 use crate::structure::Bridge;
 use crate::timedomain::bridge::driver::RunConfig;
 use crate::timedomain::bridge::reduced::ReductionOptions;
-use crate::timedomain::verify::SeaStateRun;
+use crate::timedomain::verify::{Drag, RegularWave, SeaStateRun};
 
 /// Which response quantities an analysis evaluates.
 #[derive(Debug, Clone, Default)]
@@ -95,4 +96,98 @@ pub struct TimeDomainOptions {
     pub run: RunConfig,
     /// Phases, amplitudes, offset and drag of sea-state simulations.
     pub sea: SeaStateRun,
+}
+
+/// What a time-domain run checks against the frequency domain (the three modes of
+/// `floatbridge time`).
+#[derive(Debug, Clone, PartialEq)]
+pub enum TimeCheck {
+    /// An irregular sea state of the sea-state file.
+    SeaState,
+    /// A regular wave.
+    Regular(RegularWave),
+    /// A numerical decay test of a mode; its duration is chosen from the mode unless given.
+    Decay,
+}
+
+impl TimeCheck {
+    /// The analysed duration \[s\] when none is given: 3 h for a sea state, 20 periods for a
+    /// regular wave; 0 for a decay test (whose duration depends on the mode).
+    pub fn default_duration(&self) -> f64 {
+        match self {
+            TimeCheck::SeaState => 10800.0,
+            TimeCheck::Regular(w) => 20.0 * w.period,
+            TimeCheck::Decay => 0.0,
+        }
+    }
+}
+
+impl TimeDomainOptions {
+    /// Refuses options a run of `check` cannot use, naming the field (`run.dt`,
+    /// `reduction.matrix_fit.pole_pairs`, ...; the regular wave's as `regular.period`, ...):
+    /// non-positive or non-finite steps, tolerances and durations, negative lead-in or ramp,
+    /// zero counts, linearised drag in a regular wave, and runs whose step or sample count
+    /// exceeds [`crate::model::limits`] (a duration of 1e12 s would otherwise allocate or run
+    /// for ever). `duration` is the requested duration (`None`: the check's default, also in
+    /// [`Self::run`]); `welch_segment` \[s\] the segment length of the response spectra.
+    pub fn validate(&self, check: &TimeCheck, duration: Option<f64>, welch_segment: f64) -> Result<()> {
+        use crate::model::limits;
+        let positive = |v: f64, name: &str| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(Error::Usage(format!("`{name}` must be a finite number > 0, got {v}")))
+            }
+        };
+        let (run, red) = (&self.run, &self.reduction);
+        positive(run.dt, "run.dt")?;
+        positive(run.output_dt, "run.output_dt")?;
+        positive(red.omega_max, "reduction.omega_max")?;
+        positive(red.fit.target_error, "reduction.fit.target_error")?;
+        positive(red.fit.skip_tolerance, "reduction.fit.skip_tolerance")?;
+        positive(welch_segment, "welch_segment")?;
+        if let Some(d) = duration {
+            positive(d, "run.duration")?;
+        }
+        if !(run.lead_in.is_finite() && run.lead_in >= 0.0 && run.ramp.is_finite() && run.ramp >= 0.0) {
+            return Err(Error::Usage("`run.lead_in` and `run.ramp` must be finite numbers >= 0".into()));
+        }
+        if red.matrix_fit.pole_pairs == 0 {
+            return Err(Error::Usage("`reduction.matrix_fit.pole_pairs` must be >= 1".into()));
+        }
+        if red.n_modes == Some(0) {
+            return Err(Error::Usage("`reduction.n_modes` must be >= 1".into()));
+        }
+        if let TimeCheck::Regular(w) = check {
+            positive(w.period, "regular.period")?;
+            positive(w.amplitude, "regular.amplitude")?;
+            if !w.direction_deg.is_finite() || w.drag == Drag::Linearised {
+                return Err(Error::Usage(
+                    "regular waves need a finite `regular.direction_deg` and take `regular.drag` none or nonlinear \
+                     (linearised needs a sea state)"
+                        .into(),
+                ));
+            }
+        }
+        let duration = duration.unwrap_or_else(|| check.default_duration());
+        let steps = (run.lead_in + duration) / run.dt;
+        let samples = duration / run.output_dt;
+        if steps.is_nan() || steps > limits::MAX_TIME_STEPS as f64 {
+            return Err(Error::Usage(format!(
+                "`run.duration`/`run.lead_in`/`run.dt`: {steps:.3e} time steps, more than the limit of {} (floatbridge::model::limits)",
+                limits::MAX_TIME_STEPS
+            )));
+        }
+        if samples.is_nan() || samples > limits::MAX_OUTPUT_SAMPLES as f64 {
+            return Err(Error::Usage(format!(
+                "`run.duration`/`run.output_dt`: {samples:.3e} output samples, more than the limit of {} (floatbridge::model::limits)",
+                limits::MAX_OUTPUT_SAMPLES
+            )));
+        }
+        if let Some(m) = red.n_modes {
+            limits::usage_count(m, limits::MAX_MODES, "`reduction.n_modes`")?;
+        }
+        limits::usage_count(red.matrix_fit.pole_pairs, 500, "`reduction.matrix_fit.pole_pairs`")?;
+        limits::usage_count(red.fit.max_order, 200, "`reduction.fit.max_order`")
+    }
 }

@@ -4,13 +4,14 @@
 
 use super::ModelArgs;
 use super::stats::default_seastates;
+use floatbridge::analysis::{TimeCheck, TimeDomainOptions};
 use floatbridge::frequency::response::{self, Quantity};
 use floatbridge::hydro::PontoonHydro;
 use floatbridge::report::timedomain::{self as out, CompareFigure};
 use floatbridge::structure::Bridge;
 use floatbridge::timedomain::bridge::driver::RunConfig;
 use floatbridge::timedomain::bridge::fitdata::{AInfSource, FitDataOptions};
-use floatbridge::timedomain::bridge::reduced::{MatrixSummary, RadiationSummary, ReducedBridge, ReductionOptions};
+use floatbridge::timedomain::bridge::reduced::{ReducedBridge, ReductionOptions};
 use floatbridge::timedomain::verify::{self, Drag, Models, RegularWave, SeaStateRun};
 use floatbridge::timedomain::{FitOptions, MatrixFitOptions, NewmarkParams};
 use floatbridge::waves::{SeaState, SeaStates};
@@ -133,47 +134,69 @@ pub struct Args {
     pub out: PathBuf,
 }
 
+/// The library names the option it refuses (`run.dt`, `regular.period`, ...); on the command
+/// line these are flags.
+const FLAGS: [(&str, &str); 17] = [
+    ("`run.dt`", "--dt"),
+    ("`run.output_dt`", "--output-dt"),
+    ("`run.duration`", "--duration"),
+    ("`run.lead_in`", "--lead-in"),
+    ("`run.ramp`", "--ramp"),
+    ("`reduction.omega_max`", "--omega-max"),
+    ("`reduction.fit.target_error`", "--fit-error"),
+    ("`reduction.fit.skip_tolerance`", "--fit-skip"),
+    ("`reduction.fit.max_order`", "--fit-order"),
+    ("`reduction.matrix_fit.pole_pairs`", "--fit-poles"),
+    ("`reduction.n_modes`", "--modes"),
+    ("`welch_segment`", "--welch-segment"),
+    ("`regular.period`", "--regular-period"),
+    ("`regular.amplitude`", "--regular-amplitude"),
+    ("`regular.direction_deg`", "--dir"),
+    ("`regular.drag`", "--drag"),
+    ("`sea.drag`", "--drag"),
+];
+
+fn name_flags(e: Error) -> Error {
+    match e {
+        Error::Usage(m) => Error::Usage(FLAGS.iter().fold(m, |m, (field, flag)| m.replace(field, flag))),
+        e => e,
+    }
+}
+
+/// The check selected by `--case`, `--regular-period` or `--decay` (exactly one).
+fn check_of(args: &Args) -> Result<TimeCheck> {
+    match (&args.case, args.regular_period, &args.decay) {
+        (Some(_), None, None) => Ok(TimeCheck::SeaState),
+        (None, Some(period), None) => Ok(TimeCheck::Regular(RegularWave {
+            period,
+            amplitude: args.regular_amplitude,
+            direction_deg: args.dir,
+            drag: drag_of(args.drag.unwrap_or(DragArg::None)),
+        })),
+        (None, None, Some(_)) => Ok(TimeCheck::Decay),
+        _ => Err(Error::Usage("give exactly one of --case, --regular-period and --decay".into())),
+    }
+}
+
+/// The library's options from the flags.
+fn options_of(args: &Args, check: &TimeCheck) -> TimeDomainOptions {
+    let duration = args.duration.unwrap_or_else(|| check.default_duration());
+    TimeDomainOptions {
+        reduction: reduction_options(args),
+        run: run_config(args, duration),
+        sea: SeaStateRun {
+            seed: args.seed,
+            rayleigh: args.rayleigh,
+            direction_offset_deg: args.dir_offset,
+            drag: drag_of(args.drag.unwrap_or(DragArg::Nonlinear)),
+        },
+    }
+}
+
 pub fn run(args: &Args) -> Result<()> {
-    let modes_given = [args.case.is_some(), args.regular_period.is_some(), args.decay.is_some()];
-    if modes_given.iter().filter(|x| **x).count() != 1 {
-        return Err(Error::Usage("give exactly one of --case, --regular-period and --decay".into()));
-    }
-    let positive = |v: f64, name: &str| {
-        if v.is_finite() && v > 0.0 {
-            Ok(())
-        } else {
-            Err(Error::Usage(format!("{name} must be a finite number > 0, got {v}")))
-        }
-    };
-    positive(args.dt, "--dt")?;
-    positive(args.output_dt, "--output-dt")?;
-    positive(args.omega_max, "--omega-max")?;
-    positive(args.fit_error, "--fit-error")?;
-    positive(args.fit_skip, "--fit-skip")?;
-    positive(args.welch_segment, "--welch-segment")?;
-    if let Some(d) = args.duration {
-        positive(d, "--duration")?;
-    }
-    if !(args.lead_in.is_finite() && args.lead_in >= 0.0 && args.ramp.is_finite() && args.ramp >= 0.0) {
-        return Err(Error::Usage("--lead-in and --ramp must be finite numbers >= 0".into()));
-    }
-    if args.fit_poles == 0 {
-        return Err(Error::Usage("--fit-poles must be >= 1".into()));
-    }
-    if args.modes == Some(0) {
-        return Err(Error::Usage("--modes must be >= 1".into()));
-    }
-    if let Some(period) = args.regular_period {
-        positive(period, "--regular-period")?;
-        positive(args.regular_amplitude, "--regular-amplitude")?;
-        if !args.dir.is_finite() || args.drag == Some(DragArg::Linearised) {
-            return Err(Error::Usage(
-                "regular waves need a finite --dir and take --drag none or nonlinear (linearised needs a sea state)"
-                    .into(),
-            ));
-        }
-    }
-    check_time_sizes(args)?;
+    let check = check_of(args)?;
+    let opts = options_of(args, &check);
+    opts.validate(&check, args.duration, args.welch_segment).map_err(name_flags)?;
     floatbridge::model::args::output_dir(&args.out)?;
     let seas = match &args.case {
         Some(_) => Some(SeaStates::load(args.seastates.clone().unwrap_or_else(default_seastates))?),
@@ -188,14 +211,13 @@ pub fn run(args: &Args) -> Result<()> {
     let series = response::select(&args.series, &response::standard_set(&bridge))
         .map_err(|e| Error::Usage(format!("--series: {e}")))?;
     let hydro = PontoonHydro::load(&bridge)?;
-    let opts = reduction_options(args);
-    let model = ReducedBridge::build(&bridge, &hydro, &opts)?;
-    report_model(&model, t0.elapsed().as_secs_f64());
-    let run = Run { args, bridge: &bridge, hydro: &hydro, model: &model, series: &series };
-    match (sea, args.regular_period, &args.decay) {
+    let model = ReducedBridge::build(&bridge, &hydro, &opts.reduction)?;
+    print!("{}", out::model_summary(&model, t0.elapsed().as_secs_f64()));
+    let run = Run { args, bridge: &bridge, hydro: &hydro, model: &model, series: &series, opts: &opts };
+    match (sea, &check, &args.decay) {
         (Some(sea), ..) => run.irregular(sea),
-        (None, Some(period), _) => run.regular(period),
-        (None, None, Some(key)) => run.decay(key),
+        (None, TimeCheck::Regular(wave), _) => run.regular(wave),
+        (None, _, Some(key)) => run.decay(key),
         _ => Err(Error::Usage("give exactly one of --case, --regular-period and --decay".into())),
     }
 }
@@ -219,102 +241,6 @@ fn reduction_options(args: &Args) -> ReductionOptions {
             ..Default::default()
         },
         matrix_fit: MatrixFitOptions { pole_pairs: args.fit_poles, ..Default::default() },
-    }
-}
-
-/// Refuses runs whose step or sample count exceeds [`floatbridge::model::limits`] (a
-/// `--duration 1e12` would otherwise allocate or run for ever), with the default durations
-/// (3 h for a sea state, 20 periods for a regular wave; a decay test's depends on the mode).
-fn check_time_sizes(args: &Args) -> Result<()> {
-    use floatbridge::model::limits;
-    let default = match (&args.case, args.regular_period) {
-        (Some(_), _) => 10800.0,
-        (None, Some(t)) => 20.0 * t,
-        _ => 0.0,
-    };
-    let duration = args.duration.unwrap_or(default);
-    let steps = (args.lead_in + duration) / args.dt;
-    let samples = duration / args.output_dt;
-    if steps.is_nan() || steps > limits::MAX_TIME_STEPS as f64 {
-        return Err(Error::Usage(format!(
-            "--duration/--lead-in/--dt: {steps:.3e} time steps, more than the limit of {} (floatbridge::model::limits)",
-            limits::MAX_TIME_STEPS
-        )));
-    }
-    if samples.is_nan() || samples > limits::MAX_OUTPUT_SAMPLES as f64 {
-        return Err(Error::Usage(format!(
-            "--duration/--output-dt: {samples:.3e} output samples, more than the limit of {} (floatbridge::model::limits)",
-            limits::MAX_OUTPUT_SAMPLES
-        )));
-    }
-    if let Some(m) = args.modes {
-        limits::usage_count(m, limits::MAX_MODES, "--modes")?;
-    }
-    limits::usage_count(args.fit_poles, 500, "--fit-poles")?;
-    limits::usage_count(args.fit_order, 200, "--fit-order")
-}
-
-fn report_model(model: &ReducedBridge, seconds: f64) {
-    let s = model.radiation_summary();
-    println!(
-        "reduced model: {} modes (up to {:.2} rad/s) + {} static correction vectors; {:.2} s",
-        model.n_eigenmodes,
-        model.omegas[model.n_eigenmodes - 1],
-        model.n_modes() - model.n_eigenmodes,
-        seconds
-    );
-    match &s.matrix {
-        Some(m) => report_matrix_fit(&s, m),
-        None => report_kernel_fit(&s),
-    }
-    println!(
-        "Kramers–Kronig: largest relative error of a diagonal term {:.2e}; A∞ used differs from the database's by up to {:.2} % (diagonal)",
-        s.kk_max_rel_error,
-        100.0 * s.a_inf_database_difference
-    );
-}
-
-fn report_kernel_fit(s: &RadiationSummary) {
-    println!(
-        "radiation memory: {} kernels, {} states; fit error {:.2e} in the database band (to {:.2} rad/s), {:.2e} with the causal continuation (to {:.2} rad/s); passivity {:+.2e} at {:.2} rad/s",
-        s.kernels,
-        s.states,
-        s.max_fit_error_band,
-        s.omega_data_max,
-        s.max_fit_error,
-        s.omega_fit_max,
-        s.passivity.0,
-        s.passivity.1
-    );
-    if s.max_fit_error_band > 0.05 {
-        println!(
-            "warning: a memory kernel misses the database by {:.0} %: the time domain does not represent the radiation accurately",
-            100.0 * s.max_fit_error_band
-        );
-    }
-}
-
-fn report_matrix_fit(s: &RadiationSummary, m: &MatrixSummary) {
-    println!(
-        "radiation memory (coupled, common poles): {} poles, {} states; matrix-norm fit error {:.2e} in the database band (to {:.2} rad/s), {:.2e} with the continuation (to {:.2} rad/s); worst pontoon-pair block {:.2e} (pontoons {}, {}); passivity {:+.2e} at {:.2} rad/s",
-        m.poles,
-        s.states,
-        m.band.matrix,
-        s.omega_data_max,
-        m.all.matrix,
-        s.omega_fit_max,
-        m.band.block,
-        m.band.block_pair.0 + 1,
-        m.band.block_pair.1 + 1,
-        s.passivity.0,
-        s.passivity.1
-    );
-    if m.band.matrix > m.target {
-        println!(
-            "warning: the radiation-memory fit misses the coupled kernels by {:.1} % (matrix norm), above its target of {:.1} %: raise --fit-poles",
-            100.0 * m.band.matrix,
-            100.0 * m.target
-        );
     }
 }
 
@@ -356,6 +282,7 @@ struct Run<'a> {
     hydro: &'a PontoonHydro,
     model: &'a ReducedBridge,
     series: &'a [usize],
+    opts: &'a TimeDomainOptions,
 }
 
 impl Run<'_> {
@@ -366,13 +293,7 @@ impl Run<'_> {
     fn irregular(&self, sea: &SeaState) -> Result<()> {
         let (args, case) = (self.args, sea.id.as_str());
         let drag = args.drag.unwrap_or(DragArg::Nonlinear);
-        let cfg = run_config(args, args.duration.unwrap_or(10800.0));
-        let run = SeaStateRun {
-            seed: args.seed,
-            rayleigh: args.rayleigh,
-            direction_offset_deg: args.dir_offset,
-            drag: drag_of(drag),
-        };
+        let (cfg, run) = (self.opts.run, self.opts.sea);
         let full = response::standard_set(self.bridge);
         let pb = progress_bar("simulating");
         let mut progress = |done: usize, total: usize| {
@@ -428,19 +349,17 @@ impl Run<'_> {
         Ok(())
     }
 
-    fn regular(&self, period: f64) -> Result<()> {
+    fn regular(&self, wave: &RegularWave) -> Result<()> {
         let args = self.args;
-        let drag = args.drag.unwrap_or(DragArg::None);
-        let cfg = run_config(args, args.duration.unwrap_or(20.0 * period));
-        let wave =
-            RegularWave { period, amplitude: args.regular_amplitude, direction_deg: args.dir, drag: drag_of(drag) };
+        let (period, drag) = (wave.period, args.drag.unwrap_or(DragArg::None));
+        let cfg = self.opts.run;
         let full = response::standard_set(self.bridge);
         let pb = progress_bar("simulating");
         let mut progress = |done: usize, total: usize| {
             pb.set_length(total as u64);
             pb.set_position(done as u64);
         };
-        let c = verify::regular_wave(self.models(), &full, &wave, &cfg, Some(&mut progress));
+        let c = verify::regular_wave(self.models(), &full, wave, &cfg, Some(&mut progress));
         pb.finish_and_clear();
         let c = c?;
         println!(

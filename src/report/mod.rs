@@ -12,6 +12,7 @@ pub mod measure;
 pub mod output;
 pub mod paper;
 pub mod plot;
+pub mod reproduce;
 pub mod table;
 pub mod timedomain;
 pub mod transfer;

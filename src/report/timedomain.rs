@@ -4,6 +4,7 @@
 //! times in s, ω in rad/s, spectral densities in unit²·s/rad.
 
 use std::f64::consts::{PI, SQRT_2};
+use std::fmt::Write as _;
 use std::path::Path;
 
 use crate::error::Result;
@@ -11,6 +12,7 @@ use crate::frequency::response::{self, Quantity, Response};
 use crate::report::output::{CsvTable, fmt_f64};
 use crate::report::plot::{Figure, Panel, Series};
 use crate::timedomain::bridge::driver::Simulation;
+use crate::timedomain::bridge::reduced::{MatrixSummary, RadiationSummary, ReducedBridge};
 use crate::timedomain::core::signal::{SeriesStats, welch};
 use crate::timedomain::verify::{DecayComparison, RegularComparison, SeaStateComparison};
 
@@ -273,4 +275,79 @@ fn ratio_panel(f: &CompareFigure) -> Panel {
         panel = panel.with_series(Series::band("±2σ sampling", upper, lower));
     }
     panel.with_series(Series::line("1", vec![(0.0, 1.0), (n, 1.0)])).with_series(Series::markers("TD/FD", pts))
+}
+
+/// What `floatbridge time` prints about the reduced model: modes and static correction vectors,
+/// the radiation-memory fit (kernel by kernel, or the coupled matrix fit) with its warnings, and
+/// the Kramers–Kronig consistency of A∞; `seconds` is the build time.
+pub fn model_summary(model: &ReducedBridge, seconds: f64) -> String {
+    let mut out = String::new();
+    let s = model.radiation_summary();
+    let _ = writeln!(
+        out,
+        "reduced model: {} modes (up to {:.2} rad/s) + {} static correction vectors; {:.2} s",
+        model.n_eigenmodes,
+        model.omegas[model.n_eigenmodes - 1],
+        model.n_modes() - model.n_eigenmodes,
+        seconds
+    );
+    match &s.matrix {
+        Some(m) => matrix_fit_summary(&mut out, &s, m),
+        None => kernel_fit_summary(&mut out, &s),
+    }
+    let _ = writeln!(
+        out,
+        "Kramers–Kronig: largest relative error of a diagonal term {:.2e}; A∞ used differs from the database's by up to {:.2} % (diagonal)",
+        s.kk_max_rel_error,
+        100.0 * s.a_inf_database_difference
+    );
+    out
+}
+
+fn kernel_fit_summary(out: &mut String, s: &RadiationSummary) {
+    let _ = writeln!(
+        out,
+        "radiation memory: {} kernels, {} states; fit error {:.2e} in the database band (to {:.2} rad/s), {:.2e} with the causal continuation (to {:.2} rad/s); passivity {:+.2e} at {:.2} rad/s",
+        s.kernels,
+        s.states,
+        s.max_fit_error_band,
+        s.omega_data_max,
+        s.max_fit_error,
+        s.omega_fit_max,
+        s.passivity.0,
+        s.passivity.1
+    );
+    if s.max_fit_error_band > 0.05 {
+        let _ = writeln!(
+            out,
+            "warning: a memory kernel misses the database by {:.0} %: the time domain does not represent the radiation accurately",
+            100.0 * s.max_fit_error_band
+        );
+    }
+}
+
+fn matrix_fit_summary(out: &mut String, s: &RadiationSummary, m: &MatrixSummary) {
+    let _ = writeln!(
+        out,
+        "radiation memory (coupled, common poles): {} poles, {} states; matrix-norm fit error {:.2e} in the database band (to {:.2} rad/s), {:.2e} with the continuation (to {:.2} rad/s); worst pontoon-pair block {:.2e} (pontoons {}, {}); passivity {:+.2e} at {:.2} rad/s",
+        m.poles,
+        s.states,
+        m.band.matrix,
+        s.omega_data_max,
+        m.all.matrix,
+        s.omega_fit_max,
+        m.band.block,
+        m.band.block_pair.0 + 1,
+        m.band.block_pair.1 + 1,
+        s.passivity.0,
+        s.passivity.1
+    );
+    if m.band.matrix > m.target {
+        let _ = writeln!(
+            out,
+            "warning: the radiation-memory fit misses the coupled kernels by {:.1} % (matrix norm), above its target of {:.1} %: raise --fit-poles",
+            100.0 * m.band.matrix,
+            100.0 * m.target
+        );
+    }
 }
