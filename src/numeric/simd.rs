@@ -25,6 +25,21 @@
 //!
 //! Not covered: the standard library's transcendental functions (`sin`, `exp`, ...) come from
 //! the platform's libm, which may differ in the last bit between libm versions.
+//!
+//! **Why not `pulp`.** `pulp` (in the tree through faer: `cargo tree -i pulp`) would replace
+//! [`detected`] and the `#[target_feature]` twins by its `Arch` tokens, and nothing in its dispatch
+//! changes the arithmetic, so the guarantees above would hold with it too. It is not used (yet) for
+//! one reason found in `cargo tree -e features -i pulp`: faer builds pulp with the `x86-v3` feature
+//! only, and pulp offers an AVX-512 token (`V4`) only behind its `x86-v4` feature. Cargo unifies
+//! features, so enabling `x86-v4` for these kernels also hands faer's own dispatch (the Cholesky
+//! and symmetric eigensolver of [`crate::frequency::modal`]) its AVX-512 code paths, on AVX-512
+//! machines only. faer's GEMM picks its micro-kernels by CPU features, which changes the order of
+//! its sums (the reason for [`crate::numeric::cgemm`]), and its factorisations are built on that
+//! GEMM, so `modes` results could then differ between AVX-512 and AVX2 machines; this has not been
+//! measured, and faer's dispatch cannot be capped from here ([`force`] does not reach it), so the
+//! determinism tests could not show it either. Migrating with `x86-v3` alone would drop the 8-wide
+//! AVX-512 builds of the block LU and of [`crate::numeric::cgemm`]. The migration stays open (issue
+//! 14) until that comparison has been made.
 
 use std::sync::atomic::{AtomicU8, Ordering};
 
