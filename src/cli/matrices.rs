@@ -6,13 +6,14 @@ use floatbridge::frequency::solve::{self, DirectionalExcitation, IncidentExcitat
 use floatbridge::hydro::PontoonHydro;
 use floatbridge::numeric::blocktri::BlockTridiag;
 use floatbridge::report::output::{CsvTable, fmt_f64, write_text_atomic};
+use floatbridge::report::table::{Column, FormatChoice, TableOut};
 use floatbridge::{C64, Result};
 use nalgebra::DMatrix;
 use std::fmt::Write;
 use std::path::PathBuf;
 
 /// Writes M, C (Rayleigh), K (elastic + restoring) over all DOFs (girder frames, constraints not
-/// applied; the constrained DOFs are listed in dofs.csv), and at each requested frequency the
+/// applied; the constrained DOFs are listed in dofs.csv, or dofs.parquet), and at each requested frequency the
 /// pontoons' A(ω), B(ω) (6P × 6P node DOFs) and excitation F(ω, θ) (6P × directions, complex).
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -24,6 +25,10 @@ pub struct Args {
     /// Wave direction [deg] for F (repeatable; default −90).
     #[arg(long = "dir", allow_hyphen_values = true)]
     pub dirs: Vec<f64>,
+    /// Format of the DOF table dofs.csv: csv, parquet, or auto (the matrices are always Matrix
+    /// Market files).
+    #[arg(long, default_value = "csv")]
+    pub format: FormatChoice,
     /// Output directory.
     #[arg(long, default_value = "outputs/matrices")]
     pub out: PathBuf,
@@ -89,7 +94,24 @@ pub fn run(args: &Args) -> Result<()> {
             bridge.fixed.contains(&d).to_string(),
         ]);
     }
-    dofs.write(&out.join("dofs.csv"))?;
+    let tables = TableOut {
+        dir: out.clone(),
+        format: args.format.resolve(dofs.rows().len()),
+        provenance: args.model.provenance()?,
+    };
+    let columns = vec![
+        Column::int("dof"),
+        Column::int("node"),
+        Column::float("s_m", "m"),
+        Column::text("component"),
+        Column::text("constrained"),
+    ];
+    tables.write(
+        "dofs",
+        &dofs,
+        columns,
+        &[("dofs", "node-major: DOF 6 node + component; components ux uy uz rx ry rz in girder-frame node axes")],
+    )?;
     let hydro = PontoonHydro::load(&bridge)?;
     solve::check_frequencies(&hydro, &args.omegas)?;
     let dirs = if args.dirs.is_empty() { vec![-90.0] } else { args.dirs.clone() };

@@ -3,6 +3,7 @@
 use super::ModelArgs;
 use floatbridge::Result;
 use floatbridge::report::output::{CsvTable, fmt_f64};
+use floatbridge::report::table::{Column, FormatChoice, TableOut};
 use floatbridge::structure::statics::{self, StaticLoad};
 use std::path::PathBuf;
 
@@ -15,7 +16,10 @@ pub struct Args {
     /// POSITION a name (Pos1..Pos5, End1, End2) or s=ARC (m). Repeatable.
     #[arg(long, required = true, value_name = "SPEC")]
     pub load: Vec<String>,
-    /// Output directory for static.csv.
+    /// Table format: csv, parquet, or auto (CSV for a table this small).
+    #[arg(long, default_value = "csv")]
+    pub format: FormatChoice,
+    /// Output directory for static.csv (or .parquet).
     #[arg(long, default_value = "outputs/static")]
     pub out: PathBuf,
 }
@@ -56,8 +60,28 @@ pub fn run(args: &Args) -> Result<()> {
             fmt_f64(u(5).to_degrees()),
         ]);
     }
-    let path = args.out.join("static.csv");
-    t.write(&path)?;
+    let out = TableOut {
+        dir: args.out.clone(),
+        format: args.format.resolve(t.rows().len()),
+        provenance: args.model.provenance()?,
+    };
+    let columns = vec![
+        Column::text("position"),
+        Column::float("s_m", "m"),
+        Column::float("xg_m", "m"),
+        Column::float("yg_m", "m"),
+        Column::float("zg_m", "m"),
+        Column::float("rxg_deg", "deg"),
+        Column::float("ryg_deg", "deg"),
+        Column::float("rzg_deg", "deg"),
+    ];
+    let loads = args.load.join("; ");
+    let path = out.write(
+        "static",
+        &t,
+        columns,
+        &[("axes", "displacements and rotations in girder axes (XG along the girder)"), ("loads", &loads)],
+    )?;
     println!("wrote {}", path.display());
     Ok(())
 }

@@ -6,7 +6,8 @@ use floatbridge::frequency::response::{self, Quantity};
 use floatbridge::hydro::PontoonHydro;
 use floatbridge::model::{args as check_args, limits};
 use floatbridge::report::output::{CsvTable, fmt_f64};
-use floatbridge::report::table::{Column, FormatChoice, TableMeta, TableWriter, Value};
+use floatbridge::report::schemas;
+use floatbridge::report::table::{Column, FormatChoice, TableMeta, TableOut, TableWriter, Value};
 use floatbridge::statistics::sea_response::{self, DragOptions, SeaResponse};
 use floatbridge::structure::Bridge;
 use floatbridge::waves::SeaStates;
@@ -45,7 +46,7 @@ impl SeaArgs {
 }
 
 /// Standard deviations, zero-crossing periods and expected maxima of the paper's responses;
-/// writes DIR/stats.csv, DIR/spectra.csv and DIR/spectra.svg.
+/// writes DIR/stats.csv, DIR/spectra.csv (or .parquet) and DIR/spectra.svg.
 #[derive(Debug, clap::Args)]
 pub struct Args {
     #[command(flatten)]
@@ -56,6 +57,9 @@ pub struct Args {
     /// Offset added to the sea state's wave direction [deg].
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub dir_offset: f64,
+    /// Table format: csv, parquet, or auto (CSV up to 1 000 000 rows, Parquet beyond).
+    #[arg(long, default_value = "csv")]
+    pub format: FormatChoice,
     /// Output directory.
     #[arg(long, default_value = "outputs/stats")]
     pub out: PathBuf,
@@ -147,12 +151,14 @@ pub fn run(args: &Args) -> Result<()> {
         }
         runs.push(r);
     }
-    stats.write(&args.out.join("stats.csv"))?;
-    spectra.write(&args.out.join("spectra.csv"))?;
+    let format = args.format.resolve(spectra.rows().len());
+    let out = TableOut { dir: args.out.clone(), format, provenance: args.sea.model.provenance()? };
+    let stats_path = out.write("stats", &stats, schemas::response_stats(), &schemas::STATS_CONVENTIONS)?;
+    let spectra_path = out.write("spectra", &spectra, schemas::spectra(), &schemas::STATS_CONVENTIONS)?;
     let labelled: Vec<(String, &SeaResponse)> = runs.iter().map(|r| (format!("test {}", r.case), r)).collect();
     floatbridge::report::figures::spectra_figure("Response spectra", &labelled, &FIG7_RESPONSES)
         .write_svg(&args.out.join("spectra.svg"))?;
-    println!("wrote {}/stats.csv and spectra.csv", args.out.display());
+    println!("wrote {} and {}", stats_path.display(), spectra_path.display());
     Ok(())
 }
 

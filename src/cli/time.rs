@@ -7,6 +7,7 @@ use super::stats::default_seastates;
 use floatbridge::analysis::{TimeCheck, TimeDomainOptions};
 use floatbridge::frequency::response::{self, Quantity};
 use floatbridge::hydro::PontoonHydro;
+use floatbridge::report::table::{FormatChoice, TableOut};
 use floatbridge::report::timedomain::{self as out, CompareFigure};
 use floatbridge::structure::Bridge;
 use floatbridge::timedomain::bridge::driver::RunConfig;
@@ -43,7 +44,8 @@ pub enum DragArg {
 /// Simulates an irregular sea state (`--case`), a regular wave (`--regular-period`) or a decay
 /// test (`--decay`) with the reduced time-domain model and compares with the frequency domain;
 /// writes DIR/series.csv, DIR/stats.csv, DIR/spectra.csv, DIR/compare.csv and DIR/compare.svg
-/// (DIR/regular.csv for a regular wave; DIR/decay.csv and DIR/decay_summary.csv for a decay).
+/// (DIR/regular.csv for a regular wave; DIR/decay.csv and DIR/decay_summary.csv for a decay);
+/// the tables as .parquet with `--format parquet`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
     #[command(flatten)]
@@ -129,6 +131,10 @@ pub struct Args {
     /// Welch segment length [s] (rounded to a power of two of samples).
     #[arg(long, default_value_t = 409.6)]
     pub welch_segment: f64,
+    /// Table format: csv, parquet, or auto (CSV up to 1 000 000 rows, Parquet beyond, judged by
+    /// the series table).
+    #[arg(long, default_value = "csv")]
+    pub format: FormatChoice,
     /// Output directory.
     #[arg(long, default_value = "outputs/time")]
     pub out: PathBuf,
@@ -286,6 +292,13 @@ struct Run<'a> {
 }
 
 impl Run<'_> {
+    /// Where the tables go; the format for `auto` is judged by the samples of the series table.
+    fn tables(&self, cfg: &RunConfig) -> Result<TableOut> {
+        let samples = (cfg.duration / cfg.output_dt) as usize * (self.series.len() + 2);
+        let format = self.args.format.resolve(samples);
+        Ok(TableOut { dir: self.args.out.clone(), format, provenance: self.args.model.provenance()? })
+    }
+
     fn models(&self) -> Models<'_> {
         Models { bridge: self.bridge, hydro: self.hydro, reduced: self.model }
     }
@@ -329,10 +342,10 @@ impl Run<'_> {
             .collect();
         println!("time/frequency-domain std ratio:");
         print_ratio_summary(&ratios, drag);
-        let dir = &args.out;
+        let (dir, tables) = (&args.out, self.tables(&cfg)?);
         let td_spectra =
-            out::write_records(dir, case, &c.responses, &c.simulation, &c.stats, self.series, args.welch_segment)?;
-        out::write_sea_comparison(dir, case, &c)?;
+            out::write_records(&tables, case, &c.responses, &c.simulation, &c.stats, self.series, args.welch_segment)?;
+        out::write_sea_comparison(&tables, case, &c)?;
         let n_r = c.responses.len();
         let fd = &c.frequency_domain;
         let fig = CompareFigure {
@@ -345,7 +358,8 @@ impl Run<'_> {
             td_spectra: &td_spectra,
         };
         out::write_compare_figure(&dir.join("compare.svg"), &fig)?;
-        println!("wrote {}/series.csv, stats.csv, spectra.csv, compare.csv, compare.svg", dir.display());
+        let x = tables.format.extension();
+        println!("wrote {}/series.{x}, stats.{x}, spectra.{x}, compare.{x}, compare.svg", dir.display());
         Ok(())
     }
 
@@ -373,10 +387,17 @@ impl Run<'_> {
         println!("steady-state amplitude / RAO:");
         print_ratio_summary(&ratios, drag);
         let label = format!("T{period}");
-        let dir = &args.out;
-        let td_spectra =
-            out::write_records(dir, &label, &c.responses, &c.simulation, &c.stats, self.series, args.welch_segment)?;
-        out::write_regular_comparison(dir, &label, period, &c)?;
+        let (dir, tables) = (&args.out, self.tables(&cfg)?);
+        let td_spectra = out::write_records(
+            &tables,
+            &label,
+            &c.responses,
+            &c.simulation,
+            &c.stats,
+            self.series,
+            args.welch_segment,
+        )?;
+        out::write_regular_comparison(&tables, &label, period, &c)?;
         let n_r = c.responses.len();
         let fig = CompareFigure {
             title: format!("regular wave T = {period} s"),
@@ -388,7 +409,8 @@ impl Run<'_> {
             td_spectra: &td_spectra,
         };
         out::write_compare_figure(&dir.join("compare.svg"), &fig)?;
-        println!("wrote {}/regular.csv, series.csv, stats.csv, spectra.csv, compare.csv, compare.svg", dir.display());
+        let x = tables.format.extension();
+        println!("wrote {}/regular.{x}, series.{x}, stats.{x}, spectra.{x}, compare.{x}, compare.svg", dir.display());
         Ok(())
     }
 
@@ -412,8 +434,10 @@ impl Run<'_> {
             "  damping ratio: time domain {:.4}, modal {:.4} ({} cycles)",
             e.damping_ratio, m.damping_ratio, e.cycles
         );
-        out::write_decay(&args.out, &c)?;
-        println!("wrote {}/decay.csv and decay_summary.csv", args.out.display());
+        let tables = self.tables(&self.opts.run)?;
+        out::write_decay(&tables, &c)?;
+        let x = tables.format.extension();
+        println!("wrote {}/decay.{x} and decay_summary.{x}", args.out.display());
         Ok(())
     }
 }

@@ -13,6 +13,7 @@ pub mod output;
 pub mod paper;
 pub mod plot;
 pub mod reproduce;
+pub mod schemas;
 pub mod table;
 pub mod timedomain;
 pub mod transfer;

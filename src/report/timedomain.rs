@@ -11,6 +11,8 @@ use crate::error::Result;
 use crate::frequency::response::{self, Quantity, Response};
 use crate::report::output::{CsvTable, fmt_f64};
 use crate::report::plot::{Figure, Panel, Series};
+use crate::report::schemas;
+use crate::report::table::{Column, TableOut};
 use crate::timedomain::bridge::driver::Simulation;
 use crate::timedomain::bridge::reduced::{MatrixSummary, RadiationSummary, ReducedBridge};
 use crate::timedomain::core::signal::{SeriesStats, welch};
@@ -39,11 +41,11 @@ const COMPARE_HEADER: [&str; 14] = [
     "td_tz_s",
 ];
 
-/// Writes `dir/stats.csv`, `dir/spectra.csv` (Welch, segments of about `welch_segment` s) and
-/// `dir/series.csv` (the responses `series` of `resp`, indices into it, with the wave elevation);
+/// Writes, in `out`'s directory and format (`.csv` or `.parquet`), `stats`, `spectra` (Welch, segments of about `welch_segment` s) and
+/// `series` (the responses `series` of `resp`, indices into it, with the wave elevation);
 /// returns the Welch spectra per response.
 pub fn write_records(
-    dir: &Path,
+    out: &TableOut,
     case: &str,
     resp: &[Response],
     sim: &Simulation,
@@ -64,9 +66,9 @@ pub fn write_records(
             fmt_f64(s.mean),
         ]);
     }
-    st.write(&dir.join("stats.csv"))?;
-    let spectra = write_spectra(&dir.join("spectra.csv"), case, resp, sim, welch_segment)?;
-    write_series(&dir.join("series.csv"), series, resp, sim)?;
+    out.write("stats", &st, schemas::response_stats(), &TIME_CONVENTIONS)?;
+    let spectra = write_spectra(out, case, resp, sim, welch_segment)?;
+    write_series(out, series, resp, sim)?;
     Ok(spectra)
 }
 
@@ -85,7 +87,7 @@ fn segment_samples(sim: &Simulation, welch_segment: f64) -> usize {
 }
 
 fn write_spectra(
-    path: &Path,
+    out: &TableOut,
     case: &str,
     resp: &[Response],
     sim: &Simulation,
@@ -102,11 +104,11 @@ fn write_spectra(
         }
         spectra.push((w.omega, w.density));
     }
-    sp.write(path)?;
+    out.write("spectra", &sp, schemas::spectra(), &TIME_CONVENTIONS)?;
     Ok(spectra)
 }
 
-fn write_series(path: &Path, sel: &[usize], resp: &[Response], sim: &Simulation) -> Result<()> {
+fn write_series(out: &TableOut, sel: &[usize], resp: &[Response], sim: &Simulation) -> Result<()> {
     let header = ["time_s".to_string(), "eta_m".to_string()]
         .into_iter()
         .chain(sel.iter().map(|&i| format!("{}_{}_{}", resp[i].quantity.name(), resp[i].position, resp[i].unit())));
@@ -118,11 +120,18 @@ fn write_series(path: &Path, sel: &[usize], resp: &[Response], sim: &Simulation)
                 .chain(sel.iter().map(|&i| fmt_f64(sim.values[(s, i)]))),
         );
     }
-    t.write(path)
+    let columns = [Column::float("time_s", "s"), Column::float("eta_m", "m").distinct()]
+        .into_iter()
+        .chain(
+            sel.iter().zip(t.header().iter().skip(2)).map(|(&i, name)| Column::float(name, resp[i].unit()).distinct()),
+        )
+        .collect();
+    out.write("series", &t, columns, &TIME_CONVENTIONS)?;
+    Ok(())
 }
 
-/// `dir/compare.csv` of a sea-state check.
-pub fn write_sea_comparison(dir: &Path, case: &str, c: &SeaStateComparison) -> Result<()> {
+/// `compare.csv` (or `.parquet`, see [`TableOut`]) of a sea-state check.
+pub fn write_sea_comparison(out: &TableOut, case: &str, c: &SeaStateComparison) -> Result<()> {
     let mut cmp = CsvTable::new(COMPARE_HEADER);
     for (resp, row) in c.responses.iter().zip(&c.rows) {
         cmp.push_row([
@@ -142,12 +151,13 @@ pub fn write_sea_comparison(dir: &Path, case: &str, c: &SeaStateComparison) -> R
             fmt_f64(row.td_tz_s),
         ]);
     }
-    cmp.write(&dir.join("compare.csv"))
+    out.write("compare", &cmp, compare_columns(), &TIME_CONVENTIONS)?;
+    Ok(())
 }
 
-/// `dir/regular.csv` (amplitudes and phases) and `dir/compare.csv` (as stds: amplitude/√2) of a
+/// `regular.csv` (amplitudes and phases) and `compare.csv` (or `.parquet`, see [`TableOut`]) (as stds: amplitude/√2) of a
 /// regular-wave check labelled `label`.
-pub fn write_regular_comparison(dir: &Path, label: &str, period: f64, c: &RegularComparison) -> Result<()> {
+pub fn write_regular_comparison(out: &TableOut, label: &str, period: f64, c: &RegularComparison) -> Result<()> {
     let mut reg = CsvTable::new([
         "response",
         "position",
@@ -187,17 +197,30 @@ pub fn write_regular_comparison(dir: &Path, label: &str, period: f64, c: &Regula
             fmt_f64(st.tz_s),
         ]);
     }
-    reg.write(&dir.join("regular.csv"))?;
-    cmp.write(&dir.join("compare.csv"))
+    let regular_columns = vec![
+        Column::text("response"),
+        Column::text("position"),
+        Column::text("unit"),
+        Column::float("fd_amplitude", "(unit)"),
+        Column::float("td_amplitude", "(unit)"),
+        Column::float("ratio", ""),
+        Column::float("fd_phase_deg", "deg"),
+        Column::float("td_phase_deg", "deg"),
+    ];
+    out.write("regular", &reg, regular_columns, &TIME_CONVENTIONS)?;
+    out.write("compare", &cmp, compare_columns(), &TIME_CONVENTIONS)?;
+    Ok(())
 }
 
-/// `dir/decay.csv` (the record) and `dir/decay_summary.csv` of a decay check.
-pub fn write_decay(dir: &Path, c: &DecayComparison) -> Result<()> {
+/// `decay.csv` (the record) and `decay_summary.csv` (or `.parquet`, see [`TableOut`]) of a decay
+/// check.
+pub fn write_decay(out: &TableOut, c: &DecayComparison) -> Result<()> {
     let mut rec = CsvTable::new(["time_s", "amplitude"]);
     for (s, t) in c.record.time.iter().enumerate() {
         rec.push_row([fmt_f64(*t), fmt_f64(c.record.responses[(s, 0)])]);
     }
-    rec.write(&dir.join("decay.csv"))?;
+    let record_columns = vec![Column::float("time_s", "s"), Column::float("amplitude", "(mode)").distinct()];
+    out.write("decay", &rec, record_columns, &TIME_CONVENTIONS)?;
     let mut sum = CsvTable::new([
         "label",
         "modal_period_s",
@@ -217,8 +240,35 @@ pub fn write_decay(dir: &Path, c: &DecayComparison) -> Result<()> {
         fmt_f64(e.damping_ratio),
         e.cycles.to_string(),
     ]);
-    sum.write(&dir.join("decay_summary.csv"))
+    let summary_columns = vec![
+        Column::text("label"),
+        Column::float("modal_period_s", "s"),
+        Column::float("modal_damped_period_s", "s"),
+        Column::float("td_period_s", "s"),
+        Column::float("modal_damping_ratio", ""),
+        Column::float("td_damping_ratio", ""),
+        Column::int("cycles"),
+    ];
+    out.write("decay_summary", &sum, summary_columns, &TIME_CONVENTIONS)?;
+    Ok(())
 }
+
+/// The columns of `compare.csv` (`z` is missing in Parquet, `NaN` in CSV, for a regular wave).
+fn compare_columns() -> Vec<Column> {
+    let mut c = vec![Column::text("case"), Column::text("response"), Column::text("position"), Column::text("unit")];
+    c.extend(["fd_std", "fd_std_full", "td_std"].map(|n| Column::float(n, "(unit)")));
+    c.extend([Column::float("ratio", ""), Column::float("sampling_error", ""), Column::float("z", "").nullable()]);
+    c.extend(["fd_mean", "td_mean"].map(|n| Column::float(n, "(unit)")));
+    c.extend(["fd_tz_s", "td_tz_s"].map(|n| Column::float(n, "s")));
+    c
+}
+
+/// Conventions in the Parquet metadata of the `time` tables.
+const TIME_CONVENTIONS: [(&str, &str); 3] = [
+    schemas::STATS_CONVENTIONS[0],
+    schemas::STATS_CONVENTIONS[1],
+    ("time", "time from the start of the analysed window, s; e^{+i omega t} for the frequency-domain values"),
+];
 
 /// What `compare.svg` shows: per response the frequency-domain std, the relative sampling error
 /// (0 for a regular wave), the time-domain statistics, and both spectra (the frequency-domain

@@ -1,3 +1,4 @@
 //! Integration tests of the `cli` stage.
 
 mod errors;
+mod formats;

@@ -27,6 +27,7 @@ use std::str::FromStr;
 use sha2::Digest;
 
 use crate::error::{Error, Result};
+use crate::report::output::CsvTable;
 
 /// Rows per Parquet row group: bounds the writer's buffers (≈ 15 MB for the transfer-function
 /// table) while keeping groups large enough for good compression and fast scans.
@@ -171,6 +172,100 @@ impl FromStr for FormatChoice {
             "parquet" | "pq" => Ok(FormatChoice::Parquet),
             _ => Err(format!("`{s}`: expected csv, parquet or auto")),
         }
+    }
+}
+
+impl Format {
+    /// `dir/<stem>.<ext>`.
+    pub fn path_in(self, dir: &Path, stem: &str) -> PathBuf {
+        dir.join(format!("{stem}.{}", self.extension()))
+    }
+}
+
+/// Writes a small table held as text cells in `format`: CSV byte for byte as
+/// [`CsvTable::write`], Parquet through [`TableWriter`] with `columns` (one per header column, same
+/// names), each cell read by its column's type (a float cell, written by
+/// [`crate::report::output::fmt_f64`], parses back to the same bits; an empty cell, and `NaN` in
+/// a nullable float column, is [`Value::Missing`]).
+pub fn write_text_table(
+    table: &CsvTable,
+    columns: Vec<Column>,
+    path: &Path,
+    format: Format,
+    meta: &TableMeta,
+) -> Result<()> {
+    let names: Vec<String> = columns.iter().map(|c| c.name.clone()).collect();
+    assert_eq!(names, table.header(), "the typed columns must be the table's header");
+    if format == Format::Csv {
+        return table.write(path);
+    }
+    let kinds: Vec<ColumnType> = columns.iter().map(|c| c.kind).collect();
+    let nullable: Vec<bool> = columns.iter().map(|c| c.nullable).collect();
+    let mut w = TableWriter::create(path, format, columns, meta)?;
+    let mut row: Vec<Value> = Vec::with_capacity(kinds.len());
+    for (i, cells) in table.rows().iter().enumerate() {
+        row.clear();
+        for ((cell, kind), name) in cells.iter().zip(&kinds).zip(&names) {
+            let bad = || {
+                Error::Numerical(format!(
+                    "{}: row {}, column {name}: `{cell}` is not a {kind:?}",
+                    path.display(),
+                    i + 1
+                ))
+            };
+            row.push(match kind {
+                _ if cell.is_empty() && *kind != ColumnType::Text => Value::Missing,
+                ColumnType::Float if cell == "NaN" && nullable[row.len()] => Value::Missing,
+                ColumnType::Text => Value::Text(cell),
+                ColumnType::Float => Value::Float(cell.parse().map_err(|_| bad())?),
+                ColumnType::Int => Value::Int(cell.parse().map_err(|_| bad())?),
+            });
+        }
+        w.write_row(&row)?;
+    }
+    w.finish().map(|_| ())
+}
+
+/// Where the tables of one command go: the output directory, the format and the provenance
+/// written into every Parquet file.
+#[derive(Debug, Clone)]
+pub struct TableOut {
+    /// Output directory.
+    pub dir: PathBuf,
+    /// File format of every table.
+    pub format: Format,
+    /// Where the results came from.
+    pub provenance: Provenance,
+}
+
+impl TableOut {
+    /// CSV tables in `dir` without provenance (the form of `floatbridge reproduce`'s outputs).
+    pub fn csv(dir: &Path) -> Self {
+        TableOut { dir: dir.to_path_buf(), format: Format::Csv, provenance: Provenance::default() }
+    }
+
+    /// `dir/<stem>.<ext>`.
+    pub fn path(&self, stem: &str) -> PathBuf {
+        self.format.path_in(&self.dir, stem)
+    }
+
+    /// Writes `table` as `dir/<stem>.<ext>` (see [`write_text_table`]), with `columns` and
+    /// `conventions` in the Parquet metadata under the table name `stem`; returns the path.
+    pub fn write(
+        &self,
+        stem: &str,
+        table: &CsvTable,
+        columns: Vec<Column>,
+        conventions: &[(&str, &str)],
+    ) -> Result<PathBuf> {
+        let path = self.path(stem);
+        let meta = TableMeta {
+            table: stem.to_string(),
+            conventions: conventions.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect(),
+            provenance: self.provenance.clone(),
+        };
+        write_text_table(table, columns, &path, self.format, &meta)?;
+        Ok(path)
     }
 }
 
