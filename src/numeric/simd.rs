@@ -28,18 +28,20 @@
 //!
 //! **Why not `pulp`.** `pulp` (in the tree through faer: `cargo tree -i pulp`) would replace
 //! [`detected`] and the `#[target_feature]` twins by its `Arch` tokens, and nothing in its dispatch
-//! changes the arithmetic, so the guarantees above would hold with it too. It is not used (yet) for
-//! one reason found in `cargo tree -e features -i pulp`: faer builds pulp with the `x86-v3` feature
-//! only, and pulp offers an AVX-512 token (`V4`) only behind its `x86-v4` feature. Cargo unifies
-//! features, so enabling `x86-v4` for these kernels also hands faer's own dispatch (the Cholesky
-//! and symmetric eigensolver of [`crate::frequency::modal`]) its AVX-512 code paths, on AVX-512
-//! machines only. faer's GEMM picks its micro-kernels by CPU features, which changes the order of
-//! its sums (the reason for [`crate::numeric::cgemm`]), and its factorisations are built on that
-//! GEMM, so `modes` results could then differ between AVX-512 and AVX2 machines; this has not been
-//! measured, and faer's dispatch cannot be capped from here ([`force`] does not reach it), so the
-//! determinism tests could not show it either. Migrating with `x86-v3` alone would drop the 8-wide
-//! AVX-512 builds of the block LU and of [`crate::numeric::cgemm`]. The migration stays open (issue
-//! 14) until that comparison has been made.
+//! changes the arithmetic, so the guarantees above would hold with it too. It is not used for one
+//! reason: faer builds pulp with the `x86-v3` feature only (`cargo tree -e features -i pulp`), and
+//! pulp offers an AVX-512 token (`V4`) only behind its `x86-v4` feature. Cargo unifies features, so
+//! enabling `x86-v4` for these kernels also switches faer's own dispatch to its AVX-512 kernels,
+//! and faer's results then change on AVX-512 machines (presumably because its GEMM picks
+//! micro-kernels by CPU features, which changes the order of its sums: the reason for
+//! [`crate::numeric::cgemm`]).
+//! Measured on an AVX-512 machine (December 2026): with `pulp = { version = "0.22.3", features =
+//! ["x86-v4"] }` added and nothing else changed, `floatbridge modes` differs in 170 of the 238
+//! cells of `modes.csv`, periods by up to 2e-9 relative and the energy fractions by up to 3e-7, so
+//! `modes` and everything after it would then differ between AVX-512 and AVX2 machines. faer's
+//! dispatch cannot be capped from here ([`force`] does not reach it), so the determinism tests
+//! would not catch that. Migrating with `x86-v3` alone would drop the 8-wide AVX-512 builds of the
+//! block LU and of [`crate::numeric::cgemm`]; keeping them is what the hand-written twins buy.
 
 use std::sync::atomic::{AtomicU8, Ordering};
 
