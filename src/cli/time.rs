@@ -5,10 +5,10 @@
 use super::ModelArgs;
 use super::stats::default_seastates;
 use floatbridge::analysis::{TimeCheck, TimeDomainOptions};
-use floatbridge::frequency::response::{self, Quantity};
+use floatbridge::frequency::response;
 use floatbridge::hydro::PontoonHydro;
 use floatbridge::report::table::{FormatChoice, TableOut};
-use floatbridge::report::timedomain::{self as out, CompareFigure};
+use floatbridge::report::timedomain as out;
 use floatbridge::structure::Bridge;
 use floatbridge::timedomain::bridge::driver::RunConfig;
 use floatbridge::timedomain::bridge::fitdata::{AInfSource, FitDataOptions};
@@ -305,7 +305,6 @@ impl Run<'_> {
 
     fn irregular(&self, sea: &SeaState) -> Result<()> {
         let (args, case) = (self.args, sea.id.as_str());
-        let drag = args.drag.unwrap_or(DragArg::Nonlinear);
         let (cfg, run) = (self.opts.run, self.opts.sea);
         let full = response::standard_set(self.bridge);
         let pb = progress_bar("simulating");
@@ -316,47 +315,12 @@ impl Run<'_> {
         let c = verify::sea_state(self.models(), &full, sea, &run, &cfg, Some(&mut progress));
         pb.finish_and_clear();
         let c = c?;
-        let [fd_s, synth_s, td_s] = c.wall_s;
-        let drag_fd = if drag == DragArg::None { "none" } else { "linearised" };
-        println!("frequency domain (case {case}, drag {drag_fd}): {fd_s:.2} s");
-        println!(
-            "wave synthesis: {} components, repeat period {:.0} s, {synth_s:.2} s",
-            c.components.0, c.components.1
-        );
-        let steps = ((cfg.lead_in + cfg.duration) / cfg.dt).round();
-        println!(
-            "time domain: {:.0} s simulated at dt = {} s ({steps:.0} steps) in {td_s:.2} s ({:.0} steps/s); ratio to the frequency domain {:.1}",
-            cfg.lead_in + cfg.duration,
-            cfg.dt,
-            steps / td_s,
-            td_s / fd_s
-        );
-        println!(
-            "wave elevation at the origin: std {:.4} m (target Hs/4 = {:.4} m)",
-            c.elevation.std,
-            sea.spectrum.hs() / 4.0
-        );
-        let ratios: Vec<(Quantity, f64)> = (0..c.rows.len())
-            .filter(|&r| c.significant(r))
-            .map(|r| (c.responses[r].quantity, c.rows[r].ratio()))
-            .collect();
-        println!("time/frequency-domain std ratio:");
-        print_ratio_summary(&ratios, drag);
+        print!("{}", out::sea_state_summary(&c, sea, &cfg, run.drag));
         let (dir, tables) = (&args.out, self.tables(&cfg)?);
         let td_spectra =
             out::write_records(&tables, case, &c.responses, &c.simulation, &c.stats, self.series, args.welch_segment)?;
         out::write_sea_comparison(&tables, case, &c)?;
-        let n_r = c.responses.len();
-        let fd = &c.frequency_domain;
-        let fig = CompareFigure {
-            title: format!("case {case}: time domain ({drag:?} drag) vs frequency domain"),
-            responses: &c.responses,
-            fd_std: c.rows.iter().map(|r| r.fd_std).collect(),
-            sampling_error: c.rows.iter().map(|r| r.sampling_error).collect(),
-            td: &c.stats,
-            fd_spectra: fd.spectra[..n_r].iter().map(|s| (fd.omegas.clone(), s.clone())).collect(),
-            td_spectra: &td_spectra,
-        };
+        let fig = out::sea_state_figure(case, run.drag, &c, &td_spectra);
         out::write_compare_figure(&dir.join("compare.svg"), &fig)?;
         let x = tables.format.extension();
         println!("wrote {}/series.{x}, stats.{x}, spectra.{x}, compare.{x}, compare.svg", dir.display());
@@ -365,7 +329,7 @@ impl Run<'_> {
 
     fn regular(&self, wave: &RegularWave) -> Result<()> {
         let args = self.args;
-        let (period, drag) = (wave.period, args.drag.unwrap_or(DragArg::None));
+        let period = wave.period;
         let cfg = self.opts.run;
         let full = response::standard_set(self.bridge);
         let pb = progress_bar("simulating");
@@ -376,16 +340,7 @@ impl Run<'_> {
         let c = verify::regular_wave(self.models(), &full, wave, &cfg, Some(&mut progress));
         pb.finish_and_clear();
         let c = c?;
-        println!(
-            "regular wave T = {period} s, a = {} m, θ = {} deg, drag {drag:?}: simulated in {:.2} s",
-            args.regular_amplitude, args.dir, c.wall_s
-        );
-        let ratios: Vec<(Quantity, f64)> = (0..c.rows.len())
-            .filter(|&r| c.significant(r))
-            .map(|r| (c.responses[r].quantity, c.rows[r].ratio()))
-            .collect();
-        println!("steady-state amplitude / RAO:");
-        print_ratio_summary(&ratios, drag);
+        print!("{}", out::regular_wave_summary(&c, wave));
         let label = format!("T{period}");
         let (dir, tables) = (&args.out, self.tables(&cfg)?);
         let td_spectra = out::write_records(
@@ -398,16 +353,7 @@ impl Run<'_> {
             args.welch_segment,
         )?;
         out::write_regular_comparison(&tables, &label, period, &c)?;
-        let n_r = c.responses.len();
-        let fig = CompareFigure {
-            title: format!("regular wave T = {period} s"),
-            responses: &c.responses,
-            fd_std: c.rows.iter().map(|r| r.fd.norm() / std::f64::consts::SQRT_2).collect(),
-            sampling_error: vec![0.0; n_r],
-            td: &c.stats,
-            fd_spectra: vec![(Vec::new(), Vec::new()); n_r],
-            td_spectra: &td_spectra,
-        };
+        let fig = out::regular_wave_figure(period, &c, &td_spectra);
         out::write_compare_figure(&dir.join("compare.svg"), &fig)?;
         let x = tables.format.extension();
         println!("wrote {}/regular.{x}, series.{x}, stats.{x}, spectra.{x}, compare.{x}, compare.svg", dir.display());
@@ -420,32 +366,11 @@ impl Run<'_> {
             Error::Input { message, .. } => Error::Usage(format!("--decay: {message}")),
             e => e,
         })?;
-        let (m, e) = (&c.mode, &c.estimate);
-        println!("modal analysis: {:.2} s", c.wall_s[0]);
-        println!("decay test of {} ({:.0} s simulated in {:.2} s):", m.label, c.duration, c.wall_s[1]);
-        println!(
-            "  period: time domain {:.3} s, modal damped {:.3} s (ratio {:.4}), modal undamped {:.3} s",
-            e.period,
-            m.damped_period,
-            e.period / m.damped_period,
-            m.period
-        );
-        println!(
-            "  damping ratio: time domain {:.4}, modal {:.4} ({} cycles)",
-            e.damping_ratio, m.damping_ratio, e.cycles
-        );
+        print!("{}", out::decay_summary(&c));
         let tables = self.tables(&self.opts.run)?;
         out::write_decay(&tables, &c)?;
         let x = tables.format.extension();
         println!("wrote {}/decay.{x} and decay_summary.{x}", args.out.display());
         Ok(())
-    }
-}
-
-/// Mean TD/FD std ratio per response quantity.
-fn print_ratio_summary(ratios: &[(Quantity, f64)], drag: DragArg) {
-    println!("  per response type ({drag:?} drag; mean, min, max):");
-    for (q, mean, lo, hi, n) in verify::ratio_summary(ratios) {
-        println!("  {:>4}: {mean:.4} ({lo:.4} … {hi:.4}), {n} positions", q.name());
     }
 }

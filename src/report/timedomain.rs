@@ -13,10 +13,12 @@ use crate::report::output::{CsvTable, fmt_f64};
 use crate::report::plot::{Figure, Panel, Series};
 use crate::report::schemas;
 use crate::report::table::{Column, TableOut};
+use crate::timedomain::bridge::driver::RunConfig;
 use crate::timedomain::bridge::driver::Simulation;
 use crate::timedomain::bridge::reduced::{MatrixSummary, RadiationSummary, ReducedBridge};
 use crate::timedomain::core::signal::{SeriesStats, welch};
-use crate::timedomain::verify::{DecayComparison, RegularComparison, SeaStateComparison};
+use crate::timedomain::verify::{DecayComparison, Drag, RegularComparison, RegularWave, SeaStateComparison};
+use crate::waves::SeaState;
 
 /// A one-sided spectrum: ω [rad/s] and density.
 pub type Spectrum = (Vec<f64>, Vec<f64>);
@@ -399,5 +401,122 @@ fn matrix_fit_summary(out: &mut String, s: &RadiationSummary, m: &MatrixSummary)
             100.0 * m.band.matrix,
             100.0 * m.target
         );
+    }
+}
+
+/// What `floatbridge time` prints after a sea-state check: timings of the three stages, the
+/// wave elevation against Hs/4 and the time/frequency-domain std ratios per response type.
+pub fn sea_state_summary(c: &SeaStateComparison, sea: &SeaState, cfg: &RunConfig, drag: Drag) -> String {
+    let mut out = String::new();
+    let case = sea.id.as_str();
+    let [fd_s, synth_s, td_s] = c.wall_s;
+    let drag_fd = if drag == Drag::None { "none" } else { "linearised" };
+    let _ = writeln!(out, "frequency domain (case {case}, drag {drag_fd}): {fd_s:.2} s");
+    let _ = writeln!(
+        out,
+        "wave synthesis: {} components, repeat period {:.0} s, {synth_s:.2} s",
+        c.components.0, c.components.1
+    );
+    let steps = ((cfg.lead_in + cfg.duration) / cfg.dt).round();
+    let _ = writeln!(
+        out,
+        "time domain: {:.0} s simulated at dt = {} s ({steps:.0} steps) in {td_s:.2} s ({:.0} steps/s); ratio to the frequency domain {:.1}",
+        cfg.lead_in + cfg.duration,
+        cfg.dt,
+        steps / td_s,
+        td_s / fd_s
+    );
+    let _ = writeln!(
+        out,
+        "wave elevation at the origin: std {:.4} m (target Hs/4 = {:.4} m)",
+        c.elevation.std,
+        sea.spectrum.hs() / 4.0
+    );
+    let ratios: Vec<(Quantity, f64)> =
+        (0..c.rows.len()).filter(|&r| c.significant(r)).map(|r| (c.responses[r].quantity, c.rows[r].ratio())).collect();
+    let _ = writeln!(out, "time/frequency-domain std ratio:");
+    ratio_summary(&mut out, &ratios, drag);
+    out
+}
+
+/// The `compare.svg` of a sea-state check of `case` with `drag`.
+pub fn sea_state_figure<'a>(
+    case: &str,
+    drag: Drag,
+    c: &'a SeaStateComparison,
+    td_spectra: &'a [Spectrum],
+) -> CompareFigure<'a> {
+    let n_r = c.responses.len();
+    let fd = &c.frequency_domain;
+    CompareFigure {
+        title: format!("case {case}: time domain ({drag:?} drag) vs frequency domain"),
+        responses: &c.responses,
+        fd_std: c.rows.iter().map(|r| r.fd_std).collect(),
+        sampling_error: c.rows.iter().map(|r| r.sampling_error).collect(),
+        td: &c.stats,
+        fd_spectra: fd.spectra[..n_r].iter().map(|s| (fd.omegas.clone(), s.clone())).collect(),
+        td_spectra,
+    }
+}
+
+/// What `floatbridge time` prints after a regular-wave check: the wave, the wall time and the
+/// steady-state amplitude / RAO ratios per response type.
+pub fn regular_wave_summary(c: &RegularComparison, wave: &RegularWave) -> String {
+    let mut out = String::new();
+    let (period, drag) = (wave.period, wave.drag);
+    let _ = writeln!(
+        out,
+        "regular wave T = {period} s, a = {} m, θ = {} deg, drag {drag:?}: simulated in {:.2} s",
+        wave.amplitude, wave.direction_deg, c.wall_s
+    );
+    let ratios: Vec<(Quantity, f64)> =
+        (0..c.rows.len()).filter(|&r| c.significant(r)).map(|r| (c.responses[r].quantity, c.rows[r].ratio())).collect();
+    let _ = writeln!(out, "steady-state amplitude / RAO:");
+    ratio_summary(&mut out, &ratios, drag);
+    out
+}
+
+/// The `compare.svg` of a regular-wave check of period `period` \[s\].
+pub fn regular_wave_figure<'a>(period: f64, c: &'a RegularComparison, td_spectra: &'a [Spectrum]) -> CompareFigure<'a> {
+    let n_r = c.responses.len();
+    CompareFigure {
+        title: format!("regular wave T = {period} s"),
+        responses: &c.responses,
+        fd_std: c.rows.iter().map(|r| r.fd.norm() / std::f64::consts::SQRT_2).collect(),
+        sampling_error: vec![0.0; n_r],
+        td: &c.stats,
+        fd_spectra: vec![(Vec::new(), Vec::new()); n_r],
+        td_spectra,
+    }
+}
+
+/// What `floatbridge time` prints after a decay check: period and damping ratio from the time
+/// domain against the modal analysis.
+pub fn decay_summary(c: &DecayComparison) -> String {
+    let mut out = String::new();
+    let (m, e) = (&c.mode, &c.estimate);
+    let _ = writeln!(out, "modal analysis: {:.2} s", c.wall_s[0]);
+    let _ = writeln!(out, "decay test of {} ({:.0} s simulated in {:.2} s):", m.label, c.duration, c.wall_s[1]);
+    let _ = writeln!(
+        out,
+        "  period: time domain {:.3} s, modal damped {:.3} s (ratio {:.4}), modal undamped {:.3} s",
+        e.period,
+        m.damped_period,
+        e.period / m.damped_period,
+        m.period
+    );
+    let _ = writeln!(
+        out,
+        "  damping ratio: time domain {:.4}, modal {:.4} ({} cycles)",
+        e.damping_ratio, m.damping_ratio, e.cycles
+    );
+    out
+}
+
+/// Mean, min and max TD/FD ratio per response quantity (`ratios`: one per significant response).
+fn ratio_summary(out: &mut String, ratios: &[(Quantity, f64)], drag: Drag) {
+    let _ = writeln!(out, "  per response type ({drag:?} drag; mean, min, max):");
+    for (q, mean, lo, hi, n) in crate::timedomain::verify::ratio_summary(ratios) {
+        let _ = writeln!(out, "  {:>4}: {mean:.4} ({lo:.4} … {hi:.4}), {n} positions", q.name());
     }
 }
