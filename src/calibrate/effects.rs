@@ -129,6 +129,14 @@ pub enum EffectKind {
     Spreading,
     /// Multiplier on all pontoon drag coefficients (`analysis.drag_scale`).
     DragScale,
+    /// Multiplier on the heave (bottom) drag coefficient C_z (`analysis.bottom_drag_scale`).
+    BottomDragScale,
+    /// Drag spread over the hull with moment arms (strips) or at the centre of buoyancy
+    /// (`pontoon_type.drag.distribution`).
+    DragStrips {
+        /// Strips (true) or the point element (false): the opposite of the input model's.
+        on: bool,
+    },
     /// One multiplier on both Rayleigh coefficients, applied to the input model's values.
     StructuralDamping {
         /// Input model's mass-proportional coefficient μ \[1/s\].
@@ -210,7 +218,7 @@ pub struct Effect {
 }
 
 /// Names of the default candidate set (every effect of the issue; `pontoon_mass` only on request).
-pub const DEFAULT_EFFECTS: [&str; 13] = [
+pub const DEFAULT_EFFECTS: [&str; 15] = [
     "girder_bending_stiffness",
     "gauge_stiffness",
     "end_spring_stiffness",
@@ -218,6 +226,8 @@ pub const DEFAULT_EFFECTS: [&str; 13] = [
     "wave_direction_offset",
     "wave_spreading",
     "drag_scale",
+    "bottom_drag_scale",
+    "drag_strips",
     "structural_damping",
     "pontoon_added_mass",
     "pontoon_heave_stiffness",
@@ -270,6 +280,10 @@ impl Effect {
             EffectKind::DirectionOffset => vec![format!("analysis.direction_offset={}", v(0))],
             EffectKind::Spreading => vec![format!("analysis.residual_spreading={}", fmt_f64(spreading_exponent(p[0])))],
             EffectKind::DragScale => vec![format!("analysis.drag_scale={}", v(0))],
+            EffectKind::BottomDragScale => vec![format!("analysis.bottom_drag_scale={}", v(0))],
+            EffectKind::DragStrips { on } => {
+                vec![format!("pontoon_type.drag.distribution=\"{}\"", if *on { "strips" } else { "point" })]
+            }
             EffectKind::StructuralDamping { mass_coefficient, stiffness_coefficient } => vec![
                 format!("damping.mass_coefficient={}", fmt_f64(mass_coefficient * p[0])),
                 format!("damping.stiffness_coefficient={}", fmt_f64(stiffness_coefficient * p[0])),
@@ -302,7 +316,8 @@ impl Effect {
         match self.kind {
             EffectKind::Interaction { on, .. }
             | EffectKind::FrequencyDependentAddedMass { on }
-            | EffectKind::CurrentWaveInteraction { on } => Some(on),
+            | EffectKind::CurrentWaveInteraction { on }
+            | EffectKind::DragStrips { on } => Some(on),
             _ => None,
         }
     }
@@ -400,6 +415,23 @@ pub fn library(file: &ModelFile, coupled_range: Option<(f64, f64)>) -> Vec<Effec
         vec![factor("drag_scale", m.analysis.drag_scale, 0.1, 5.0, 0.5, 0.05)],
         Influence::SEA,
     ));
+    lib.push(Effect::new(
+        "bottom_drag_scale",
+        "multiplier on the heave (bottom) drag coefficient C_z only: the separation at the flat bottom's sharp edges (analysis.bottom_drag_scale); prior σ(ln) = 0.7, assumed: a factor of 2, wider than the ±50 % the paper quotes for its horizontal coefficients, because drag of sharp-edged bodies at low Keulegan–Carpenter numbers depends strongly on KC",
+        EffectKind::BottomDragScale,
+        vec![factor("bottom_drag_scale", m.analysis.bottom_drag_scale, 0.2, 5.0, 0.7, 0.05)],
+        Influence::SEA,
+    ));
+    if m.pontoon_type.drag.plan.is_some() {
+        let on = m.pontoon_type.drag.distribution != crate::model::DragDistribution::Strips;
+        lib.push(Effect::new(
+            "drag_strips",
+            "pontoon drag spread over the bottom (heave) and the sides (surge, sway) with moment arms, so it damps roll, pitch and yaw, against one element at the centre of buoyancy (pontoon_type.drag.distribution = \"strips\" / \"point\", src/hydro/drag.rs); the candidate is the opposite of the input model's",
+            EffectKind::DragStrips { on },
+            Vec::new(),
+            Influence::SEA,
+        ));
+    }
     lib.push(Effect::new(
         "structural_damping",
         "multiplier on both Rayleigh coefficients (damping.mass_coefficient, damping.stiffness_coefficient)",

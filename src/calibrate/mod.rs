@@ -113,7 +113,9 @@ pub fn candidates(input: &Input) -> Result<Vec<Effect>> {
     let lib =
         effects::library(&file, file.model.hydrodynamics.farfield.as_ref().and_then(|_| coupled_range(&input.setup)));
     let names: Vec<String> = if input.effects.is_empty() {
-        effects::DEFAULT_EFFECTS.iter().map(|s| s.to_string()).collect()
+        // The defaults that this model offers (e.g. no interaction without far-field data).
+        let available = |n: &&&str| lib.iter().any(|e| e.name == **n || e.name.starts_with(&format!("{n}.")));
+        effects::DEFAULT_EFFECTS.iter().filter(available).map(|s| s.to_string()).collect()
     } else {
         input.effects.clone()
     };

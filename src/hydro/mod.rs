@@ -26,6 +26,7 @@
 //!   X [kN/m, kN·m/m]; angles in radians in the code, degrees in the files.
 
 pub mod database;
+pub mod drag;
 pub mod interaction;
 mod interp;
 pub mod pontoons;

@@ -31,6 +31,10 @@ pub const MAX_TRANSFER_VALUES: usize = 100_000_000;
 /// the dense free-DOF matrices: 6 × 2000 DOFs → 1.2 GB per dense matrix, minutes per eigen-solve.
 pub const MAX_NODES: usize = 2000;
 
+/// Most drag strips along one pontoon axis (`pontoon_type.drag.cells`): bounds the drag
+/// elements per pontoon, and with them the work per frequency and time step.
+pub const MAX_DRAG_CELLS: usize = 64;
+
 /// Pontoons, point masses, gauges and positions of one model each (the paper's bridge has 8 / 17
 /// / 3 / 5). The coupled hydrodynamics are dense in 6P: 6 × 200 DOFs is still small.
 pub const MAX_ITEMS: usize = 200;

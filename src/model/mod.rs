@@ -186,6 +186,33 @@ pub struct DragEntry {
     pub cd: [f64; 3],
     /// Reference areas \[m²\] for flow along X_P, Y_P and Z_P.
     pub area: [f64; 3],
+    /// Where the drag acts: one element at the centre of buoyancy (`"point"`, the paper's
+    /// Eq. 5 element) or strips over the bottom and sides (`"strips"`, with moment arms).
+    #[serde(default)]
+    pub distribution: DragDistribution,
+    /// Plan dimensions \[m\]: width along X_P and length along Y_P of the stadium-shaped
+    /// pontoon (a rectangle with two half circles on its short sides); needed by `"strips"`.
+    #[serde(default)]
+    pub plan: Option<[f64; 2]>,
+    /// Number of strips across the width (along X_P) and along the length (along Y_P).
+    #[serde(default = "default_drag_cells")]
+    pub cells: [usize; 2],
+}
+
+/// Distribution of the pontoon drag over the hull (see [`DragEntry::distribution`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DragDistribution {
+    /// One Morison element per axis at the centre of buoyancy: no moment arm (paper Eq. 5).
+    #[default]
+    Point,
+    /// Bottom cells (heave drag) at the keel and side strips (surge and sway drag) at
+    /// mid-draft, each with its share of the reference area, at its own point on the hull.
+    Strips,
+}
+
+fn default_drag_cells() -> [usize; 2] {
+    [3, 6]
 }
 
 /// One pontoon, at an arc position under the girder, with optional overrides of the type.
@@ -391,6 +418,10 @@ pub struct Analysis {
     /// Multiplier on all drag coefficients.
     #[serde(default = "one")]
     pub drag_scale: f64,
+    /// Multiplier on the heave (bottom) drag coefficient C_z only: the separation at the flat
+    /// bottom's sharp edges, whose strength is the least known of the drag coefficients.
+    #[serde(default = "one")]
+    pub bottom_drag_scale: f64,
     /// Include the Doppler change of wave number with current (wave–current interaction).
     #[serde(default = "yes")]
     pub current_wave_interaction: bool,
@@ -404,6 +435,7 @@ impl Default for Analysis {
             direction_offset: 0.0,
             residual_spreading: None,
             drag_scale: 1.0,
+            bottom_drag_scale: 1.0,
             current_wave_interaction: true,
         }
     }
@@ -642,6 +674,31 @@ impl BridgeModel {
         )
     }
 
+    fn validate_drag_strips(&self, file: &str) -> Result<()> {
+        let d = &self.pontoon_type.drag;
+        for (k, &n) in d.cells.iter().enumerate() {
+            check(
+                (1..=limits::MAX_DRAG_CELLS).contains(&n),
+                file,
+                format!("pontoon_type.drag.cells.{k}"),
+                &format!("must be 1..={}", limits::MAX_DRAG_CELLS),
+            )?;
+        }
+        match (d.distribution, d.plan) {
+            (DragDistribution::Strips, None) => Err(Error::input(
+                file,
+                "pontoon_type.drag.plan",
+                "distribution = \"strips\" needs the plan dimensions [width, length] in m",
+            )),
+            (_, Some([w, l])) => {
+                positive(w, file, "pontoon_type.drag.plan.0")?;
+                positive(l, file, "pontoon_type.drag.plan.1")?;
+                check(l >= w, file, "pontoon_type.drag.plan", "the length (along Y_P) must be at least the width")
+            }
+            _ => Ok(()),
+        }
+    }
+
     fn validate_pontoons(&self, file: &str) -> Result<()> {
         let t = &self.pontoon_type;
         positive(t.mass, file, "pontoon_type.mass")?;
@@ -659,6 +716,7 @@ impl BridgeModel {
             non_negative(t.drag.cd[k], file, &format!("pontoon_type.drag.cd.{k}"))?;
             non_negative(t.drag.area[k], file, &format!("pontoon_type.drag.area.{k}"))?;
         }
+        self.validate_drag_strips(file)?;
         for (i, p) in self.pontoons.iter().enumerate() {
             let f = |n: &str| format!("pontoons.{i}.{n}");
             check(
@@ -770,7 +828,8 @@ impl BridgeModel {
         if let Some(s) = a.residual_spreading {
             positive(s, file, "analysis.residual_spreading")?;
         }
-        non_negative(a.drag_scale, file, "analysis.drag_scale")
+        non_negative(a.drag_scale, file, "analysis.drag_scale")?;
+        non_negative(a.bottom_drag_scale, file, "analysis.bottom_drag_scale")
     }
 }
 

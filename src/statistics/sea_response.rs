@@ -2,9 +2,10 @@
 //! short-crested JONSWAP seas with and without current, with the pontoons' viscous drag
 //! (paper Eq. 5) by statistical linearisation.
 //!
-//! Drag. Each pontoon carries a Morison drag element at its centre of buoyancy (paper §3.2) with
+//! Drag. Each pontoon carries Morison drag elements ([`crate::hydro::drag`]: one at its centre of
+//! buoyancy as in paper §3.2, or strips over its bottom and sides with moment arms) with
 //! f_j = ½ ρ C_j A_j u_j|u_j| along its axes j = x, y, z, u the relative velocity of the water
-//! (incident-wave particle velocity plus current) to the pontoon. For a Gaussian u with mean μ_j
+//! (incident-wave particle velocity plus current) to the element's point on the pontoon. For a Gaussian u with mean μ_j
 //! (the current) and standard deviation σ_j the force is replaced by its mean (applied as a static
 //! load) and a linear damping b_j = E[∂f/∂u] (for μ = 0: √(8/π) σ ½ρCA). The linear damping also
 //! carries the wave particle velocity into the excitation, b_j v_water,j. σ_j depends on the
@@ -18,9 +19,9 @@
 
 use crate::C64;
 use crate::error::{Error, Result};
-use crate::frames::rotation_z;
 use crate::frequency::response::Response;
 use crate::frequency::solve::{DirectionalExcitation, System, TransferFunctions};
+use crate::hydro::drag::{DragElement, drag_elements};
 use crate::hydro::{DirectionPlan, PontoonHydro};
 use crate::numeric::quadrature_weights;
 use crate::statistics::{ResponseStats, linearise_drag};
@@ -47,9 +48,11 @@ impl Default for DragOptions {
     }
 }
 
-/// Linearised drag of one pontoon (pontoon axes x, y, z).
+/// Linearised drag of one drag element (pontoon axes x, y, z; see [`crate::hydro::drag`]).
 #[derive(Debug, Clone, Copy)]
-pub struct PontoonDragState {
+pub struct DragState {
+    /// Index of the element's pontoon.
+    pub pontoon: usize,
     /// Mean relative velocity (current) [m/s].
     pub mean_velocity: [f64; 3],
     /// Standard deviation of the relative velocity [m/s].
@@ -69,8 +72,9 @@ pub struct DragReport {
     pub converged: bool,
     /// Largest relative change of a damping coefficient in the last iteration.
     pub last_change: f64,
-    /// Final linearised drag state, one per pontoon in model order.
-    pub pontoons: Vec<PontoonDragState>,
+    /// Final linearised drag state, one per drag element ([`crate::hydro::drag::drag_elements`]
+    /// order: pontoon by pontoon).
+    pub elements: Vec<DragState>,
 }
 
 /// Results for one sea state.
@@ -96,31 +100,6 @@ pub struct SeaResponse {
     pub transfer: TransferFunctions,
     /// Wave spectrum on the grid [m²·s/rad].
     pub wave_spectrum: Vec<f64>,
-}
-
-/// Drag element of a pontoon: link from node DOFs to the centre of buoyancy in pontoon axes.
-struct DragElement {
-    link: Matrix6<f64>,
-    coeff: [f64; 3],
-    frame: nalgebra::Matrix3<f64>,
-    point: Vector3<f64>,
-}
-
-fn drag_elements(bridge: &Bridge) -> Vec<DragElement> {
-    let m = bridge.model();
-    let rho = m.environment.rho;
-    bridge
-        .pontoons
-        .iter()
-        .map(|p| {
-            let frame = rotation_z(p.heading);
-            let point = p.reference - Vector3::new(0.0, 0.0, m.pontoon_type.cob_below_waterline);
-            let nd = &bridge.nodes[p.node];
-            let link = rigid::link(&nd.frame, &frame, &(point - nd.position));
-            let coeff = std::array::from_fn(|j| 0.5 * rho * p.drag.cd[j] * p.drag.area[j] * m.analysis.drag_scale);
-            DragElement { link, coeff, frame, point }
-        })
-        .collect()
 }
 
 /// Wave number for direction θ with or without current.
@@ -193,7 +172,7 @@ impl ExcitationAtOmega<'_> {
             let vl = [vl[0], vl[1], vl[2]];
             for r in 0..6 {
                 let add: C64 = (0..3).map(|j| d.link[(j, r)] * e.damping[i][j] * vl[j]).sum();
-                f[6 * i + r] += add;
+                f[6 * d.pontoon + r] += add;
             }
             vel.push(vl);
         }
@@ -237,13 +216,14 @@ impl DirectionalExcitation for SeaExcitation<'_> {
     }
 }
 
-/// Linear drag damping (6P × 6P node DOFs) from per-pontoon coefficients.
-fn drag_matrix(drag: &[DragElement], damping: &[[f64; 3]]) -> DMatrix<f64> {
-    let n = 6 * drag.len();
+/// Linear drag damping (6P × 6P node DOFs of the P pontoons) from per-element coefficients.
+fn drag_matrix(n_pontoons: usize, drag: &[DragElement], damping: &[[f64; 3]]) -> DMatrix<f64> {
+    let n = 6 * n_pontoons;
     let mut b = DMatrix::zeros(n, n);
-    for (i, (d, c)) in drag.iter().zip(damping).enumerate() {
+    for (d, c) in drag.iter().zip(damping) {
         let diag = Matrix6::from_diagonal(&nalgebra::Vector6::new(c[0], c[1], c[2], 0.0, 0.0, 0.0));
-        b.view_mut((6 * i, 6 * i), (6, 6)).copy_from(&rigid::to_node(&d.link, &diag));
+        let mut block = b.view_mut((6 * d.pontoon, 6 * d.pontoon), (6, 6));
+        block += rigid::to_node(&d.link, &diag);
     }
     b
 }
@@ -286,7 +266,7 @@ fn relative_velocity_std(
             let (f, vw) = at.at(d.theta)?;
             let up = &fs.pontoon * &f;
             for (p, el) in exc.drag.iter().enumerate() {
-                let u6 = nalgebra::Vector6::from_fn(|r, _| up[6 * p + r]);
+                let u6 = nalgebra::Vector6::from_fn(|r, _| up[6 * el.pontoon + r]);
                 let x = el.link.map(C64::from) * u6;
                 for j in 0..3 {
                     let rel = vw[p][j] - C64::new(0.0, w) * x[j];
@@ -340,11 +320,11 @@ pub fn analyse(
     let drag = drag_elements(bridge);
     let mu = mean_velocity(sea, &drag);
     let mut damping = vec![[0.0f64; 3]; drag.len()];
-    let mut states: Vec<PontoonDragState> = Vec::new();
-    let mut report = DragReport { iterations: 0, converged: !opts.enabled, last_change: 0.0, pontoons: Vec::new() };
+    let mut states: Vec<DragState> = Vec::new();
+    let mut report = DragReport { iterations: 0, converged: !opts.enabled, last_change: 0.0, elements: Vec::new() };
     let mut tf;
     loop {
-        let bl = drag_matrix(&drag, &damping);
+        let bl = drag_matrix(bridge.pontoons.len(), &drag, &damping);
         let sys = System { bridge, hydro, responses, extra_damping: Some(&bl) };
         tf = sys.solve(omegas, true)?;
         if !opts.enabled || report.iterations >= opts.max_iterations {
@@ -356,8 +336,13 @@ pub fn analyse(
         let mut change = 0.0f64;
         states.clear();
         for (p, el) in drag.iter().enumerate() {
-            let mut st =
-                PontoonDragState { mean_velocity: mu[p], std_velocity: sd[p], damping: [0.0; 3], mean_force: [0.0; 3] };
+            let mut st = DragState {
+                pontoon: el.pontoon,
+                mean_velocity: mu[p],
+                std_velocity: sd[p],
+                damping: [0.0; 3],
+                mean_force: [0.0; 3],
+            };
             for j in 0..3 {
                 let lin = linearise_drag(el.coeff[j], mu[p][j], sd[p][j]);
                 st.damping[j] = lin.damping;
@@ -373,7 +358,7 @@ pub fn analyse(
         report.last_change = change;
         if change < opts.tol {
             report.converged = true;
-            let bl = drag_matrix(&drag, &damping);
+            let bl = drag_matrix(bridge.pontoons.len(), &drag, &damping);
             let sys = System { bridge, hydro, responses, extra_damping: Some(&bl) };
             tf = sys.solve(omegas, true)?;
             break;
@@ -385,12 +370,12 @@ pub fn analyse(
             opts.max_iterations, report.last_change
         )));
     }
-    report.pontoons = states;
+    report.elements = states;
     let exc = Excitation { bridge, hydro, sea, drag: &drag, damping: damping.clone() };
     let spectra = response_spectra(&tf, &dirs, &wave, &exc)?;
     let stats =
         spectra.iter().map(|s| ResponseStats::from_spectrum(omegas, s, sea.duration_s)).collect::<Result<Vec<_>>>()?;
-    let mean = mean_response(bridge, responses, &drag, &report.pontoons)?;
+    let mean = mean_response(bridge, responses, &drag, &report.elements)?;
     check_finite(&sea.id, responses, &spectra, &stats, &mean)?;
     Ok(SeaResponse {
         case: sea.id.clone(),
@@ -438,11 +423,12 @@ fn mean_response(
     bridge: &Bridge,
     responses: &[Response],
     drag: &[DragElement],
-    states: &[PontoonDragState],
+    states: &[DragState],
 ) -> Result<Vec<f64>> {
     let mut f = DVector::zeros(bridge.n_dof());
     let mut any = false;
-    for ((el, st), p) in drag.iter().zip(states).zip(&bridge.pontoons) {
+    for (el, st) in drag.iter().zip(states) {
+        let p = &bridge.pontoons[el.pontoon];
         let fb = nalgebra::Vector6::new(st.mean_force[0], st.mean_force[1], st.mean_force[2], 0.0, 0.0, 0.0);
         let fnode = el.link.transpose() * fb;
         for r in 0..6 {
@@ -468,10 +454,10 @@ pub fn sweep(
     offsets_deg: &[f64],
 ) -> Result<Vec<Vec<f64>>> {
     let drag = drag_elements(bridge);
-    let damping: Vec<[f64; 3]> = if base.drag.pontoons.is_empty() {
+    let damping: Vec<[f64; 3]> = if base.drag.elements.is_empty() {
         vec![[0.0; 3]; drag.len()]
     } else {
-        base.drag.pontoons.iter().map(|s| s.damping).collect()
+        base.drag.elements.iter().map(|s| s.damping).collect()
     };
     let exc = Excitation { bridge, hydro, sea, drag: &drag, damping };
     let weights = quadrature_weights(&base.omegas)?;

@@ -61,6 +61,12 @@ pub struct PontoonDragData {
     pub cd: [f64; 3],
     /// Reference areas for flow along X_P, Y_P, Z_P \[m²\].
     pub area: [f64; 3],
+    /// Point element at the centre of buoyancy or strips over the hull.
+    pub distribution: crate::model::DragDistribution,
+    /// Plan width (along X_P) and length (along Y_P) \[m\], for strips.
+    pub plan: Option<[f64; 2]>,
+    /// Strips across the width and along the length.
+    pub cells: [usize; 2],
 }
 
 /// A pontoon rigidly attached to a girder node.
@@ -78,7 +84,7 @@ pub struct Pontoon {
     pub link: Matrix6<f64>,
     /// Resolved WAMIT file stem of its hydrodynamic database.
     pub hydro: PathBuf,
-    /// Viscous drag coefficients and areas (applied at the centre of buoyancy).
+    /// Viscous drag coefficients, areas and their distribution over the hull.
     pub drag: PontoonDragData,
 }
 
@@ -333,7 +339,13 @@ impl Bridge {
                 heading,
                 link,
                 hydro: self.file.resolve(p.hydro.as_deref().unwrap_or(&t.hydro)),
-                drag: PontoonDragData { cd: t.drag.cd, area: t.drag.area },
+                drag: PontoonDragData {
+                    cd: t.drag.cd,
+                    area: t.drag.area,
+                    distribution: t.drag.distribution,
+                    plan: t.drag.plan,
+                    cells: t.drag.cells,
+                },
             });
         }
         Ok(())

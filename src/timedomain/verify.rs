@@ -275,7 +275,7 @@ pub fn sea_state(
     let synth_s = t.elapsed().as_secs_f64();
     let drag = match run.drag {
         Drag::Nonlinear => DragModel::Nonlinear,
-        Drag::Linearised => DragModel::Linearised(fd.drag.pontoons.clone()),
+        Drag::Linearised => DragModel::Linearised(fd.drag.elements.clone()),
         Drag::None => DragModel::Off,
     };
     let mut loads = BridgeLoads::new(model, &waves, drag, model.mean_current(Some(sea)))?;

@@ -4,6 +4,7 @@ mod cli;
 mod conflicts;
 mod damping;
 mod direction;
+mod drag;
 mod fit_grid;
 mod gauges;
 mod measured;

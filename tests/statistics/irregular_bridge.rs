@@ -93,7 +93,7 @@ fn current_gives_a_mean_drag_response_and_more_damping() {
     assert!(with.mean[i] < -1e-5, "mean YG Pos3 {}", with.mean[i]);
     assert!(without.mean.iter().all(|m| *m == 0.0));
     // The mean relative velocity raises the linearised drag damping of every pontoon in y.
-    for (p, q) in with.drag.pontoons.iter().zip(&without.drag.pontoons) {
+    for (p, q) in with.drag.elements.iter().zip(&without.drag.elements) {
         assert!(
             p.damping[1] > q.damping[1],
             "sway drag damping with current {} vs without {}",

@@ -194,7 +194,7 @@ fn significant(fd: &SeaResponse) -> Vec<usize> {
 fn irregular_linearised_std_within_sampling_error() {
     let f = fixture();
     let (resp, fd) = frequency_domain("532");
-    let drag = DragModel::Linearised(fd.drag.pontoons.clone());
+    let drag = DragModel::Linearised(fd.drag.elements.clone());
     let cfg = RunConfig { duration: 1800.0, ..Default::default() };
     let synth = SynthesisOptions { length: 2100.0, seed: 7, amplitudes: Amplitudes::Rayleigh, ..Default::default() };
     let sim = run_sea(&f.model, "532", &resp, drag.clone(), &synth, &cfg);
@@ -254,7 +254,7 @@ fn nonlinear_drag_against_linearised() {
     let synth = SynthesisOptions { length: 1500.0, seed: 3, ..Default::default() };
     for case in ["532", "533"] {
         let (resp, fd) = frequency_domain(case);
-        let lin = stds(&run_sea(&f.model, case, &resp, DragModel::Linearised(fd.drag.pontoons.clone()), &synth, &cfg));
+        let lin = stds(&run_sea(&f.model, case, &resp, DragModel::Linearised(fd.drag.elements.clone()), &synth, &cfg));
         let sim = run_sea(&f.model, case, &resp, DragModel::Nonlinear, &synth, &cfg);
         let nl = stds(&sim);
         println!("case {case}: nonlinear / linearised drag std ratio per response type (mean, min, max)");

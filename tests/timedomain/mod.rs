@@ -5,5 +5,6 @@ mod bridge;
 mod bridge_cli;
 mod bridge_signal;
 mod coupled;
+mod drag_strips;
 mod newmark;
 mod radiation;

@@ -7,7 +7,7 @@ use nalgebra::Vector3;
 use super::reduced::{DragPoint, ReducedBridge};
 use super::synthesis::WaveRecord;
 use crate::error::{Error, Result};
-use crate::statistics::sea_response::PontoonDragState;
+use crate::statistics::sea_response::DragState;
 use crate::timedomain::core::newmark::BodyLoads;
 
 /// Viscous drag of the pontoons in a simulation.
@@ -17,8 +17,9 @@ pub enum DragModel {
     Off,
     /// Quadratic drag on the relative velocity (paper Eq. 5).
     Nonlinear,
-    /// The frequency domain's linearisation: damping b_j and mean force F̄_j per pontoon axis.
-    Linearised(Vec<PontoonDragState>),
+    /// The frequency domain's linearisation: damping b_j and mean force F̄_j per drag element
+    /// and pontoon axis.
+    Linearised(Vec<DragState>),
 }
 
 /// Wave excitation and drag on the pontoon bodies, for
@@ -28,7 +29,7 @@ pub struct BridgeLoads<'a> {
     drag: &'a [DragPoint],
     model: DragModel,
     current: Vec<[f64; 3]>,
-    /// Water velocity at the drag points (3P) at time `velocity_time`.
+    /// Water velocity at the drag elements (3 per element) at time `velocity_time`.
     velocity: Vec<f64>,
     velocity_time: f64,
 }
@@ -42,11 +43,11 @@ impl<'a> BridgeLoads<'a> {
         current: Vec<[f64; 3]>,
     ) -> Result<Self> {
         let np = model_bridge.drag.len();
-        if current.len() != np || waves.n_pontoons() != np {
+        if current.len() != np || waves.n_drag() != np {
             return Err(Error::input(
                 "bridge loads",
-                "pontoons",
-                format!("current and waves must cover {np} pontoons"),
+                "drag elements",
+                format!("current and waves must cover {np} drag elements"),
             ));
         }
         if let DragModel::Linearised(s) = &drag
@@ -55,7 +56,7 @@ impl<'a> BridgeLoads<'a> {
             return Err(Error::input(
                 "bridge loads",
                 "linearised drag",
-                format!("needs {np} pontoon states, got {}", s.len()),
+                format!("needs {np} drag-element states, got {}", s.len()),
             ));
         }
         Ok(Self {
@@ -90,8 +91,10 @@ impl BodyLoads for BridgeLoads<'_> {
             self.waves.velocity(t, &mut self.velocity);
             self.velocity_time = t;
         }
+        out.fill(0.0);
         for (p, d) in self.drag.iter().enumerate() {
-            let vb = nalgebra::Vector6::from_column_slice(&v_body[6 * p..6 * p + 6]);
+            let b = 6 * d.pontoon;
+            let vb = nalgebra::Vector6::from_column_slice(&v_body[b..b + 6]);
             let v = d.velocity_map * vb;
             let mut f = Vector3::zeros();
             for j in 0..3 {
@@ -106,7 +109,7 @@ impl BodyLoads for BridgeLoads<'_> {
                 };
             }
             let fb = d.velocity_map.transpose() * f;
-            out[6 * p..6 * p + 6].copy_from_slice(fb.as_slice());
+            out[b..b + 6].iter_mut().zip(fb.iter()).for_each(|(o, x)| *o += x);
         }
     }
 }

@@ -37,12 +37,10 @@ use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, SMatrix, Vector3};
 use super::fitdata::{self, FitData, FitDataOptions};
 use crate::C64;
 use crate::error::{Error, Result};
-use crate::frames::rotation_z;
 use crate::frequency::modal::generalized_symmetric;
 use crate::frequency::response::Response;
 use crate::hydro::PontoonHydro;
 use crate::structure::Bridge;
-use crate::structure::rigid;
 use crate::timedomain::core::matrixfit::{MatrixFitError, MatrixFitOptions};
 use crate::timedomain::core::newmark::{Bodies, NewmarkParams, Simulator, StructuralSystem};
 use crate::timedomain::core::statespace::{FitOptions, RadiationModel};
@@ -81,14 +79,17 @@ impl Default for ReductionOptions {
     }
 }
 
-/// Drag element of one pontoon at its centre of buoyancy (COB).
+/// Drag element on a pontoon (see [`crate::hydro::drag`]).
 #[derive(Debug, Clone)]
 pub struct DragPoint {
-    /// COB velocity (pontoon axes x, y, z) per body-DOF velocity (6, pontoon axes) [m/s].
+    /// Index of its pontoon (body).
+    pub pontoon: usize,
+    /// Velocity of the element's point (pontoon axes x, y, z) per body-DOF velocity (6,
+    /// pontoon axes) [m/s].
     pub velocity_map: SMatrix<f64, 3, 6>,
     /// ½ρ C_j A_j per pontoon axis (model drag scale applied) [kN·s²/m²].
     pub coeff: [f64; 3],
-    /// COB in global axes \[m\].
+    /// The element's point in global axes \[m\].
     pub point: Vector3<f64>,
     /// Pontoon frame: columns X_P, Y_P, Z_P in global axes.
     pub frame: Matrix3<f64>,
@@ -108,7 +109,7 @@ pub struct ReducedBridge {
     pub system: StructuralSystem,
     /// Pontoon bodies: map (6P × N) and radiation model in body axes.
     pub bodies: Bodies,
-    /// Drag elements, pontoon order.
+    /// Drag elements, pontoon by pontoon.
     pub drag: Vec<DragPoint>,
     /// The radiation data that were fitted (body axes) and their Kramers–Kronig check.
     pub fit_data: FitData,
@@ -221,6 +222,11 @@ impl ReducedBridge {
             fit_data,
             force_transform: links.force_transform,
         })
+    }
+
+    /// Number of pontoon bodies P.
+    pub fn n_pontoons(&self) -> usize {
+        self.bodies.map.nrows() / 6
     }
 
     /// Number of reduced coordinates N.
@@ -367,24 +373,15 @@ impl ReducedBridge {
     }
 }
 
-/// Drag elements of the pontoons (definitions of [`crate::statistics::sea_response`]): COB below the waterline
-/// centre, coefficients ½ρ C A × drag scale.
+/// Drag elements of the pontoons ([`crate::hydro::drag::drag_elements`], the frequency
+/// domain's): velocity maps from the body DOFs of each element's pontoon.
 fn drag_points(bridge: &Bridge, link_inverse: &[Matrix6<f64>]) -> Vec<DragPoint> {
-    let m = bridge.model();
-    bridge
-        .pontoons
-        .iter()
-        .zip(link_inverse)
-        .map(|(p, g_inv)| {
-            let frame = rotation_z(p.heading);
-            let point = p.reference - Vector3::new(0.0, 0.0, m.pontoon_type.cob_below_waterline);
-            let nd = &bridge.nodes[p.node];
-            let to_cob = rigid::link(&nd.frame, &frame, &(point - nd.position)) * g_inv;
-            let velocity_map = to_cob.fixed_view::<3, 6>(0, 0).into_owned();
-            let coeff = std::array::from_fn(|j| {
-                0.5 * m.environment.rho * p.drag.cd[j] * p.drag.area[j] * m.analysis.drag_scale
-            });
-            DragPoint { velocity_map, coeff, point, frame }
+    crate::hydro::drag::drag_elements(bridge)
+        .into_iter()
+        .map(|e| {
+            let to_point = e.link * link_inverse[e.pontoon];
+            let velocity_map = to_point.fixed_view::<3, 6>(0, 0).into_owned();
+            DragPoint { pontoon: e.pontoon, velocity_map, coeff: e.coeff, point: e.point, frame: e.frame }
         })
         .collect()
 }

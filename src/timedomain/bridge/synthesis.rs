@@ -77,6 +77,7 @@ enum Kind {
 #[derive(Debug, Clone)]
 pub struct WaveRecord {
     n_pontoons: usize,
+    n_drag: usize,
     n_components: usize,
     kind: Kind,
 }
@@ -94,8 +95,8 @@ fn wave_k(bridge: &Bridge, current: Option<&Current>, omega: f64, theta: f64) ->
     }
 }
 
-/// Channels of one unit-amplitude wave component: body forces (6P), drag-point water velocity
-/// (3P, pontoon axes), elevation at the origin (1).
+/// Channels of one unit-amplitude wave component: body forces (6P), drag-element water velocity
+/// (3 per element, pontoon axes), elevation at the origin (1).
 fn unit_component(
     model: &ReducedBridge,
     bridge: &Bridge,
@@ -133,7 +134,12 @@ impl WaveRecord {
         crate::frequency::solve::check_frequencies(hydro, &[omega])?;
         let amp =
             unit_component(model, bridge, hydro, None, omega, theta)?.into_iter().map(|c| c * amplitude).collect();
-        Ok(Self { n_pontoons: model.drag.len(), n_components: 1, kind: Kind::Harmonic { omega, amplitude: amp } })
+        Ok(Self {
+            n_pontoons: model.n_pontoons(),
+            n_drag: model.drag.len(),
+            n_components: 1,
+            kind: Kind::Harmonic { omega, amplitude: amp },
+        })
     }
 
     /// Irregular sea of `sea` (long- or short-crested, with its current) on the model's
@@ -177,7 +183,7 @@ impl WaveRecord {
             })
             .collect();
         let current = sea.current.as_ref();
-        let n_ch = 9 * model.drag.len() + 1;
+        let n_ch = 6 * model.n_pontoons() + 3 * model.drag.len() + 1;
         let coeffs: Vec<Vec<C64>> = (0..omegas.len())
             .into_par_iter()
             .map(|i| {
@@ -195,7 +201,8 @@ impl WaveRecord {
             .collect::<Result<_>>()?;
         let data = inverse_transform(&bins, &coeffs, n, n_ch)?;
         Ok(Self {
-            n_pontoons: model.drag.len(),
+            n_pontoons: model.n_pontoons(),
+            n_drag: model.drag.len(),
             n_components: omegas.len() * dirs.len(),
             kind: Kind::Sampled { dt: h, n, data },
         })
@@ -204,6 +211,11 @@ impl WaveRecord {
     /// Number of pontoons P.
     pub fn n_pontoons(&self) -> usize {
         self.n_pontoons
+    }
+
+    /// Number of drag elements (3 water-velocity channels each).
+    pub fn n_drag(&self) -> usize {
+        self.n_drag
     }
 
     /// Number of wave components (frequencies × directions).
@@ -224,7 +236,7 @@ impl WaveRecord {
         self.channels(t, 0, out);
     }
 
-    /// Water particle velocity at the drag points (3P, pontoon axes) at time t [m/s].
+    /// Water particle velocity at the drag elements (3 each, pontoon axes) at time t [m/s].
     pub fn velocity(&self, t: f64, out: &mut [f64]) {
         self.channels(t, 6 * self.n_pontoons, out);
     }
@@ -232,7 +244,7 @@ impl WaveRecord {
     /// Incident wave elevation at the global origin \[m\].
     pub fn elevation(&self, t: f64) -> f64 {
         let mut e = [0.0];
-        self.channels(t, 9 * self.n_pontoons, &mut e);
+        self.channels(t, 6 * self.n_pontoons + 3 * self.n_drag, &mut e);
         e[0]
     }
 
@@ -246,7 +258,7 @@ impl WaveRecord {
                 }
             }
             Kind::Sampled { dt, n, data } => {
-                let n_ch = 9 * self.n_pontoons + 1;
+                let n_ch = 6 * self.n_pontoons + 3 * self.n_drag + 1;
                 let u = t / dt;
                 let s = u.floor();
                 let f = u - s;
