@@ -83,15 +83,17 @@ impl<'a> Problem<'a> {
     }
 
     /// Cross-validation folds of the calibration residuals (in their order): each test's stds one
-    /// fold, every other kind one fold; with the fold names.
+    /// fold, the natural periods one fold per mode family (Y, Z, RX: the letters of the label,
+    /// independent evidence on different parts of the model), every other kind one fold; with
+    /// the fold names.
     pub fn folds(&self) -> (Vec<usize>, Vec<String>) {
         let mut names: Vec<String> = Vec::new();
         let mut out = Vec::new();
         for (o, _) in self.obs.iter().zip(self.mask).filter(|(_, m)| **m) {
-            let key = if o.kind == super::measured::Kind::Std {
-                format!("stds of {}", o.case)
-            } else {
-                format!("{}s", o.kind.name())
+            let key = match o.kind {
+                super::measured::Kind::Std => format!("stds of {}", o.case),
+                super::measured::Kind::Period => format!("periods of the {} modes", mode_family(&o.label)),
+                _ => format!("{}s", o.kind.name()),
             };
             let i = names.iter().position(|n| *n == key).unwrap_or_else(|| {
                 names.push(key);
@@ -334,6 +336,12 @@ fn damped_step(a: &DMatrix<f64>, g: &DVector<f64>, active: &[bool], lambda: f64)
         out[i] = d[k];
     }
     Some(out)
+}
+
+/// The family of a mode label: its leading letters (`Z` of `Z1`, `RX` of `RX2`).
+pub fn mode_family(label: &str) -> &str {
+    let end = label.find(|c: char| !c.is_ascii_alphabetic()).unwrap_or(label.len());
+    if end == 0 { label } else { &label[..end] }
 }
 
 /// Posterior covariance (JᵀJ + diag σ_prior⁻²)⁻¹ of the internal parameters.

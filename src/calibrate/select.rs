@@ -21,12 +21,17 @@
 //! 4. Guards on the winner of a round (the next fitted candidate is tried if it fails):
 //!    cross-validation — with each group of calibration observations (each test's stds, the
 //!    periods) left out in turn and predicted from the others, the larger model must predict
-//!    the left-out groups better than the current one ([`cv_chi2`], linearised); confirmation —
+//!    the left-out groups better than the current one, by at least [`CV_MIN_GAIN`] ([`cv_chi2`],
+//!    linearised; the periods are one group per mode family); confirmation —
 //!    evaluated on the reporting model, it must lower the criterion there too
 //!    ([`select_confirmed`]). An effect that one group wants and another refuses thus does not
 //!    enter, and a fit grid's bias cannot.
 
 use super::effects::Effect;
+
+/// Least decrease of the cross-validated χ² (divided by the overdispersion) for a winner to pass
+/// the cross-validation guard: one observation's variance.
+pub const CV_MIN_GAIN: f64 = 1.0;
 use super::evaluate::State;
 use super::fit::{Evaluation, FitResult, Free, Problem, covariance, linear_prediction};
 use crate::error::Result;
@@ -497,16 +502,24 @@ pub fn select_confirmed(
             if ctx.opts.cross_validate && folds.iter().max().is_some_and(|m| *m > 0) {
                 let cv_cur = cv_chi2(&eval.r, cur_jac.as_ref(), effects, &free, &folds);
                 let cv_new = cv_chi2(&teval.r, tjac.as_ref(), effects, &tfree, &folds);
-                if cv_new >= cv_cur {
+                // Less than one unit of (overdispersion-scaled) χ² on the left-out groups is no
+                // evidence: an effect that only the group it was fitted to informs predicts the
+                // others as the current model does, and must not enter on round-off.
+                let c_hat = if ctx.opts.overdispersion {
+                    (teval.chi2() / (n as f64 - k_new as f64).max(1.0)).max(1.0)
+                } else {
+                    1.0
+                };
+                if (cv_cur - cv_new) / c_hat < CV_MIN_GAIN {
                     ctx.say(&format!(
-                        "round {}: {} predicts the left-out groups worse (cross-validated χ² {cv_cur:.1} → {cv_new:.1}): rejected",
+                        "round {}: {} does not predict the left-out groups better (cross-validated χ² {cv_cur:.1} → {cv_new:.1}, ĉ {c_hat:.2}): rejected",
                         rounds.len() + 1,
                         effects[b].name
                     ));
                     unconfirmed.push((
                         b,
                         format!(
-                            "fails cross-validation: ΔEBIC {d_ebic:+.1}, but with each group ({}) left out in turn and predicted from the others the χ² of the left-out groups goes {cv_cur:.1} → {cv_new:.1}",
+                            "fails cross-validation: ΔEBIC {d_ebic:+.1}, but with each group ({}) left out in turn and predicted from the others the χ² of the left-out groups goes {cv_cur:.1} → {cv_new:.1} (a gain of less than {CV_MIN_GAIN} × ĉ = {c_hat:.2} is none)",
                             fold_names.join(", ")
                         ),
                     ));
