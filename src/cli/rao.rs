@@ -4,6 +4,7 @@ use super::ModelArgs;
 use floatbridge::frequency::response::{self, Quantity, Response};
 use floatbridge::frequency::solve::{DirectionalTransfer, RaoSolver};
 use floatbridge::model::{args as check_args, limits};
+use floatbridge::report::dof_figure::DofFigureBuilder;
 use floatbridge::report::figures::{RaoFigureBuilder, RaoPoint};
 use floatbridge::report::table::{Format, FormatChoice, Provenance, TableMeta, TableWriter};
 use floatbridge::report::transfer::{self, TransferTable};
@@ -32,7 +33,7 @@ pub struct Args {
     /// Measured RAO points to overlay (CSV with the columns of rao.csv).
     #[arg(long)]
     pub measured: Option<PathBuf>,
-    /// `all`: also write every DOF's transfer function (dofs.csv).
+    /// `all`: also write every DOF's transfer function (dofs.csv) and its heat maps (dofs.svg).
     #[arg(long)]
     pub dofs: Option<String>,
     /// Also every quantity (displacements and section forces) at this node index (repeatable).
@@ -65,7 +66,7 @@ pub fn stream_table(
     dirs: &[f64],
     (path, format): (&Path, Format),
     meta: &TableMeta,
-    mut figure: Option<&mut RaoFigureBuilder>,
+    mut figure: Option<&mut dyn FnMut(&DirectionalTransfer)>,
 ) -> Result<u64> {
     let chunk = (CHUNK_VALUES / (responses.len() * solver.n_omega()).max(1)).max(1);
     let mut w = TableWriter::create(path, format, transfer::columns(), meta)?;
@@ -74,7 +75,7 @@ pub fn stream_table(
         solver.directions_into(&dirs[range], &mut buf)?;
         transfer::write_rows(&mut w, responses, &buf)?;
         if let Some(f) = figure.as_deref_mut() {
-            f.add(&buf);
+            f(&buf);
         }
     }
     w.finish()
@@ -113,7 +114,7 @@ pub fn run(args: &Args) -> Result<()> {
     let rows = transfer::row_count(responses.len(), dirs.len(), periods.len());
     let (path, format) = args.format.path_in(&args.out, "rao", rows);
     let meta = transfer::meta("rao", provenance.clone());
-    stream_table(&solver, &responses, &dirs, (&path, format), &meta, Some(&mut figure))?;
+    stream_table(&solver, &responses, &dirs, (&path, format), &meta, Some(&mut |c| figure.add(c)))?;
     drop(solver);
     println!(
         "wrote {} ({} responses × {} directions × {} periods)",
@@ -126,8 +127,14 @@ pub fn run(args: &Args) -> Result<()> {
         let solver = RaoSolver::new(&bridge, &all, &periods)?;
         let rows = transfer::row_count(all.len(), dirs.len(), periods.len());
         let (p, format) = args.format.path_in(&args.out, "dofs", rows);
-        stream_table(&solver, &all, &dirs, (&p, format), &transfer::meta("dofs", provenance), None)?;
+        let node_s: Vec<f64> = bridge.nodes.iter().map(|n| n.s).collect();
+        let mut dof_fig = DofFigureBuilder::new(&all, &node_s, &fig_dirs, &periods);
+        let meta = transfer::meta("dofs", provenance);
+        stream_table(&solver, &all, &dirs, (&p, format), &meta, Some(&mut |c| dof_fig.add(c)))?;
         println!("wrote {}", p.display());
+        let svg = args.out.join("dofs.svg");
+        dof_fig.finish().write_svg(&svg)?;
+        println!("wrote {}", svg.display());
     }
     let svg = args.out.join("rao.svg");
     figure.finish(&measured).write_svg(&svg)?;

@@ -5,6 +5,7 @@
 //! time-domain checks ([`timedomain`]) and the wall-time/peak-memory measurement of a child run
 //! ([`measure`]).
 
+pub mod dof_figure;
 pub mod figures;
 pub mod interaction;
 pub use crate::io::interrupt;

@@ -63,6 +63,15 @@ impl HeatMap {
         }
     }
 
+    /// Columns, then rows, without any data take the values of the nearest column (row) that
+    /// has data: for axis values spaced irregularly, such as node positions along a girder,
+    /// which would otherwise leave transparent stripes. A grid without data stays as it is.
+    pub fn fill_empty_lines(&mut self) {
+        let (nx, ny) = (self.nx, self.ny);
+        fill_axis(&mut self.values, nx, ny, |ix, iy| iy * nx + ix);
+        fill_axis(&mut self.values, ny, nx, |iy, ix| iy * nx + ix);
+    }
+
     /// The colour scale: (min(0, smallest), largest) of the finite values, a unit span if flat.
     pub fn value_range(&self) -> (f64, f64) {
         let finite = self.values.iter().filter(|v| v.is_finite()).map(|&v| f64::from(v));
@@ -78,6 +87,24 @@ impl HeatMap {
             px.extend(self.values[iy * self.nx..(iy + 1) * self.nx].iter().map(|&v| level(f64::from(v), lo, hi)));
         }
         encode_png(self.nx, self.ny, &px)
+    }
+}
+
+/// Along one axis of `n` lines of `m` cells each (cell `at(line, k)`): every line without data
+/// copies the nearest line that has some.
+fn fill_axis(values: &mut [f32], n: usize, m: usize, at: impl Fn(usize, usize) -> usize) {
+    let full: Vec<usize> = (0..n).filter(|&l| (0..m).any(|k| !values[at(l, k)].is_nan())).collect();
+    if full.is_empty() {
+        return;
+    }
+    for l in 0..n {
+        if full.binary_search(&l).is_ok() {
+            continue;
+        }
+        let src = *full.iter().min_by_key(|&&f| f.abs_diff(l)).unwrap_or(&l);
+        for k in 0..m {
+            values[at(l, k)] = values[at(src, k)];
+        }
     }
 }
 
