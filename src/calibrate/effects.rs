@@ -9,6 +9,7 @@
 //! gauge is the finite value 1/p = 0). Switches (on/off effects) have no continuous parameter:
 //! the candidate is the opposite of the input model's setting.
 
+use super::layout::PontoonLayout;
 use crate::error::{Error, Result};
 use crate::model::{BridgeModel, ModelFile};
 use crate::report::output::fmt_f64;
@@ -167,6 +168,9 @@ pub enum EffectKind {
         /// Index into [`BridgeModel::pontoons`] (`pontoons.{index}.mass`).
         index: usize,
     },
+    /// Symmetric pontoon positions with the ballast that follows them
+    /// ([`super::layout`]); parameters: the positive half's arc positions \[m\].
+    PontoonLayout(Box<PontoonLayout>),
 }
 
 /// Which observation groups an effect can change (the others are not re-evaluated).
@@ -209,7 +213,10 @@ pub struct Effect {
     pub writable: bool,
 }
 
-/// Names of the default candidate set (every effect of the issue; `pontoon_mass` only on request).
+/// Names of the default candidate set (every effect of the issue; `pontoon_mass` and
+/// `pontoon_layout` only on request: the layout adds 4 parameters that act on every observation
+/// group, so each of its Jacobians re-runs every analysis 4 times, and its effect on the vertical
+/// periods with `hydrodynamic_interaction` is strongly non-linear, see [`super::layout`]).
 pub const DEFAULT_EFFECTS: [&str; 13] = [
     "girder_bending_stiffness",
     "gauge_stiffness",
@@ -286,6 +293,25 @@ impl Effect {
             EffectKind::FrequencyDependentAddedMass { .. } => Vec::new(),
             EffectKind::CurrentWaveInteraction { on } => vec![format!("analysis.current_wave_interaction={on}")],
             EffectKind::PontoonMass { index } => vec![format!("pontoons.{index}.mass={}", v(0))],
+            EffectKind::PontoonLayout(layout) => layout.overrides(p),
+        }
+    }
+
+    /// The layout of a [`EffectKind::PontoonLayout`] effect (its mass-balance prior and report).
+    pub fn layout(&self) -> Option<&PontoonLayout> {
+        match &self.kind {
+            EffectKind::PontoonLayout(l) => Some(l),
+            _ => None,
+        }
+    }
+
+    /// Checks physical parameters `p` before they are written as overrides (a pontoon layout:
+    /// order and clearance, [`PontoonLayout::validate`]); other effects are kept in range by
+    /// their bounds.
+    pub fn check(&self, p: &[f64]) -> Result<()> {
+        match &self.kind {
+            EffectKind::PontoonLayout(l) => l.validate(p),
+            _ => Ok(()),
         }
     }
 
@@ -466,7 +492,42 @@ pub fn library(file: &ModelFile, coupled_range: Option<(f64, f64)>) -> Vec<Effec
             structure,
         ));
     }
+    if let Some(layout) = PontoonLayout::of_model(m) {
+        lib.push(layout_effect(layout));
+    }
     lib
+}
+
+/// The `pontoon_layout` effect of a symmetric layout (rules in [`super::layout`]).
+fn layout_effect(layout: PontoonLayout) -> Effect {
+    let params = layout
+        .bounds()
+        .iter()
+        .zip(layout.nominal.iter().zip(&layout.names))
+        .map(|(&(lower, upper), (&nominal, name))| Parameter {
+            name: format!("s_{name}"),
+            unit: "m".into(),
+            nominal,
+            lower,
+            upper,
+            prior_sigma: super::layout::POSITION_PRIOR_SIGMA_M,
+            transform: Transform::Identity,
+            step: 1.0,
+            scan: Vec::new(),
+        })
+        .collect();
+    let description = format!(
+        "symmetric pontoon positions: the arc positions s of {} (pontoons.*.s; their mirror images at -s), order kept, centres >= 2 widths ({:.0} m) apart and >= half a width + 1 m from the abutments; ballast on a pontoon (on_pontoon, same s) moves with it, the off-pontoon ballast at span midpoints (Ballast 9-17) stays at the midpoints of the new spans (point_masses.*.s); prior 10 m on each position and the mass balance (end reaction and each pair's carried - target, +-40 t)",
+        layout.names.join(", "),
+        layout.min_spacing()
+    );
+    Effect::new(
+        "pontoon_layout",
+        &description,
+        EffectKind::PontoonLayout(Box::new(layout)),
+        params,
+        Influence::STRUCTURE,
+    )
 }
 
 /// Picks effects from the library by a comma-separated list of names; a group name

@@ -229,8 +229,9 @@ impl<'a> Evaluator<'a> {
         self.members.iter().map(|m| m.iter().any(|&i| mask[i])).collect()
     }
 
-    /// Overrides of `state` relevant to `group`, and whether the modal analysis uses A(ω).
-    fn overrides_for(&self, state: &State, group: &Group) -> (Vec<String>, bool) {
+    /// Overrides of `state` relevant to `group`, and whether the modal analysis uses A(ω); an
+    /// error if an effect's parameters are invalid ([`Effect::check`]).
+    fn overrides_for(&self, state: &State, group: &Group) -> Result<(Vec<String>, bool)> {
         let mut ov = Vec::new();
         let mut freq_dep = true;
         for (e, v) in self.effects.iter().zip(state) {
@@ -238,12 +239,40 @@ impl<'a> Evaluator<'a> {
             if !group.influenced_by(e) {
                 continue;
             }
+            e.check(p)?;
             if let Some(on) = e.modal_frequency_dependent() {
                 freq_dep = on;
             }
             ov.extend(e.overrides(p));
         }
-        (ov, freq_dep)
+        Ok((ov, freq_dep))
+    }
+
+    /// Model-derived prior pseudo-residuals of `state`: for every `pontoon_layout` effect that is
+    /// on, the mass balance of the bridge built with the state's overrides
+    /// ([`super::layout::mass_balance_residuals`]; a static solve, cached like the analyses).
+    /// Empty when no such effect is on.
+    pub fn model_prior(&self, state: &State) -> Result<Vec<f64>> {
+        let layouts: Vec<&super::layout::PontoonLayout> =
+            self.effects.iter().zip(state).filter(|(_, v)| v.is_some()).filter_map(|(e, _)| e.layout()).collect();
+        if layouts.is_empty() {
+            return Ok(Vec::new());
+        }
+        let (ov, _) = self.overrides_for(state, &Group::Static)?;
+        let key = format!("mass balance|{}", ov.join(";"));
+        if let Some(v) = self.cache.lock().ok().and_then(|c| c.get(&key).cloned()) {
+            return Ok(v.to_vec());
+        }
+        let extra: Vec<String> = self.grid.overrides.iter().chain(&ov).cloned().collect();
+        let bridge = Bridge::build(&self.setup.load(&extra)?)?;
+        let mut out = Vec::new();
+        for l in layouts {
+            out.extend(super::layout::mass_balance_residuals(&bridge, l)?);
+        }
+        if let Ok(mut c) = self.cache.lock() {
+            c.insert(key, Arc::new(out.clone()));
+        }
+        Ok(out)
     }
 
     /// Model values of every observation (NaN in groups not `needed`).
@@ -265,7 +294,7 @@ impl<'a> Evaluator<'a> {
 
     fn group(&self, state: &State, g: usize) -> Result<Arc<Vec<f64>>> {
         let group = &self.groups[g];
-        let (ov, freq_dep) = self.overrides_for(state, group);
+        let (ov, freq_dep) = self.overrides_for(state, group)?;
         let key = format!("{}|{}|{}", group.name(), ov.join(";"), freq_dep);
         if let Some(v) = self.cache.lock().ok().and_then(|c| c.get(&key).cloned()) {
             return Ok(v);

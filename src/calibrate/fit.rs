@@ -1,6 +1,11 @@
 //! Bounded least squares: Levenberg–Marquardt on the weighted residuals plus the Gaussian prior
 //! pseudo-residuals (x − x₀)/σ_prior, in the effects' internal variables, with one-sided finite
 //! differences (stepping away from a bound) and an active set for parameters held at a bound.
+//!
+//! Model-derived priors: an effect may contribute prior pseudo-residuals computed from the model
+//! with the current overrides ([`Evaluator::model_prior`]; today the mass balance of
+//! `pontoon_layout`, [`super::layout`]). They are part of the objective and of its Jacobian (and
+//! so of the posterior covariance), but not of χ², which stays the data's.
 
 use super::effects::Effect;
 use super::evaluate::{Evaluator, State};
@@ -44,12 +49,24 @@ pub struct Evaluation {
     pub model: Vec<f64>,
     /// Weighted residuals (model − measured)/uncertainty of the calibration observations.
     pub r: Vec<f64>,
+    /// Model-derived prior pseudo-residuals ([`Evaluator::model_prior`]; empty for most states).
+    pub model_prior: Vec<f64>,
 }
 
 impl Evaluation {
     /// χ² = Σ r² of the calibration residuals (without prior).
     pub fn chi2(&self) -> f64 {
         self.r.iter().map(|x| x * x).sum()
+    }
+
+    /// Σ of the model-derived prior pseudo-residuals².
+    pub fn model_prior_sq(&self) -> f64 {
+        self.model_prior.iter().map(|x| x * x).sum()
+    }
+
+    /// Calibration residuals followed by the model-derived prior pseudo-residuals.
+    fn full(&self) -> Vec<f64> {
+        self.r.iter().chain(&self.model_prior).copied().collect()
     }
 }
 
@@ -62,10 +79,12 @@ pub struct FitResult {
     pub state: State,
     /// Evaluation at the optimum.
     pub eval: Evaluation,
-    /// Σ prior pseudo-residual².
+    /// Σ prior pseudo-residual² (parameter priors and model-derived priors).
     pub prior: f64,
     /// Jacobian of the calibration residuals w.r.t. x at the optimum (n × k).
     pub jacobian: DMatrix<f64>,
+    /// Jacobian of the model-derived prior pseudo-residuals w.r.t. x at the optimum (m × k).
+    pub prior_jacobian: DMatrix<f64>,
     /// Number of optimiser iterations used.
     pub iterations: usize,
 }
@@ -121,7 +140,8 @@ impl<'a> Problem<'a> {
         if r.iter().any(|x| !x.is_finite()) {
             return Err(Error::Numerical("non-finite residual".into()));
         }
-        Ok(Evaluation { model, r })
+        let model_prior = self.eval.model_prior(state)?;
+        Ok(Evaluation { model, r, model_prior })
     }
 
     /// `base` with the free parameters set from internal values `x`.
@@ -159,10 +179,24 @@ impl<'a> Problem<'a> {
     /// One-sided finite-difference Jacobian of the calibration residuals at `x` (columns in
     /// parallel). The step goes away from the nearer bound.
     pub fn jacobian(&self, base: &State, free: &[Free], x: &[f64], at: &Evaluation) -> Result<DMatrix<f64>> {
-        Ok(self.jacobian_points(base, free, x, at)?.0)
+        Ok(self.jacobian_points(base, free, x, at)?.0.rows(0, at.r.len()).into_owned())
     }
 
-    /// [`Problem::jacobian`] and the evaluated points (x + h e_j, evaluation).
+    /// [`Problem::jacobian`] split into the calibration residuals' part (n × k) and the
+    /// model-derived prior pseudo-residuals' part (m × k).
+    pub fn jacobian_parts(
+        &self,
+        base: &State,
+        free: &[Free],
+        x: &[f64],
+        at: &Evaluation,
+    ) -> Result<(DMatrix<f64>, DMatrix<f64>)> {
+        let full = self.jacobian_points(base, free, x, at)?.0;
+        Ok(split(&full, at.r.len()))
+    }
+
+    /// The Jacobian of the calibration and model-prior residuals ((n + m) × k) and the evaluated
+    /// points (x + h e_j, evaluation).
     fn jacobian_points(
         &self,
         base: &State,
@@ -185,11 +219,17 @@ impl<'a> Problem<'a> {
                 let mut xp = x.to_vec();
                 xp[j] += h;
                 let e = self.evaluate(&self.state_with(base, free, &xp))?;
-                let col = e.r.iter().zip(&at.r).map(|(a, b)| (a - b) / h).collect();
+                let mut col: Vec<f64> = e.r.iter().zip(&at.r).map(|(a, b)| (a - b) / h).collect();
+                if e.model_prior.len() == at.model_prior.len() {
+                    col.extend(e.model_prior.iter().zip(&at.model_prior).map(|(a, b)| (a - b) / h));
+                } else {
+                    // A model prior that appears with the step (from an off state): no derivative.
+                    col.extend(std::iter::repeat_n(0.0, at.model_prior.len()));
+                }
                 Ok((col, (xp, e)))
             })
             .collect();
-        let n = at.r.len();
+        let n = at.r.len() + at.model_prior.len();
         let mut jac = DMatrix::zeros(n, free.len());
         let mut points = Vec::with_capacity(free.len());
         for (j, c) in cols.into_iter().enumerate() {
@@ -203,7 +243,7 @@ impl<'a> Problem<'a> {
     }
 
     fn cost(&self, free: &[Free], e: &Evaluation, x: &[f64]) -> f64 {
-        e.chi2() + self.prior(free, x).iter().map(|p| p * p).sum::<f64>()
+        e.chi2() + e.model_prior_sq() + self.prior(free, x).iter().map(|p| p * p).sum::<f64>()
     }
 
     /// Bounded Levenberg–Marquardt from internal start `x0` with `free` parameters on top of
@@ -243,7 +283,7 @@ impl<'a> Problem<'a> {
         while iterations < max_iterations {
             iterations += 1;
             let pr = self.prior(free, &x);
-            let r = DVector::from_column_slice(&ev.r);
+            let r = DVector::from_column_slice(&ev.full());
             let mut a = jac.transpose() * &jac;
             let mut g = jac.transpose() * &r;
             for i in 0..k {
@@ -281,14 +321,14 @@ impl<'a> Problem<'a> {
                     break;
                 }
                 // The Broyden-updated Jacobian failed: refresh it and try again.
-                jac = self.jacobian(base, free, &x, &ev)?;
+                jac = self.jacobian_points(base, free, &x, &ev)?.0;
                 jac_at = x.clone();
                 fresh = true;
                 continue;
             };
             let rel = (c - cn) / c.max(1e-300);
             let small = (0..k).all(|i| (xn[i] - x[i]).abs() < 0.2 * steps[i]);
-            broyden(&mut jac, &x, &xn, &ev.r, &en.r);
+            broyden(&mut jac, &x, &xn, &ev.full(), &en.full());
             fresh = false;
             x = xn;
             ev = en;
@@ -298,12 +338,27 @@ impl<'a> Problem<'a> {
             }
         }
         if final_jacobian && (!fresh || jac_at != x) {
-            jac = self.jacobian(base, free, &x, &ev)?;
+            jac = self.jacobian_points(base, free, &x, &ev)?.0;
         }
         let state = self.state_with(base, free, &x);
-        let prior = self.prior(free, &x).iter().map(|p| p * p).sum();
-        Ok(FitResult { x, state, eval: ev, prior, jacobian: jac, iterations })
+        let prior = self.prior(free, &x).iter().map(|p| p * p).sum::<f64>() + ev.model_prior_sq();
+        let (jacobian, prior_jacobian) = split(&jac, ev.r.len());
+        Ok(FitResult { x, state, eval: ev, prior, jacobian, prior_jacobian, iterations })
     }
+}
+
+impl FitResult {
+    /// The Jacobian of the calibration residuals with the model-prior rows below it ((n + m) × k).
+    pub fn stacked_jacobian(&self) -> DMatrix<f64> {
+        let (n, m, k) = (self.jacobian.nrows(), self.prior_jacobian.nrows(), self.jacobian.ncols());
+        DMatrix::from_fn(n + m, k, |i, j| if i < n { self.jacobian[(i, j)] } else { self.prior_jacobian[(i - n, j)] })
+    }
+}
+
+/// The first `n` rows and the rest.
+fn split(full: &DMatrix<f64>, n: usize) -> (DMatrix<f64>, DMatrix<f64>) {
+    let n = n.min(full.nrows());
+    (full.rows(0, n).into_owned(), full.rows(n, full.nrows() - n).into_owned())
 }
 
 /// Broyden rank-one update J ← J + (Δr − J Δx) Δxᵀ / (Δxᵀ Δx).
@@ -338,7 +393,21 @@ fn damped_step(a: &DMatrix<f64>, g: &DVector<f64>, active: &[bool], lambda: f64)
 
 /// Posterior covariance (JᵀJ + diag σ_prior⁻²)⁻¹ of the internal parameters.
 pub fn covariance(jac: &DMatrix<f64>, effects: &[Effect], free: &[Free]) -> Option<DMatrix<f64>> {
+    covariance_with_prior(jac, None, effects, free)
+}
+
+/// Posterior covariance (JᵀJ + J_pᵀJ_p + diag σ_prior⁻²)⁻¹ with the Jacobian J_p of the
+/// model-derived prior pseudo-residuals (if any).
+pub fn covariance_with_prior(
+    jac: &DMatrix<f64>,
+    prior_jac: Option<&DMatrix<f64>>,
+    effects: &[Effect],
+    free: &[Free],
+) -> Option<DMatrix<f64>> {
     let mut a = jac.transpose() * jac;
+    if let Some(p) = prior_jac.filter(|p| p.ncols() == jac.ncols() && p.nrows() > 0) {
+        a += p.transpose() * p;
+    }
     for (i, f) in free.iter().enumerate() {
         let s = effects[f.effect].params[f.param].prior_sigma;
         a[(i, i)] += 1.0 / (s * s);

@@ -19,6 +19,7 @@ pub mod effects;
 pub mod evaluate;
 pub mod fit;
 pub mod groups;
+pub mod layout;
 pub mod measured;
 pub mod peaks;
 pub mod report;

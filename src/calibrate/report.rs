@@ -242,6 +242,9 @@ pub struct Report {
     pub notes: Vec<String>,
     /// Run information.
     pub run: RunInfo,
+    /// The pontoon layout found (or the rejected candidate's best), with its mass balance, when
+    /// `pontoon_layout` was a candidate ([`super::layout::report_section`]).
+    pub layout: Option<super::layout::LayoutReport>,
 }
 
 /// Everything [`build`] needs.
@@ -506,6 +509,7 @@ pub fn build(c: &Context) -> Result<Report> {
         calibrated_overrides,
         notes: c.notes.clone(),
         run,
+        layout: super::layout::report_section(c)?,
     })
 }
 
@@ -626,6 +630,9 @@ impl Report {
         self.md_summary(&mut s);
         let _ = writeln!(s, "**Verdict.** {}\n", self.verdict);
         self.md_effects(&mut s);
+        if let Some(l) = &self.layout {
+            s.push_str(&l.markdown());
+        }
         self.md_rejected(&mut s);
         self.md_groups(&mut s);
         self.md_peaks(&mut s);

@@ -28,7 +28,7 @@
 
 use super::effects::Effect;
 use super::evaluate::State;
-use super::fit::{Evaluation, FitResult, Free, Problem, covariance, linear_prediction};
+use super::fit::{Evaluation, FitResult, Free, Problem, covariance_with_prior, linear_prediction};
 use crate::error::Result;
 use nalgebra::DMatrix;
 use rayon::prelude::*;
@@ -445,7 +445,10 @@ pub fn select_confirmed(
                 let mut tids = ids.clone();
                 tids.push(b);
                 let r = if tids.iter().any(|&e| !effects[e].is_switch()) {
-                    ctx.joint(&trial, &tids).map(|(f, r)| (f, r.state, r.eval, Some(r.jacobian)))
+                    ctx.joint(&trial, &tids).map(|(f, r)| {
+                        let j = r.stacked_jacobian();
+                        (f, r.state, r.eval, Some(j))
+                    })
                 } else {
                     prob.evaluate(&trial).map(|ev| (Vec::new(), trial.clone(), ev, None))
                 };
@@ -592,8 +595,8 @@ pub fn select_confirmed(
         (None, None)
     } else {
         let x = prob.internal(&state, &free);
-        let j = prob.jacobian(&state, &free, &x, &eval)?;
-        (covariance(&j, effects, &free).map(|c| c * (birge * birge)), Some(j))
+        let (j, jp) = prob.jacobian_parts(&state, &free, &x, &eval)?;
+        (covariance_with_prior(&j, Some(&jp), effects, &free).map(|c| c * (birge * birge)), Some(j))
     };
     let aliases = alias_pairs(&sensitivity, opts.alias_threshold);
     Ok(Selection {
@@ -619,10 +622,11 @@ pub fn select_confirmed(
 /// δ_f = (H − J_fᵀJ_f)⁻¹ J_fᵀ r_f with H = JᵀJ + diag σ_prior⁻² (the least-squares influence of
 /// the fold), and the fold's residuals predicted as r_f + J_f δ_f; the sum of their squares over
 /// all folds. Without fitted parameters (or Jacobian) it is χ² itself. `folds[i]` is the fold of
-/// calibration residual i.
+/// calibration residual i. Rows of `jac` beyond the n calibration residuals are model-derived
+/// prior pseudo-residuals ([`FitResult::stacked_jacobian`]): part of H, never left out.
 pub fn cv_chi2(r: &[f64], jac: Option<&DMatrix<f64>>, effects: &[Effect], free: &[Free], folds: &[usize]) -> f64 {
     let chi2: f64 = r.iter().map(|x| x * x).sum();
-    let Some(j) = jac.filter(|j| j.ncols() == free.len() && j.nrows() == r.len() && !free.is_empty()) else {
+    let Some(j) = jac.filter(|j| j.ncols() == free.len() && j.nrows() >= r.len() && !free.is_empty()) else {
         return chi2;
     };
     let k = free.len();
