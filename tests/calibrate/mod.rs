@@ -6,6 +6,7 @@ mod damping;
 mod direction;
 mod fit_grid;
 mod gauges;
+mod layout;
 mod measured;
 mod nominal;
 mod peaks;
