@@ -214,9 +214,12 @@ pub struct Effect {
 }
 
 /// Names of the default candidate set (every effect of the issue; `pontoon_mass` and
-/// `pontoon_layout` only on request: the layout adds 4 parameters that act on every observation
-/// group, so each of its Jacobians re-runs every analysis 4 times, and its effect on the vertical
-/// periods with `hydrodynamic_interaction` is strongly non-linear, see [`super::layout`]).
+/// `pontoon_layout` only on request). The layout is affordable (the default split on the paper's
+/// data: 250 → 294 analyses, 176 → 179 s) but not yet trustworthy there: with the periods held
+/// out it is accepted at a layout that breaks the mass balance by up to 174 t (4σ of the prior,
+/// the data's χ² being overdispersed ×3.3) without changing the end shear QZG End, i.e. as an
+/// effective compensation; and its effect on the vertical periods with
+/// `hydrodynamic_interaction` is strongly non-linear ([`super::layout`]).
 pub const DEFAULT_EFFECTS: [&str; 13] = [
     "girder_bending_stiffness",
     "gauge_stiffness",
