@@ -7,6 +7,7 @@ mod direction;
 mod drag;
 mod fit_grid;
 mod gauges;
+mod layout;
 mod measured;
 mod nominal;
 mod peaks;

@@ -225,6 +225,7 @@ pub fn build(c: &Context) -> Result<Report> {
         calibrated_overrides,
         notes: c.notes.clone(),
         run,
+        layout: crate::calibrate::layout::report_section(c)?,
     })
 }
 

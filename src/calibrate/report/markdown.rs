@@ -30,6 +30,9 @@ impl Report {
         self.md_summary(&mut s);
         let _ = writeln!(s, "**Verdict.** {}\n", self.verdict);
         self.md_effects(&mut s);
+        if let Some(l) = &self.layout {
+            s.push_str(&l.markdown());
+        }
         self.md_rejected(&mut s);
         self.md_groups(&mut s);
         self.md_peaks(&mut s);

@@ -257,6 +257,9 @@ pub struct Report {
     pub notes: Vec<String>,
     /// Run information.
     pub run: RunInfo,
+    /// The pontoon layout found (or the rejected candidate's best), with its mass balance, when
+    /// `pontoon_layout` was a candidate ([`crate::calibrate::layout::report_section`]).
+    pub layout: Option<crate::calibrate::layout::LayoutReport>,
 }
 
 /// Everything [`build`] needs.
