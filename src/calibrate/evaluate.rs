@@ -31,7 +31,7 @@ use crate::waves::SeaStates;
 use rayon::prelude::*;
 use std::collections::{BTreeSet, HashMap};
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 
 /// The input model and the data the analyses need.
@@ -144,6 +144,8 @@ pub struct Evaluator<'a> {
     /// Per observation: the nominal reference-grid value and this grid's nominal value, whose
     /// difference is subtracted from every evaluation ([`Evaluator::set_reference`]).
     offsets: Option<Vec<(f64, f64)>>,
+    /// Factor on the model-derived prior pseudo-residuals, f64 bits ([`Evaluator::set_prior_weight`]).
+    prior_weight: AtomicU64,
 }
 
 impl<'a> Evaluator<'a> {
@@ -181,6 +183,7 @@ impl<'a> Evaluator<'a> {
             runs: AtomicUsize::new(0),
             notes: Mutex::new(BTreeSet::new()),
             offsets: None,
+            prior_weight: AtomicU64::new(1.0f64.to_bits()),
         })
     }
 
@@ -253,6 +256,17 @@ impl<'a> Evaluator<'a> {
     /// ([`super::layout::mass_balance_residuals`]; a static solve, cached like the analyses).
     /// Empty when no such effect is on.
     pub fn model_prior(&self, state: &State) -> Result<Vec<f64>> {
+        let w = f64::from_bits(self.prior_weight.load(Ordering::Relaxed));
+        Ok(self.model_prior_unweighted(state)?.into_iter().map(|r| w * r).collect())
+    }
+
+    /// Multiplies every model-derived prior pseudo-residual by `w` (√ĉ of the quasi-likelihood:
+    /// with the data overdispersed by ĉ, a prior counts ĉ times more against them).
+    pub fn set_prior_weight(&self, w: f64) {
+        self.prior_weight.store(w.to_bits(), Ordering::Relaxed);
+    }
+
+    fn model_prior_unweighted(&self, state: &State) -> Result<Vec<f64>> {
         let layouts: Vec<&super::layout::PontoonLayout> =
             self.effects.iter().zip(state).filter(|(_, v)| v.is_some()).filter_map(|(e, _)| e.layout()).collect();
         if layouts.is_empty() {

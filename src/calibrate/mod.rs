@@ -71,6 +71,11 @@ pub struct Input {
     /// Replace the stated uncertainty of periods read from peaks by the identification
     /// uncertainty of the nominal model's peak ([`peaks::with_identification`]).
     pub peak_identification: bool,
+    /// Quasi-likelihood priors: when the model selected with the stated priors leaves
+    /// χ²/(n − K) = ĉ₁ > 1 (and `select.overdispersion`), the selection runs again with every
+    /// prior counting ĉ₁ times more against the data (prior σ ÷ √ĉ₁, the mass-balance prior
+    /// × √ĉ₁), consistent with the criterion's χ²/ĉ.
+    pub quasi_prior: bool,
 }
 
 impl Input {
@@ -96,6 +101,7 @@ impl Input {
             offset_correction: true,
             confirm: true,
             peak_identification: false,
+            quasi_prior: true,
         }
     }
 }
@@ -121,6 +127,17 @@ pub fn candidates(input: &Input) -> Result<Vec<Effect>> {
         input.effects.clone()
     };
     effects::choose(&lib, &names)
+}
+
+/// The effects with every prior σ divided by √ĉ: the posterior of a quasi-likelihood whose data
+/// term is χ²/ĉ (ĉ the selected model's overdispersion, 1 for data within their stated
+/// uncertainties), written as a stronger prior on the usual χ².
+fn quasi_priors(mut effects: Vec<Effect>, c0: f64) -> Vec<Effect> {
+    let s = c0.max(1.0).sqrt();
+    for p in effects.iter_mut().flat_map(|e| e.params.iter_mut()) {
+        p.prior_sigma /= s;
+    }
+    effects
 }
 
 /// Holdout mask (true = held out) and its description.
@@ -170,7 +187,6 @@ pub fn calibrate(input: &Input) -> Result<Report> {
         let coarse = fit_eval.evaluate(&off, &all_groups(&fit_eval))?;
         fit_eval.set_reference(fine, &coarse);
     }
-    let prob = Problem::new(&fit_eval, &effects, obs, &cal);
     let confirm_fn = |s: &State| -> Result<f64> {
         let ev = report_eval.as_ref().ok_or_else(|| Error::Numerical("no reporting model".into()))?;
         let needed = ev.needed(&cal);
@@ -185,8 +201,30 @@ pub fn calibrate(input: &Input) -> Result<Report> {
     };
     let confirm: Option<&select::Confirm> =
         if report_eval.is_some() && input.confirm { Some(&confirm_fn) } else { None };
-    let sel = select::select_confirmed(&prob, &effects, &input.select, confirm)?;
+    let plain =
+        select::select_confirmed(&Problem::new(&fit_eval, &effects, obs, &cal), &effects, &input.select, confirm)?;
+    // Quasi-likelihood priors: if the selected model leaves the data overdispersed by ĉ₁, the
+    // data carry 1/ĉ₁ of their stated information, so every prior counts ĉ₁ times more against
+    // them; the selection is run again with that weight (ĉ₁ from the plain pass, so that a
+    // misfit the effects explain does not count as scatter).
+    let n_cal = cal.iter().filter(|c| **c).count();
+    let c1 = (plain.eval.chi2() / (n_cal as f64 - plain.free.len() as f64).max(1.0)).max(1.0);
+    let quasi = input.quasi_prior && input.select.overdispersion && c1 > 1.0;
+    let q_effects = if quasi { quasi_priors(effects.clone(), c1) } else { effects.clone() };
+    let effects = &q_effects;
+    let sel = if quasi {
+        fit_eval.set_prior_weight(c1.sqrt());
+        select::select_confirmed(&Problem::new(&fit_eval, effects, obs, &cal), effects, &input.select, confirm)?
+    } else {
+        plain
+    };
     let mut sel_notes = sel.notes.clone();
+    if quasi {
+        sel_notes.push(format!(
+            "quasi-likelihood priors: the model selected with the stated priors leaves χ²/(n − K) = ĉ₁ = {c1:.2}, so the data carry 1/ĉ₁ of their stated information and every prior (parameter priors, the mass balance) counts ĉ₁ times more against them; the selection was run again with the prior σ divided by √ĉ₁ = {:.2} (the listed prior σ are these effective ones)",
+            c1.sqrt()
+        ));
+    }
     let fit_runs = fit_eval.runs();
     let (before, after, notes) = match (&report_eval, before_report) {
         (Some(ev), Some(b)) => {
@@ -213,12 +251,12 @@ pub fn calibrate(input: &Input) -> Result<Report> {
     for (name, ov) in &input.comparisons {
         let mut g = input.report_grid.clone().unwrap_or_else(|| input.fit_grid.clone());
         g.overrides.extend(ov.iter().cloned());
-        let ev = Evaluator::new(&input.setup, &effects, obs, g)?;
+        let ev = Evaluator::new(&input.setup, effects, obs, g)?;
         comparisons.push((name.clone(), ov.clone(), ev.evaluate(&off, &all_groups(&ev))?));
     }
     let ctx = report::Context {
         input,
-        effects: &effects,
+        effects,
         selection: &sel,
         holdout: &held,
         holdout_text,

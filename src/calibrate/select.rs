@@ -479,7 +479,14 @@ pub fn select_confirmed(
                 Err(e) => notes.push(format!("fit with {} failed: {e}", effects[b].name)),
             }
         }
-        fitted.sort_by(|a, b| a.1.2.chi2().total_cmp(&b.1.2.chi2()));
+        // In order of the criterion, not of χ²: candidates differ in their number of parameters
+        // (a switch 1, `pontoon_layout` 4), so the best χ² need not be the best criterion.
+        let k_cur = k_of(effects, &ids);
+        let crit = |b: usize, t: &Trial| {
+            let k_new = k_cur + effects[b].dof();
+            criterion_change((eval.chi2(), k_cur), (t.2.chi2(), k_new), ids.len(), n, p, ctx.opts.overdispersion)
+        };
+        fitted.sort_by(|a, b| crit(entries[a.0].effect, &a.1).total_cmp(&crit(entries[b.0].effect, &b.1)));
         // The best fit that lowers the criterion on the fit model and, with a confirming
         // (reporting) model, there too; a winner that is not confirmed gives way to the next.
         for (i, (tfree, tstate, teval, tjac)) in fitted {

@@ -46,6 +46,11 @@ pub struct Args {
     /// identification uncertainty from the nominal model's half-power width and resolution).
     #[arg(long)]
     pub stated_peak_uncertainty: bool,
+    /// Keep the priors at their stated σ when the data are overdispersed (default: when the
+    /// selected model leaves χ²/(n − K) = ĉ > 1, select again with every prior counting ĉ times
+    /// more, the quasi-likelihood posterior).
+    #[arg(long)]
+    pub plain_priors: bool,
     /// Most effects to add.
     #[arg(long, default_value_t = 6)]
     pub max_effects: usize,
@@ -135,6 +140,7 @@ pub fn run(args: &Args) -> Result<()> {
     input.offset_correction = !args.no_confirmation;
     input.confirm = !args.no_confirmation;
     input.peak_identification = !args.stated_peak_uncertainty;
+    input.quasi_prior = !args.plain_priors;
     input.comparisons = args.compare.iter().map(|c| parse_compare(c)).collect::<Result<_>>()?;
     for r in &args.reference {
         let (name, file) =

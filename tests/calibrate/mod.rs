@@ -12,3 +12,4 @@ mod measured;
 mod nominal;
 mod peaks;
 mod pontoon;
+mod quasi;

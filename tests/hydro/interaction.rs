@@ -275,3 +275,39 @@ fn kramers_kronig_heave_block() {
         assert!(worst < 0.02, "ω = {w}: KK error {:.2} % of A33", 100.0 * worst);
     }
 }
+
+/// Mesh sensitivity of the far-field data: the isolated pontoon's added mass and damping on the
+/// far-field mesh (ds = 1.5 m) against the production database (ds = 0.7 m,
+/// `inputs/hydro/pontoon`) in 0.4–1.4 rad/s, the band that carries the sea states' energy. The
+/// interaction corrections are computed on the coarse mesh; their mesh error is of the order of
+/// this relative difference times the correction itself (≤ 40 % of the diagonal), so a few per
+/// cent here is well below the 2 % target on the diagonal. Printed per DOF; asserted for the
+/// DOFs the interaction changes most (heave, sway, roll).
+#[test]
+fn far_field_mesh_against_the_production_database() {
+    use floatbridge::hydro::{HydroDatabase, PontoonProps, WamitConvention};
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("inputs/hydro/pontoon");
+    let p = PontoonProps::read(&dir.join("pontoon_props.toml")).unwrap();
+    let db =
+        HydroDatabase::read_wamit(&dir.join("pontoon"), &WamitConvention::nondimensional(p.rho, p.g, 1.0)).unwrap();
+    let ff = coarse();
+    let mut worst = [(0.0f64, 0.0f64); 6];
+    let mut w = 0.4;
+    while w <= 1.4 + 1e-9 {
+        let (f, r) = (ff.at(w).unwrap(), db.radiation(w).unwrap());
+        for d in 0..6 {
+            // Far field in kg, N·s/m (SI); the database in t, kN·s/m.
+            let a = (f.added_mass[(d, d)] / 1e3 / r.added_mass[(d, d)] - 1.0).abs();
+            let b_scale = (0..6).map(|i| r.damping[(i, i)].abs()).fold(0.0, f64::max).max(1e-9);
+            let b = ((f.damping[(d, d)] / 1e3 - r.damping[(d, d)]) / r.damping[(d, d)].abs().max(0.05 * b_scale)).abs();
+            worst[d] = (worst[d].0.max(a), worst[d].1.max(b));
+        }
+        w += 0.05;
+    }
+    for (d, (a, b)) in worst.iter().enumerate() {
+        eprintln!("DOF {}: worst |A_coarse/A_fine − 1| {:.2} %, |ΔB|/B {:.2} %", d + 1, 100.0 * a, 100.0 * b);
+    }
+    for d in [1, 2, 3] {
+        assert!(worst[d].0 < 0.04 && worst[d].1 < 0.06, "DOF {}: {:?}", d + 1, worst[d]);
+    }
+}
