@@ -221,14 +221,15 @@ pub struct Effect {
     pub writable: bool,
 }
 
-/// Names of the default candidate set (every effect of the issue; `pontoon_mass` and
-/// `pontoon_layout` only on request). The layout is affordable (the default split on the paper's
-/// data: 250 → 294 analyses, 176 → 179 s) but not yet trustworthy there: with the periods held
-/// out it is accepted at a layout that breaks the mass balance by up to 174 t (4σ of the prior,
-/// the data's χ² being overdispersed ×3.3) without changing the end shear QZG End, i.e. as an
-/// effective compensation; and its effect on the vertical periods with
-/// `hydrodynamic_interaction` is strongly non-linear ([`super::layout`]).
-pub const DEFAULT_EFFECTS: [&str; 15] = [
+/// Names of the default candidate set (every effect of the issue; `pontoon_mass` only on
+/// request). `pontoon_layout` adds 4 parameters at little cost (the default split on the
+/// paper's data: 250 → 294 analyses, 176 → 179 s). With the stated priors, held-out periods, it
+/// was accepted at a layout that broke the mass balance by up to 174 t without moving the end
+/// shear QZG End (a compensation, since the prior counted as much as the ×3.3-overdispersed
+/// data); the quasi-likelihood priors ([`crate::calibrate::Input::quasi_prior`]) give the mass
+/// balance its due weight. Its effect on the vertical periods with `hydrodynamic_interaction`
+/// is strongly non-linear ([`super::layout`]).
+pub const DEFAULT_EFFECTS: [&str; 16] = [
     "girder_bending_stiffness",
     "gauge_stiffness",
     "end_spring_stiffness",
@@ -244,6 +245,7 @@ pub const DEFAULT_EFFECTS: [&str; 15] = [
     "hydrodynamic_interaction",
     "frequency_dependent_added_mass",
     "current_wave_interaction",
+    "pontoon_layout",
 ];
 
 const DOF_NAMES: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];

@@ -6,8 +6,10 @@
 //! value of such an observation is therefore the peak of the same quantity in the same test: the
 //! RAO estimate S_r(ω)/S_η(ω) for Z and RX modes, the response spectrum S_r(ω) for Y modes, summed
 //! over the girder positions Pos1–Pos5 of the mode's direction (ZG, RXG, YG), the peak taken as
-//! the local maximum nearest the labelled mode's damped pole within a factor [`WINDOW`] in ω
-//! (parabolic refinement on the grid). Where the model's curve has no local maximum there (a
+//! the local maximum nearest the labelled mode's damped pole within the mode's band, a factor
+//! 1 + max(2ζ, [`MIN_BAND`]) in ω (at most [`WINDOW`]; parabolic refinement on the grid): a
+//! maximum farther from the pole than twice its half-power half-width belongs to another mode
+//! or to the wave spectrum's shape, not to this mode. Where the model's curve has no local maximum there (a
 //! heavily damped mode seen only as a shoulder), the reading is the pole itself with the pole's
 //! half-power width 2ζω_d, and the report says the model shows no peak.
 //!
@@ -58,6 +60,16 @@ pub struct Peak {
 /// Largest ratio between a peak's frequency and the labelled mode's pole frequency.
 pub const WINDOW: f64 = 1.25;
 
+/// Smallest relative band around a pole in which its peak is looked for (the grid and the
+/// wave spectrum's pull on a lightly damped mode's response-spectrum peak).
+pub const MIN_BAND: f64 = 0.05;
+
+/// The ratio within which a mode's peak is looked for: 1 + max(2ζ, [`MIN_BAND`]), at most
+/// [`WINDOW`].
+pub fn band(damping_ratio: f64) -> f64 {
+    (1.0 + (2.0 * damping_ratio).max(MIN_BAND)).min(WINDOW)
+}
+
 impl Peak {
     /// One-σ identification uncertainty of the period \[s\] for a record of `duration_s`.
     pub fn period_sigma(&self, duration_s: f64) -> f64 {
@@ -68,13 +80,13 @@ impl Peak {
 }
 
 /// The local maximum of `curve` on `omegas` nearest `guess` (in ln ω, within a factor
-/// [`WINDOW`]), refined by a parabola through its neighbours, with its half-power width. `None`
-/// without an interior maximum in the window.
-pub fn read_peak(omegas: &[f64], curve: &[f64], guess: f64) -> Option<Peak> {
+/// `window` > 1), refined by a parabola through its neighbours, with its half-power width.
+/// `None` without an interior maximum in the window.
+pub fn read_peak(omegas: &[f64], curve: &[f64], guess: f64, window: f64) -> Option<Peak> {
     let n = omegas.len().min(curve.len());
     let maxima: Vec<usize> = (1..n.saturating_sub(1))
         .filter(|&i| curve[i] > 0.0 && curve[i] >= curve[i - 1] && curve[i] > curve[i + 1])
-        .filter(|&i| (omegas[i] / guess).ln().abs() <= WINDOW.ln())
+        .filter(|&i| (omegas[i] / guess).ln().abs() <= window.ln())
         .collect();
     let i =
         *maxima.iter().min_by(|&&a, &&b| (omegas[a] / guess).ln().abs().total_cmp(&(omegas[b] / guess).ln().abs()))?;
@@ -188,7 +200,7 @@ pub fn readings(
                 )
             })?;
             let w = TAU / m.damped_period;
-            Ok(read_peak(&r.omegas, &curve(q, rao), w).unwrap_or(Peak {
+            Ok(read_peak(&r.omegas, &curve(q, rao), w, band(m.damping_ratio)).unwrap_or(Peak {
                 omega: w,
                 period: m.damped_period,
                 half_power_width: 2.0 * m.damping_ratio * w,

@@ -18,7 +18,7 @@ pub struct Args {
     /// Measured-data CSV (repeatable).
     #[arg(long, value_name = "FILE.csv", required_unless_present_any = ["convert_paper_data", "summarize"])]
     pub measured: Vec<PathBuf>,
-    /// Candidate effects, comma separated (default: the whole library except pontoon_mass and pontoon_layout).
+    /// Candidate effects, comma separated (default: the whole library except pontoon_mass).
     #[arg(long, value_name = "LIST")]
     pub effects: Vec<String>,
     /// Hold out observations matching KEY=V1|V2 or KEY~TEXT (KEY: kind, case, response,

@@ -2,7 +2,7 @@
 //! two overlapping peaks, and the model's own peak readings of test 532 against its poles.
 
 use crate::support::calibrate::{periods, setup};
-use floatbridge::calibrate::peaks::{read_peak, readings};
+use floatbridge::calibrate::peaks::{WINDOW, band, read_peak, readings};
 use floatbridge::statistics::sea_response::DragOptions;
 use floatbridge::structure::Bridge;
 
@@ -15,7 +15,7 @@ fn sdof(omegas: &[f64], zeta: f64) -> Vec<f64> {
 fn peak_and_half_power_width_of_an_oscillator() {
     let omegas: Vec<f64> = (0..400).map(|i| 0.3 + 1.4 * i as f64 / 399.0).collect();
     for zeta in [0.02, 0.05, 0.15] {
-        let p = read_peak(&omegas, &sdof(&omegas, zeta), 0.9).expect("peak");
+        let p = read_peak(&omegas, &sdof(&omegas, zeta), 0.9, WINDOW).expect("peak");
         // Peak of |H|² at ω_n √(1 − 2ζ²); half-power width ≈ 2ζ ω_n for light damping.
         let expect = (1.0 - 2.0 * zeta * zeta).sqrt();
         assert!((p.omega - expect).abs() < 2e-3, "ζ {zeta}: peak {} vs {expect}", p.omega);
@@ -23,8 +23,8 @@ fn peak_and_half_power_width_of_an_oscillator() {
         assert!(p.resolved);
     }
     // A broader peak is identified less precisely.
-    let narrow = read_peak(&omegas, &sdof(&omegas, 0.02), 1.0).expect("peak").period_sigma(10800.0);
-    let broad = read_peak(&omegas, &sdof(&omegas, 0.15), 1.0).expect("peak").period_sigma(10800.0);
+    let narrow = read_peak(&omegas, &sdof(&omegas, 0.02), 1.0, WINDOW).expect("peak").period_sigma(10800.0);
+    let broad = read_peak(&omegas, &sdof(&omegas, 0.15), 1.0, WINDOW).expect("peak").period_sigma(10800.0);
     assert!(broad > 3.0 * narrow, "{broad} vs {narrow}");
 }
 
@@ -35,11 +35,11 @@ fn nearest_of_two_peaks_and_an_unresolved_side() {
     let b: Vec<f64> = omegas.iter().map(|w| w / 1.25).collect();
     let b = sdof(&b, 0.1);
     let sum: Vec<f64> = a.iter().zip(&b).map(|(x, y)| x + y).collect();
-    let p1 = read_peak(&omegas, &sum, 0.95).expect("first");
-    let p2 = read_peak(&omegas, &sum, 1.3).expect("second");
+    let p1 = read_peak(&omegas, &sum, 0.95, WINDOW).expect("first");
+    let p2 = read_peak(&omegas, &sum, 1.3, WINDOW).expect("second");
     assert!((p1.omega - 1.0).abs() < 0.05 && (p2.omega - 1.25).abs() < 0.05, "{} {}", p1.omega, p2.omega);
     assert!(!p1.resolved || !p2.resolved);
-    assert!(read_peak(&omegas, &vec![1.0; omegas.len()], 1.0).is_none());
+    assert!(read_peak(&omegas, &vec![1.0; omegas.len()], 1.0, WINDOW).is_none());
 }
 
 /// The model's readings of test 532: each peak lies within its half-power width of the labelled
@@ -81,4 +81,16 @@ fn model_peaks_of_test_532_sit_near_their_poles() {
     }
     let rel = |i: usize| peaks[i].period_sigma(10800.0) / peaks[i].period;
     assert!(rel(0) > rel(2), "Z1 σ {} vs RX1 σ {}", rel(0), rel(2));
+}
+
+/// A maximum outside a lightly damped mode's band (here 12 % above a pole with ζ = 4 %) is
+/// another mode's peak: it is not read as this one's (the reading falls back to the pole).
+#[test]
+fn a_peak_outside_the_modes_band_is_not_its_peak() {
+    let omegas: Vec<f64> = (0..800).map(|i| 0.5 + i as f64 * 0.002).collect();
+    let other = sdof(&omegas.iter().map(|w| w / 1.12).collect::<Vec<_>>(), 0.04);
+    assert!((band(0.04) - 1.08).abs() < 1e-12 && band(0.2) == WINDOW && band(0.0) == 1.05);
+    assert!(read_peak(&omegas, &other, 1.0, band(0.04)).is_none());
+    let wide = read_peak(&omegas, &other, 1.0, WINDOW).expect("within the wide window");
+    assert!((wide.omega / 1.12 - 1.0).abs() < 0.01, "{}", wide.omega);
 }
