@@ -28,27 +28,6 @@ fn analyse(overrides: &[&str], case: &str) -> SeaResponse {
     r
 }
 
-/// Largest relative std difference over responses above 1e-3 of their type's largest.
-fn worst(a: &SeaResponse, b: &SeaResponse) -> (f64, String) {
-    let mut w = (0.0f64, String::new());
-    for (i, r) in a.responses.iter().enumerate() {
-        let scale = a
-            .responses
-            .iter()
-            .zip(&a.stats)
-            .filter(|(x, _)| x.quantity == r.quantity)
-            .fold(0.0f64, |m, (_, s)| m.max(s.std));
-        if a.stats[i].std < 1e-3 * scale {
-            continue;
-        }
-        let d = (a.stats[i].std / b.stats[i].std - 1.0).abs();
-        if d > w.0 {
-            w = (d, format!("{} {}", r.quantity.name(), r.position));
-        }
-    }
-    w
-}
-
 fn std_of(r: &SeaResponse, q: Quantity, pos: &str) -> f64 {
     r.stats[response::find(&r.responses, q, pos).unwrap().0].std
 }
@@ -64,7 +43,7 @@ fn a_vanishing_plan_gives_the_point_element_back() {
     let mut with = common_set.to_vec();
     with.extend([STRIPS, "pontoon_type.drag.plan=[0.02, 0.04]"]);
     let strips = analyse(&with, "532");
-    let (d, at) = worst(&strips, &point);
+    let (d, at) = common::max_rel_std_diff(&strips, &point);
     eprintln!("vanishing plan: largest std difference {:.2e} ({at})", d);
     assert!(d < 2e-4, "{d} at {at}");
 }
@@ -77,8 +56,8 @@ fn strips_converge_with_their_number() {
     let coarse = analyse(&[STRIPS], "532");
     let mid = analyse(&[STRIPS, "pontoon_type.drag.cells=[6, 12]"], "532");
     let fine = analyse(&[STRIPS, "pontoon_type.drag.cells=[12, 24]"], "532");
-    let (d1, at1) = worst(&coarse, &fine);
-    let (d2, at2) = worst(&mid, &fine);
+    let (d1, at1) = common::max_rel_std_diff(&coarse, &fine);
+    let (d2, at2) = common::max_rel_std_diff(&mid, &fine);
     eprintln!("against 12 × 24 strips: 3 × 6 {:.3} % ({at1}), 6 × 12 {:.3} % ({at2})", 100.0 * d1, 100.0 * d2);
     assert!(d1 < 0.02, "{d1} at {at1}");
     assert!(d2 < d1 / 3.0, "{d2} at {at2} against {d1}");

@@ -24,27 +24,6 @@ fn analyse(b: &Bridge, h: &PontoonHydro, sea: &SeaState, n_omega: usize) -> SeaR
     r
 }
 
-/// Largest relative difference of std over responses that are not ~zero by symmetry.
-fn max_rel_diff(a: &SeaResponse, b: &SeaResponse) -> (f64, String) {
-    let mut worst = (0.0, String::new());
-    for (i, r) in a.responses.iter().enumerate() {
-        let scale = a
-            .responses
-            .iter()
-            .zip(&a.stats)
-            .filter(|(x, _)| x.quantity == r.quantity)
-            .fold(0.0f64, |m, (_, s)| m.max(s.std));
-        if a.stats[i].std < 1e-3 * scale {
-            continue;
-        }
-        let d = (a.stats[i].std / b.stats[i].std - 1.0).abs();
-        if d > worst.0 {
-            worst = (d, format!("{} {}", r.quantity.name(), r.position));
-        }
-    }
-    worst
-}
-
 #[test]
 fn std_converges_when_frequencies_and_directions_are_doubled() {
     let b = common::default_bridge(&[]);
@@ -55,8 +34,8 @@ fn std_converges_when_frequencies_and_directions_are_doubled() {
     let freq = analyse(&b, &h, &sea, 600);
     sea.spreading = Some(SpreadingSpec { s: 2.0, n_directions: 2 * n_dir });
     let dirs = analyse(&b, &h, &sea, 300);
-    let (d1, w1) = max_rel_diff(&base, &freq);
-    let (d2, w2) = max_rel_diff(&base, &dirs);
+    let (d1, w1) = common::max_rel_std_diff(&base, &freq);
+    let (d2, w2) = common::max_rel_std_diff(&base, &dirs);
     eprintln!("doubling frequencies: {:.3} % ({w1}); doubling directions: {:.3} % ({w2})", 100.0 * d1, 100.0 * d2);
     assert!(d1 < 0.01 && d2 < 0.01, "std changed by {:.2} % ({w1}) / {:.2} % ({w2})", 100.0 * d1, 100.0 * d2);
 }
@@ -69,12 +48,12 @@ fn very_narrow_spreading_approaches_the_long_crested_answer() {
     let mut narrow = long.clone();
     narrow.spreading = Some(SpreadingSpec { s: 1.0e6, n_directions: 101 });
     let (a, c) = (analyse(&b, &h, &long, 300), analyse(&b, &h, &narrow, 300));
-    let (d, which) = max_rel_diff(&a, &c);
+    let (d, which) = common::max_rel_std_diff(&a, &c);
     assert!(d < 0.02, "long-crested vs s = 1e6: {:.2} % ({which})", 100.0 * d);
     // And a broad spreading differs clearly (it is not a no-op).
     let mut broad = long.clone();
     broad.spreading = Some(SpreadingSpec { s: 2.0, n_directions: 101 });
-    let (d2, _) = max_rel_diff(&a, &analyse(&b, &h, &broad, 300));
+    let (d2, _) = common::max_rel_std_diff(&a, &analyse(&b, &h, &broad, 300));
     assert!(d2 > 0.1, "s = 2 must change the response ({d2})");
 }
 

@@ -110,3 +110,28 @@ pub fn reduced_energy(
 ) -> f64 {
     0.5 * v.dot(&((&sys.mass + added) * v)) + 0.5 * u.dot(&(&sys.stiffness * u))
 }
+
+/// Largest relative difference of std over responses that are not ~zero by symmetry (below
+/// 1e-3 of their type's largest), and where.
+pub fn max_rel_std_diff(
+    a: &floatbridge::statistics::sea_response::SeaResponse,
+    b: &floatbridge::statistics::sea_response::SeaResponse,
+) -> (f64, String) {
+    let mut worst = (0.0, String::new());
+    for (i, r) in a.responses.iter().enumerate() {
+        let scale = a
+            .responses
+            .iter()
+            .zip(&a.stats)
+            .filter(|(x, _)| x.quantity == r.quantity)
+            .fold(0.0f64, |m, (_, s)| m.max(s.std));
+        if a.stats[i].std < 1e-3 * scale {
+            continue;
+        }
+        let d = (a.stats[i].std / b.stats[i].std - 1.0).abs();
+        if d > worst.0 {
+            worst = (d, format!("{} {}", r.quantity.name(), r.position));
+        }
+    }
+    worst
+}
