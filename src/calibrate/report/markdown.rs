@@ -507,7 +507,7 @@ fn peaks_markdown_into(peaks: &[crate::calibrate::peaks::PeakReport], s: &mut St
         if !p.visible {
             let _ = writeln!(
                 s,
-                "- {}: the nominal model shows no peak near this mode in test {} (its pole, {:.2} s, is heavily damped: half-power width {:.3} rad/s); the measured peak at {:.2} s is {:+.1} % and {:+.1} σ from the pole, so as a peak reading it carries σ = {:.2} s ({:.0} % of the period).",
+                "- {}: the nominal model shows no peak within this mode's band in test {} (its pole at {:.2} s, half-power width {:.3} rad/s; the band is 1 + max(2ζ, 5 %) of the pole, so a broad mode shows only a shoulder and a maximum farther away is another mode's); the measured peak at {:.2} s is {:+.1} % and {:+.1} σ from the pole, so as a peak reading it carries σ = {:.2} s ({:.0} % of the period).",
                 p.label,
                 p.case,
                 p.model_peak,
