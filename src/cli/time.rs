@@ -216,6 +216,17 @@ pub fn run(args: &Args) -> Result<()> {
     let bridge = args.model.bridge()?;
     let series = response::select(&args.series, &response::standard_set(&bridge))
         .map_err(|e| Error::Usage(format!("--series: {e}")))?;
+    if sea.is_some() {
+        let length = opts.run.lead_in + opts.run.duration;
+        let n_drag = floatbridge::hydro::drag::drag_elements(&bridge).len();
+        let sample_dt = floatbridge::timedomain::bridge::synthesis::SynthesisOptions::default().sample_dt;
+        floatbridge::timedomain::bridge::synthesis::check_record_size(
+            bridge.pontoons.len(),
+            n_drag,
+            length,
+            sample_dt,
+        )?;
+    }
     let hydro = PontoonHydro::load(&bridge)?;
     let model = ReducedBridge::build(&bridge, &hydro, &opts.reduction)?;
     print!("{}", out::model_summary(&model, t0.elapsed().as_secs_f64()));

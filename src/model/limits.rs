@@ -35,6 +35,10 @@ pub const MAX_NODES: usize = 2000;
 /// elements per pontoon, and with them the work per frequency and time step.
 pub const MAX_DRAG_CELLS: usize = 64;
 
+/// Most values (samples × channels, f32) of a synthesised wave record of the time domain:
+/// 1 GB. The default 3-hour record at 0.1 s with drag strips (2¹⁷ × 697) is about a third of it.
+pub const MAX_WAVE_RECORD_VALUES: usize = 1 << 28;
+
 /// Pontoons, point masses, gauges and positions of one model each (the paper's bridge has 8 / 17
 /// / 3 / 5). The coupled hydrodynamics are dense in 6P: 6 × 200 DOFs is still small.
 pub const MAX_ITEMS: usize = 200;

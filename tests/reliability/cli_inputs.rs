@@ -69,6 +69,40 @@ fn huge_sizes_are_refused_with_the_limit_named() {
     refused(&["modes", "--n", "1000000", "--out", &o], &["--n", "limit"]);
     refused(&["modes", "--set", "girder.element_length=1e-6", "--out", &o], &["girder.element_length", "limit"]);
     refused(&["static", "--load", "s=nan:FZ=1", "--out", &o], &["s=nan", "arc position"]);
+    // 64 × 64 drag strips per pontoon: the wave record of the time domain would hold 1.2e10
+    // values; refused before the reduced model is built.
+    refused(
+        &[
+            "time",
+            "--case",
+            "532",
+            "--set",
+            "pontoon_type.drag.distribution=\"strips\"",
+            "--set",
+            "pontoon_type.drag.cells=[64, 64]",
+            "--out",
+            &o,
+        ],
+        &["pontoon_type.drag.cells", "limit"],
+    );
+    refused(
+        &["stats", "--case", "532", "--set", "pontoon_type.drag.cells=[0, 6]", "--out", &o],
+        &["pontoon_type.drag.cells.0"],
+    );
+    refused(
+        &[
+            "stats",
+            "--case",
+            "532",
+            "--set",
+            "pontoon_type.drag.distribution=\"strips\"",
+            "--set",
+            "pontoon_type.drag.plan=[0, 45]",
+            "--out",
+            &o,
+        ],
+        &["pontoon_type.drag.plan.0"],
+    );
 }
 
 #[test]

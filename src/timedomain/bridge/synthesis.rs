@@ -95,6 +95,34 @@ fn wave_k(bridge: &Bridge, current: Option<&Current>, omega: f64, theta: f64) ->
     }
 }
 
+/// Refuses a wave record of `length` \[s\] sampled at `sample_dt` \[s\] for `n_pontoons` bodies
+/// and `n_drag` drag elements that would exceed [`crate::model::limits::MAX_TIME_STEPS`] samples
+/// or [`crate::model::limits::MAX_WAVE_RECORD_VALUES`] values, before anything is allocated (call
+/// it before building the reduced model too: it needs only the counts).
+pub fn check_record_size(n_pontoons: usize, n_drag: usize, length: f64, sample_dt: f64) -> Result<()> {
+    use crate::model::limits::{MAX_TIME_STEPS, MAX_WAVE_RECORD_VALUES};
+    let samples = length / sample_dt;
+    if !(samples <= MAX_TIME_STEPS as f64) {
+        return Err(Error::input(
+            "wave synthesis",
+            "length/sample_dt",
+            format!("{samples:.3e} samples is more than the limit of {MAX_TIME_STEPS}"),
+        ));
+    }
+    let n = (samples.ceil() as usize).max(16).next_power_of_two();
+    let n_ch = 6 * n_pontoons + 3 * n_drag + 1;
+    if n.saturating_mul(n_ch) > MAX_WAVE_RECORD_VALUES {
+        return Err(Error::input(
+            "wave synthesis",
+            "length/sample_dt/pontoon_type.drag.cells",
+            format!(
+                "{n} samples × {n_ch} channels (forces, drag-element velocities) is more than the limit of {MAX_WAVE_RECORD_VALUES} values; shorten the record, sample it more coarsely or use fewer drag strips"
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Channels of one unit-amplitude wave component: body forces (6P), drag-element water velocity
 /// (3 per element, pontoon axes), elevation at the origin (1).
 fn unit_component(
@@ -155,7 +183,9 @@ impl WaveRecord {
         if !(len.is_finite() && len > 0.0 && h.is_finite() && h > 0.0) {
             return Err(Error::input("wave synthesis", "length/sample_dt", "must be > 0"));
         }
+        check_record_size(model.n_pontoons(), model.drag.len(), len, h)?;
         let n = ((len / h).ceil() as usize).max(16).next_power_of_two();
+        let n_ch = 6 * model.n_pontoons() + 3 * model.drag.len() + 1;
         let d_omega = 2.0 * std::f64::consts::PI / (n as f64 * h);
         let a = &bridge.model().analysis;
         let (db_lo, db_hi) = hydro.omega_range();
@@ -183,7 +213,6 @@ impl WaveRecord {
             })
             .collect();
         let current = sea.current.as_ref();
-        let n_ch = 6 * model.n_pontoons() + 3 * model.drag.len() + 1;
         let coeffs: Vec<Vec<C64>> = (0..omegas.len())
             .into_par_iter()
             .map(|i| {
