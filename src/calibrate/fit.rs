@@ -111,7 +111,10 @@ impl<'a> Problem<'a> {
         for (o, _) in self.obs.iter().zip(self.mask).filter(|(_, m)| **m) {
             let key = match o.kind {
                 super::measured::Kind::Std => format!("stds of {}", o.case),
-                super::measured::Kind::Period => format!("periods of the {} modes", mode_family(&o.label)),
+                super::measured::Kind::Period => format!(
+                    "periods of the {} modes",
+                    super::measured::parse_label(&o.label).map_or(o.label.as_str(), |(family, _)| family)
+                ),
                 _ => format!("{}s", o.kind.name()),
             };
             let i = names.iter().position(|n| *n == key).unwrap_or_else(|| {
@@ -391,12 +394,6 @@ fn damped_step(a: &DMatrix<f64>, g: &DVector<f64>, active: &[bool], lambda: f64)
         out[i] = d[k];
     }
     Some(out)
-}
-
-/// The family of a mode label: its leading letters (`Z` of `Z1`, `RX` of `RX2`).
-pub fn mode_family(label: &str) -> &str {
-    let end = label.find(|c: char| !c.is_ascii_alphabetic()).unwrap_or(label.len());
-    if end == 0 { label } else { &label[..end] }
 }
 
 /// Posterior covariance (JᵀJ + diag σ_prior⁻²)⁻¹ of the internal parameters.

@@ -482,20 +482,29 @@ pub fn select_confirmed(
         // In order of the criterion, not of χ²: candidates differ in their number of parameters
         // (a switch 1, `pontoon_layout` 4), so the best χ² need not be the best criterion.
         let k_cur = k_of(effects, &ids);
-        let crit = |b: usize, t: &Trial| {
-            let k_new = k_cur + effects[b].dof();
-            criterion_change((eval.chi2(), k_cur), (t.2.chi2(), k_new), ids.len(), n, p, ctx.opts.overdispersion)
-        };
-        fitted.sort_by(|a, b| crit(entries[a.0].effect, &a.1).total_cmp(&crit(entries[b.0].effect, &b.1)));
+        let mut ranked: Vec<(f64, usize, Trial)> = fitted
+            .into_iter()
+            .map(|(i, t)| {
+                let k_new = k_cur + effects[entries[i].effect].dof();
+                let d = criterion_change(
+                    (eval.chi2(), k_cur),
+                    (t.2.chi2(), k_new),
+                    ids.len(),
+                    n,
+                    p,
+                    ctx.opts.overdispersion,
+                );
+                (d, i, t)
+            })
+            .collect();
+        ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
         // The best fit that lowers the criterion on the fit model and, with a confirming
         // (reporting) model, there too; a winner that is not confirmed gives way to the next.
-        for (i, (tfree, tstate, teval, tjac)) in fitted {
+        for (d_ebic, i, (tfree, tstate, teval, tjac)) in ranked {
             let b = entries[i].effect;
             let mut tids = ids.clone();
             tids.push(b);
-            let (k_cur, k_new) = (k_of(effects, &ids), k_of(effects, &tids));
-            let d_ebic =
-                criterion_change((eval.chi2(), k_cur), (teval.chi2(), k_new), ids.len(), n, p, ctx.opts.overdispersion);
+            let k_new = k_of(effects, &tids);
             if d_ebic >= 0.0 {
                 ctx.say(&format!(
                     "round {}: best {}, ΔEBIC {:+.1}: rejected ({} analyses so far)",

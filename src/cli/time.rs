@@ -217,15 +217,8 @@ pub fn run(args: &Args) -> Result<()> {
     let series = response::select(&args.series, &response::standard_set(&bridge))
         .map_err(|e| Error::Usage(format!("--series: {e}")))?;
     if sea.is_some() {
-        let length = opts.run.lead_in + opts.run.duration;
-        let n_drag = floatbridge::hydro::drag::drag_elements(&bridge).len();
-        let sample_dt = floatbridge::timedomain::bridge::synthesis::SynthesisOptions::default().sample_dt;
-        floatbridge::timedomain::bridge::synthesis::check_record_size(
-            bridge.pontoons.len(),
-            n_drag,
-            length,
-            sample_dt,
-        )?;
+        use floatbridge::timedomain::bridge::synthesis::{SynthesisOptions, check_record_for};
+        check_record_for(&bridge, opts.run.lead_in + opts.run.duration, SynthesisOptions::default().sample_dt)?;
     }
     let hydro = PontoonHydro::load(&bridge)?;
     let model = ReducedBridge::build(&bridge, &hydro, &opts.reduction)?;

@@ -78,14 +78,14 @@ pub fn drag_elements(bridge: &Bridge) -> Vec<DragElement> {
 /// buoyancy depth \[m\] (the point element's depth).
 pub fn hull_elements(d: &PontoonDragData, draft: f64, cob_below_waterline: f64) -> Vec<HullElement> {
     match (d.distribution, d.plan) {
-        (DragDistribution::Strips, Some([width, length])) => strips(d, width, length, draft, d.cells),
+        (DragDistribution::Strips, Some([width, length])) => strips(d, width, length, draft),
         _ => vec![HullElement { offset: Vector3::new(0.0, 0.0, -cob_below_waterline), area: d.area }],
     }
 }
 
 /// Bottom cells, long-side strips and short-side strips (see the module doc).
-fn strips(d: &PontoonDragData, width: f64, length: f64, draft: f64, cells: [usize; 2]) -> Vec<HullElement> {
-    let [nx, ny] = cells;
+fn strips(d: &PontoonDragData, width: f64, length: f64, draft: f64) -> Vec<HullElement> {
+    let [nx, ny] = d.cells;
     let mut out = bottom_cells(width, length, nx, ny, d.area[2], -draft);
     for y in strip_points(length, ny) {
         out.push(HullElement { offset: Vector3::new(0.0, y, -0.5 * draft), area: [d.area[0] / ny as f64, 0.0, 0.0] });

@@ -10,7 +10,7 @@
 
 use crate::frequency::response::{Quantity, Response};
 use crate::frequency::solve::DirectionalTransfer;
-use crate::report::figures::MAX_HEAT_CELLS;
+use crate::report::figures::grid_extent;
 use crate::report::plot::{Figure, HeatMap, Legend, Panel};
 use std::f64::consts::PI;
 
@@ -39,8 +39,8 @@ impl DofFigureBuilder {
             })
             .collect::<Vec<_>>();
         let s: Vec<f64> = at.iter().flatten().map(|a| a.0).collect();
-        let (sx, nx) = extent(&s);
-        let (ty, ny) = extent(periods);
+        let (sx, nx) = grid_extent(&s);
+        let (ty, ny) = grid_extent(periods);
         let rows: Vec<f64> = if dirs_deg.len() <= MAX_DOF_ROWS { dirs_deg.to_vec() } else { Vec::new() };
         let n_rows = rows.len().max(1);
         let maps = (0..n_rows).map(|_| (0..6).map(|_| HeatMap::empty(sx, ty, nx, ny)).collect()).collect();
@@ -90,22 +90,5 @@ impl DofFigureBuilder {
             }
         }
         fig
-    }
-}
-
-/// (extent, cells) of a heat-map axis over these cell-centre values (one cell per distinct
-/// value up to [`MAX_HEAT_CELLS`], the extent half a cell beyond the outermost).
-fn extent(values: &[f64]) -> ((f64, f64), usize) {
-    let mut v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
-    v.sort_by(f64::total_cmp);
-    v.dedup();
-    match (v.first(), v.last()) {
-        (Some(&lo), Some(&hi)) if hi > lo => {
-            let n = v.len().clamp(2, MAX_HEAT_CELLS);
-            let half = (hi - lo) / (n - 1) as f64 / 2.0;
-            ((lo - half, hi + half), n)
-        }
-        (Some(&c), _) => ((c - 0.5, c + 0.5), 1),
-        _ => ((-0.5, 0.5), 1),
     }
 }

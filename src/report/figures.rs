@@ -203,7 +203,7 @@ fn line_panel(q: Quantity, pos: &str, lines: Vec<DirectionLine>, measured: &[Rao
 
 /// (extent, cells) of a heat-map axis over these cell-centre values: one cell per distinct value
 /// up to [`MAX_HEAT_CELLS`], the extent half a cell beyond the outermost values.
-fn grid_extent(values: &[f64]) -> ((f64, f64), usize) {
+pub(crate) fn grid_extent(values: &[f64]) -> ((f64, f64), usize) {
     let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let mut sorted: Vec<f64> = values.to_vec();

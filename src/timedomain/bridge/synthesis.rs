@@ -95,11 +95,23 @@ fn wave_k(bridge: &Bridge, current: Option<&Current>, omega: f64, theta: f64) ->
     }
 }
 
+/// Channels of a wave record: body forces (6 per pontoon), drag-element water velocities
+/// (3 per element), the elevation at the origin (1).
+fn n_channels(n_pontoons: usize, n_drag: usize) -> usize {
+    6 * n_pontoons + 3 * n_drag + 1
+}
+
+/// [`check_record_size`] for the drag elements of `bridge`, before its reduced model is built.
+pub fn check_record_for(bridge: &Bridge, length: f64, sample_dt: f64) -> Result<()> {
+    let n_drag = crate::hydro::drag::drag_elements(bridge).len();
+    check_record_size(bridge.pontoons.len(), n_drag, length, sample_dt).map(|_| ())
+}
+
 /// Refuses a wave record of `length` \[s\] sampled at `sample_dt` \[s\] for `n_pontoons` bodies
 /// and `n_drag` drag elements that would exceed [`crate::model::limits::MAX_TIME_STEPS`] samples
-/// or [`crate::model::limits::MAX_WAVE_RECORD_VALUES`] values, before anything is allocated (call
-/// it before building the reduced model too: it needs only the counts).
-pub fn check_record_size(n_pontoons: usize, n_drag: usize, length: f64, sample_dt: f64) -> Result<()> {
+/// or [`crate::model::limits::MAX_WAVE_RECORD_VALUES`] values, before anything is allocated.
+/// Returns the record's (samples, channels): the samples a power of two.
+pub fn check_record_size(n_pontoons: usize, n_drag: usize, length: f64, sample_dt: f64) -> Result<(usize, usize)> {
     use crate::model::limits::{MAX_TIME_STEPS, MAX_WAVE_RECORD_VALUES};
     let samples = length / sample_dt;
     if !(samples <= MAX_TIME_STEPS as f64) {
@@ -110,7 +122,7 @@ pub fn check_record_size(n_pontoons: usize, n_drag: usize, length: f64, sample_d
         ));
     }
     let n = (samples.ceil() as usize).max(16).next_power_of_two();
-    let n_ch = 6 * n_pontoons + 3 * n_drag + 1;
+    let n_ch = n_channels(n_pontoons, n_drag);
     if n.saturating_mul(n_ch) > MAX_WAVE_RECORD_VALUES {
         return Err(Error::input(
             "wave synthesis",
@@ -120,7 +132,7 @@ pub fn check_record_size(n_pontoons: usize, n_drag: usize, length: f64, sample_d
             ),
         ));
     }
-    Ok(())
+    Ok((n, n_ch))
 }
 
 /// Channels of one unit-amplitude wave component: body forces (6P), drag-element water velocity
@@ -183,9 +195,7 @@ impl WaveRecord {
         if !(len.is_finite() && len > 0.0 && h.is_finite() && h > 0.0) {
             return Err(Error::input("wave synthesis", "length/sample_dt", "must be > 0"));
         }
-        check_record_size(model.n_pontoons(), model.drag.len(), len, h)?;
-        let n = ((len / h).ceil() as usize).max(16).next_power_of_two();
-        let n_ch = 6 * model.n_pontoons() + 3 * model.drag.len() + 1;
+        let (n, n_ch) = check_record_size(model.n_pontoons(), model.drag.len(), len, h)?;
         let d_omega = 2.0 * std::f64::consts::PI / (n as f64 * h);
         let a = &bridge.model().analysis;
         let (db_lo, db_hi) = hydro.omega_range();
@@ -287,7 +297,7 @@ impl WaveRecord {
                 }
             }
             Kind::Sampled { dt, n, data } => {
-                let n_ch = 6 * self.n_pontoons + 3 * self.n_drag + 1;
+                let n_ch = n_channels(self.n_pontoons, self.n_drag);
                 let u = t / dt;
                 let s = u.floor();
                 let f = u - s;
