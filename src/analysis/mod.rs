@@ -165,7 +165,12 @@ impl Analysis {
     }
 
     /// The reduced time-domain model, ready for its checks against the frequency domain.
+    ///
+    /// The sea-state wave record of `opts.run` (lead-in + duration) is checked first
+    /// ([`TimeDomainOptions::check_sea_record`], as `floatbridge time --case` does): an
+    /// oversized record is refused with an input error before the reduced model is built.
     pub fn time_domain(&self, opts: &TimeDomainOptions) -> Result<TimeDomain<'_>> {
+        opts.check_sea_record(&self.bridge)?;
         let model = ReducedBridge::build(&self.bridge, &self.hydro, &opts.reduction)?;
         Ok(TimeDomain { analysis: self, model, opts: opts.clone() })
     }

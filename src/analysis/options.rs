@@ -8,6 +8,7 @@ use crate::statistics::sea_response::DragOptions;
 use crate::structure::Bridge;
 use crate::timedomain::bridge::driver::RunConfig;
 use crate::timedomain::bridge::reduced::ReductionOptions;
+use crate::timedomain::bridge::synthesis::{SynthesisOptions, check_record_for};
 use crate::timedomain::verify::{Drag, RegularWave, SeaStateRun};
 
 /// Which response quantities an analysis evaluates.
@@ -123,6 +124,15 @@ impl TimeCheck {
 }
 
 impl TimeDomainOptions {
+    /// Refuses, before the expensive reduced model is built, a sea-state wave record of
+    /// `run.lead_in + run.duration` \[s\] (sampled as [`SynthesisOptions::default`] does) for the
+    /// pontoons and drag elements of `bridge` that exceeds the limits of
+    /// [`check_record_for`] (an input error naming `length/sample_dt`, or
+    /// `length/sample_dt/pontoon_type.drag.cells` when the drag strips make it too wide).
+    pub fn check_sea_record(&self, bridge: &Bridge) -> Result<()> {
+        check_record_for(bridge, self.run.lead_in + self.run.duration, SynthesisOptions::default().sample_dt)
+    }
+
     /// Refuses options a run of `check` cannot use, naming the field (`run.dt`,
     /// `reduction.matrix_fit.pole_pairs`, ...; the regular wave's as `regular.period`, ...):
     /// non-positive or non-finite steps, tolerances and durations, negative lead-in or ramp,

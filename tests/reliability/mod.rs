@@ -9,3 +9,4 @@ mod interrupt;
 mod modal_damping;
 mod modes;
 mod numerical;
+mod record_size;
