@@ -11,6 +11,7 @@ use floatbridge::report::figures;
 use floatbridge::report::output::write_text_atomic;
 use floatbridge::report::paper::{self, Table5Row, Table6Row, Table8Row};
 use floatbridge::report::reproduce as report;
+use floatbridge::report::sea_response::{stats_rows, stats_table};
 use floatbridge::statistics::sea_response::{self, DragOptions, SeaResponse};
 use floatbridge::structure::Bridge;
 use floatbridge::waves::SeaStates;
@@ -118,21 +119,17 @@ pub fn run(args: &Args) -> Result<()> {
         results.iter().find(|(x, y, _)| x == c && (*y - d).abs() < 1e-9).map(|x| &x.2).expect("computed above")
     };
     for d in [-89.0, -89.5, -90.0] {
-        let mut t = super::stats::stats_table();
+        let mut t = stats_table();
         for (_, dd, r) in results.iter().filter(|(_, dd, _)| (*dd - d).abs() < 1e-9) {
             let _ = dd;
-            super::stats::stats_rows(&mut t, r);
+            stats_rows(&mut t, r);
         }
         t.write(&out.join(format!("stats/stats_{}.csv", dir_tag(d))))?;
     }
     let fig7: Vec<(String, &SeaResponse)> =
         [-89.0, -89.5, -90.0].iter().map(|d| (format!("532 at {d}°"), get("532", *d))).collect();
-    figures::spectra_figure(
-        "Test 532: directional sensitivity of response spectra",
-        &fig7,
-        &super::stats::FIG7_RESPONSES,
-    )
-    .write_svg(&out.join("stats/spectra_532.svg"))?;
+    figures::spectra_figure("Test 532: directional sensitivity of response spectra", &fig7, &figures::FIG7_RESPONSES)
+        .write_svg(&out.join("stats/spectra_532.svg"))?;
     let t6: Vec<Table6Row> = paper::read_csv(&paper.join("table6_test532_std.csv"))?;
     let t8: Vec<Table8Row> = paper::read_csv(&paper.join("table8_std_per_hs_530_533.csv"))?;
     let hs = |c: &str| seas.case(c).map(|s| s.hs());

@@ -239,6 +239,17 @@ pub fn thin(points: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     out
 }
 
+/// The responses of the paper's Fig. 7 (horizontal response types and torsion where they are
+/// most influenced by the wave direction), for [`spectra_figure`].
+pub const FIG7_RESPONSES: [(Quantity, &str); 6] = [
+    (Quantity::YG, "Pos1"),
+    (Quantity::YG, "Pos3"),
+    (Quantity::MZG, "Pos1"),
+    (Quantity::QYG, "End1"),
+    (Quantity::RXG, "Pos3"),
+    (Quantity::ZG, "Pos3"),
+];
+
 /// Response spectra against period for a set of analyses (one line each), one panel per
 /// requested response.
 pub fn spectra_figure(title: &str, runs: &[(String, &SeaResponse)], wanted: &[(Quantity, &str)]) -> Figure {
