@@ -106,6 +106,20 @@ impl Input {
     }
 }
 
+/// Parses a comparison model `NAME:KEY=VALUE;KEY=VALUE` for [`Input::comparisons`]: its name and
+/// model-file overrides (blanks around each trimmed, empty entries skipped). A usage error,
+/// starting `comparison model`, when the `:` is missing, no override is given or one has no `=`.
+pub fn parse_comparison(spec: &str) -> Result<(String, Vec<String>)> {
+    let (name, rest) = spec
+        .split_once(':')
+        .ok_or_else(|| Error::Usage(format!("comparison model `{spec}`: expected NAME:KEY=VALUE;KEY=VALUE")))?;
+    let ov: Vec<String> = rest.split(';').map(|s| s.trim().to_string()).filter(|s| !s.is_empty()).collect();
+    if ov.is_empty() || ov.iter().any(|o| !o.contains('=')) {
+        return Err(Error::Usage(format!("comparison model `{spec}`: every override needs KEY=VALUE")));
+    }
+    Ok((name.trim().to_string(), ov))
+}
+
 /// Frequency range of the hydrodynamics with the interaction model on (if the model names its
 /// far-field file).
 fn coupled_range(setup: &Setup) -> Option<(f64, f64)> {

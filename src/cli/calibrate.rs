@@ -3,11 +3,11 @@
 
 use super::ModelArgs;
 use super::stats::default_seastates;
-use floatbridge::calibrate::{self, Filter, Input, Setup, convert, measured};
+use floatbridge::calibrate::{self, Filter, Input, Setup, convert, measured, report};
 use floatbridge::report::output::write_text_atomic;
 use floatbridge::waves::SeaStates;
 use floatbridge::{Error, Result};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Calibrates the model on measured data (CSV, see validation/measured/README.md): writes
 /// DIR/report.json, DIR/report.md, DIR/errors.svg and DIR/calibrated.toml.
@@ -90,18 +90,7 @@ fn setup(args: &Args) -> Result<Setup> {
     Ok(Setup { model_path, overrides: args.model.set.clone(), seastates, n_modes: args.n_modes })
 }
 
-fn parse_compare(spec: &str) -> Result<(String, Vec<String>)> {
-    let (name, rest) = spec
-        .split_once(':')
-        .ok_or_else(|| Error::Usage(format!("--compare `{spec}`: expected NAME:KEY=VALUE;KEY=VALUE")))?;
-    let ov: Vec<String> = rest.split(';').map(|s| s.trim().to_string()).filter(|s| !s.is_empty()).collect();
-    if ov.is_empty() || ov.iter().any(|o| !o.contains('=')) {
-        return Err(Error::Usage(format!("--compare `{spec}`: every override needs KEY=VALUE")));
-    }
-    Ok((name.trim().to_string(), ov))
-}
-
-fn run_convert(args: &Args, dir: &std::path::Path) -> Result<()> {
+fn run_convert(args: &Args, dir: &Path) -> Result<()> {
     let files = convert::convert_paper_data(dir, &setup(args)?)?;
     for f in files {
         let path = args.out.join(&f.file_name);
@@ -141,40 +130,23 @@ pub fn run(args: &Args) -> Result<()> {
     input.confirm = !args.no_confirmation;
     input.peak_identification = !args.stated_peak_uncertainty;
     input.quasi_prior = !args.plain_priors;
-    input.comparisons = args.compare.iter().map(|c| parse_compare(c)).collect::<Result<_>>()?;
+    input.comparisons =
+        args.compare.iter().map(|c| calibrate::parse_comparison(c)).collect::<Result<_>>().map_err(name_flags)?;
     for r in &args.reference {
         let (name, file) =
             r.split_once('=').ok_or_else(|| Error::Usage(format!("--reference `{r}`: expected NAME=FILE.csv")))?;
-        input.references.push((name.trim().to_string(), measured::read(std::path::Path::new(file.trim()))?));
+        input.references.push((name.trim().to_string(), measured::read(Path::new(file.trim()))?));
     }
     input.select.progress = true;
     let report = calibrate::calibrate(&input).map_err(name_flags)?;
     report.write(&args.out, &input)?;
     if let Some(md) = &args.markdown {
-        let mut text = if args.append { std::fs::read_to_string(md).unwrap_or_default() } else { String::new() };
-        text.push_str(&report.markdown(&args.title));
-        write_text_atomic(md, &text)?;
+        write_markdown(md, &report.markdown(&args.title), args.append)?;
     }
     if args.title != "Calibration report" {
         write_text_atomic(&args.out.join("report.md"), &report.markdown(&args.title))?;
     }
-    let (b, a, hb, ha) = (&report.error_before, &report.error_after, &report.holdout_before, &report.holdout_after);
-    println!(
-        "calibration: rms log error {:.3} -> {:.3} (n = {}), held out: {:.3} -> {:.3} (n = {})",
-        b.rms_log, a.rms_log, b.n, hb.rms_log, ha.rms_log, hb.n
-    );
-    for e in &report.effects {
-        let p: Vec<String> = e
-            .parameters
-            .iter()
-            .map(|(k, v)| format!("{k} = {v}{}", e.uncertainty.get(k).map_or(String::new(), |u| format!(" ± {u:.3}"))))
-            .collect();
-        println!("  effect {}: {}", e.name, p.join(", "));
-    }
-    if report.effects.is_empty() {
-        println!("  no effect added");
-    }
-    println!("{}", report.verdict);
+    print!("{}", report.console_summary());
     println!(
         "wrote {}/report.json, report.md, errors.svg, calibrated.toml ({:.0} s)",
         args.out.display(),
@@ -183,97 +155,18 @@ pub fn run(args: &Args) -> Result<()> {
     Ok(())
 }
 
-/// Markdown summary of several calibration runs (`NAME=DIR/report.json` each): effects found,
-/// errors before/after, and the natural periods under every run and comparison model.
-pub fn summary(runs: &[(String, serde_json::Value)]) -> String {
-    use std::fmt::Write as _;
-    let mut s = String::from("## Summary of the runs\n\n");
-    s.push_str("| run | held out | effects found (± 1σ) | calibration rms log error | calibration χ²/n | held-out rms log error | held-out χ²/n | residual remains |\n|---|---|---|---|---|---|---|---|\n");
-    let f = |v: &serde_json::Value| v.as_f64().unwrap_or(f64::NAN);
-    let ratio = |e: &serde_json::Value| f(&e["chi2"]) / f(&e["n"]).max(1.0);
-    for (name, j) in runs {
-        let effects: Vec<String> = j["effects"]
-            .as_array()
-            .map(|a| {
-                a.iter()
-                    .map(|e| {
-                        let p: Vec<String> = e["parameters"]
-                            .as_object()
-                            .map(|m| {
-                                m.iter()
-                                    .map(|(k, v)| match (v.as_f64(), e["uncertainty"][k].as_f64()) {
-                                        (Some(x), Some(u)) => format!("{k} = {x:.3} ± {u:.3}"),
-                                        (Some(x), None) => format!("{k} = {x:.3}"),
-                                        _ => format!("{k} = {v}"),
-                                    })
-                                    .collect()
-                            })
-                            .unwrap_or_default();
-                        format!("{} ({})", e["name"].as_str().unwrap_or(""), p.join(", "))
-                    })
-                    .collect()
-            })
-            .unwrap_or_default();
-        let _ = writeln!(
-            s,
-            "| {name} | {} | {} | {:.3} → {:.3} | {:.1} → {:.1} | {:.3} → {:.3} | {:.1} → {:.1} | {} |",
-            j["holdout"].as_str().unwrap_or(""),
-            if effects.is_empty() { "none".into() } else { effects.join("; ") },
-            f(&j["error_before"]["rms_log"]),
-            f(&j["error_after"]["rms_log"]),
-            ratio(&j["error_before"]),
-            ratio(&j["error_after"]),
-            f(&j["holdout_before"]["rms_log"]),
-            f(&j["holdout_after"]["rms_log"]),
-            ratio(&j["holdout_before"]),
-            ratio(&j["holdout_after"]),
-            j["residual_remains"].as_bool().map_or("?", |b| if b { "yes" } else { "no" }),
-        );
-    }
-    let Some((_, first)) = runs.first() else { return s };
-    let obs = first["observations"].as_array().cloned().unwrap_or_default();
-    let extra: Vec<(String, Vec<serde_json::Value>)> = ["comparisons", "references"]
-        .iter()
-        .flat_map(|k| first[*k].as_array().cloned().unwrap_or_default())
-        .map(|c| (c["name"].as_str().unwrap_or("").to_string(), c["values"].as_array().cloned().unwrap_or_default()))
-        .collect();
-    s.push_str("\n### Natural periods [s]: measured, nominal, after each run, comparison models\n\n| mode | measured | nominal |");
-    for (name, _) in runs {
-        let _ = write!(s, " {name} |");
-    }
-    for (name, _) in &extra {
-        let _ = write!(s, " {name} |");
-    }
-    let _ = writeln!(s, "\n|---|---|---|{}", "---|".repeat(runs.len() + extra.len()));
-    for (i, o) in obs.iter().enumerate().filter(|(_, o)| o["kind"] == "period") {
-        let _ =
-            write!(s, "| {} | {:.2} | {:.2} |", o["label"].as_str().unwrap_or(""), f(&o["measured"]), f(&o["before"]));
-        for (_, j) in runs {
-            let a = j["observations"].as_array().and_then(|v| {
-                v.iter().find(|x| x["kind"] == "period" && x["label"] == o["label"]).map(|x| f(&x["after"]))
-            });
-            let _ = write!(s, " {} |", a.map_or("–".into(), |v| format!("{v:.2}")));
-        }
-        for (_, vals) in &extra {
-            let v = vals.get(i).map_or(f64::NAN, f);
-            let _ = write!(s, " {} |", if v.is_finite() { format!("{v:.2}") } else { "–".into() });
-        }
-        s.push('\n');
-    }
-    s.push('\n');
-    s
-}
-
-/// The library names the option it refuses (`effects list`, `holdout filter`); on the command
-/// line these are the `--effects` and `--holdout` flags, so usage errors name the flag.
+/// The library names the option it refuses (`effects list`, `holdout filter`, `comparison
+/// model`); on the command line these are the `--effects`, `--holdout` and `--compare` flags, so
+/// usage errors name the flag.
 fn name_flags(e: Error) -> Error {
     match e {
         Error::Usage(m) => {
-            let m = match (m.strip_prefix("effects list"), m.strip_prefix("holdout filter")) {
-                (Some(rest), _) => format!("--effects{rest}"),
-                (_, Some(rest)) => format!("--holdout{rest}"),
-                _ => m,
-            };
+            let flags =
+                [("effects list", "--effects"), ("holdout filter", "--holdout"), ("comparison model", "--compare")];
+            let m = flags
+                .iter()
+                .find_map(|(field, flag)| m.strip_prefix(field).map(|rest| format!("{flag}{rest}")))
+                .unwrap_or(m);
             Error::Usage(m)
         }
         other => other,
@@ -286,23 +179,22 @@ fn run_summary(args: &Args) -> Result<()> {
         let (name, file) = spec
             .split_once('=')
             .ok_or_else(|| Error::Usage(format!("--summarize `{spec}`: expected NAME=DIR/report.json")))?;
-        let text = std::fs::read_to_string(file.trim()).map_err(|e| Error::io(file.trim(), e))?;
-        let j: serde_json::Value = serde_json::from_str(&text).map_err(|e| Error::Parse {
-            file: file.trim().into(),
-            line: e.line(),
-            message: e.to_string(),
-        })?;
-        runs.push((name.trim().to_string(), j));
+        runs.push((name.trim().to_string(), report::read_run(Path::new(file.trim()))?));
     }
-    let md = summary(&runs);
+    let md = report::summary(&runs);
     match &args.markdown {
         Some(path) => {
-            let mut text = if args.append { std::fs::read_to_string(path).unwrap_or_default() } else { String::new() };
-            text.push_str(&md);
-            write_text_atomic(path, &text)?;
+            write_markdown(path, &md, args.append)?;
             println!("wrote {}", path.display());
         }
         None => print!("{md}"),
     }
     Ok(())
+}
+
+/// Writes `md` to `path`, after the file's text with `append`.
+fn write_markdown(path: &Path, md: &str, append: bool) -> Result<()> {
+    let mut text = if append { std::fs::read_to_string(path).unwrap_or_default() } else { String::new() };
+    text.push_str(md);
+    write_text_atomic(path, &text)
 }

@@ -5,15 +5,20 @@
 //! report is assembled from a calibration run in [`build`](fn@build) (module `build`), written as
 //! Markdown in `markdown` ([`Report::markdown`], [`peaks_markdown`]), drawn in `figure`
 //! ([`Report::errors_figure`]) and turned into a model file, with its database paths re-based,
-//! in `toml` ([`calibrated_model`]).
+//! in `toml` ([`calibrated_model`]); several finished runs are summarised from their
+//! `report.json` in `summary` ([`summary()`], [`read_run`]); what the CLI prints after a run
+//! is in `console` ([`Report::console_summary`]).
 
 mod build;
+mod console;
 mod figure;
 mod markdown;
+mod summary;
 mod toml;
 
 pub use build::build;
 pub use markdown::peaks_markdown;
+pub use summary::{read_run, summary};
 pub use toml::calibrated_model;
 
 use super::Input;
