@@ -114,7 +114,8 @@ pub struct SectionEntry {
     pub gj: f64,
 }
 
-/// End supports: translations and torsion fixed, rotational springs about Y_G and Z_G.
+/// End supports: torsion fixed, rotational springs about Y_G and Z_G, translations fixed unless
+/// `support_stiffness` gives them a finite spring.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Ends {
@@ -124,6 +125,29 @@ pub struct Ends {
     pub spring_z: f64,
     /// Modifier on both springs (paper's f_BC).
     pub f_bc: f64,
+    /// Translational stiffness of each end support along the girder axes X_G, Y_G, Z_G at the
+    /// end \[kN/m\] (the compliance of the abutment and its force transducer). A component
+    /// `inf` is rigid: that translation is constrained, as every translation is when the field
+    /// is absent (the paper's "fixed in all translational DOFs"). A finite component is a
+    /// spring to ground in 0 < k ≤ [`MAX_SUPPORT_STIFFNESS`]; the end shear is then the spring's
+    /// force, read from the end element as before.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub support_stiffness: Option<[f64; 3]>,
+}
+
+/// Largest finite end-support stiffness accepted (`ends.support_stiffness`) \[kN/m\]: 10³–10⁵
+/// times the girder's own end-element stiffnesses (EA/L ≈ 5e8, 12EI/L³ ≈ 1e6–1e7 kN/m for
+/// 10 m elements), so a spring at the limit is rigid to the solution's accuracy while the
+/// stiffness matrix keeps a condition number far from double precision's limit; use `inf` for a
+/// rigid support.
+pub const MAX_SUPPORT_STIFFNESS: f64 = 1e12;
+
+impl Ends {
+    /// Translational support stiffness of component `k` (0 X_G, 1 Y_G, 2 Z_G) \[kN/m\], `None`
+    /// when that translation is rigid (constrained).
+    pub fn support(&self, k: usize) -> Option<f64> {
+        self.support_stiffness.map(|s| s[k]).filter(|v| v.is_finite())
+    }
 }
 
 /// Structural damping: either Rayleigh, C = μ M + λ K (girder, point masses, pontoon bodies; K
@@ -567,6 +591,18 @@ impl BridgeModel {
         non_negative(ends.spring_y, file, "ends.spring_y")?;
         non_negative(ends.spring_z, file, "ends.spring_z")?;
         positive(ends.f_bc, file, "ends.f_bc")?;
+        if let Some(ks) = ends.support_stiffness {
+            for (i, k) in ks.iter().enumerate() {
+                check(
+                    *k == f64::INFINITY || (k.is_finite() && *k > 0.0 && *k <= MAX_SUPPORT_STIFFNESS),
+                    file,
+                    format!("ends.support_stiffness.{i}"),
+                    &format!(
+                        "must be a stiffness in kN/m with 0 < k <= {MAX_SUPPORT_STIFFNESS:e}, or inf for a rigid support, got {k}"
+                    ),
+                )?;
+            }
+        }
         non_negative(self.damping.mass_coefficient, file, "damping.mass_coefficient")?;
         non_negative(self.damping.stiffness_coefficient, file, "damping.stiffness_coefficient")?;
         self.validate_modal_damping(file)?;

@@ -46,6 +46,13 @@ pub fn support_loads(bridge: &Bridge) -> Result<Vec<SupportLoad>> {
     }
     let mut fixed = bridge.fixed.clone();
     fixed.extend(bridge.pontoons.iter().map(|p| 6 * p.node + 2));
+    // Level rigid supports: the ends' translations too, when the model gives them springs.
+    let last = bridge.nodes.len() - 1;
+    for d in [0, last].into_iter().flat_map(|node| (0..3).map(move |k| 6 * node + k)) {
+        if !fixed.contains(&d) {
+            fixed.push(d);
+        }
+    }
     let mut k = bridge.matrices.elastic.clone();
     k.constrain(&fixed);
     let mut rhs = f.clone();
@@ -54,7 +61,6 @@ pub fn support_loads(bridge: &Bridge) -> Result<Vec<SupportLoad>> {
     }
     let u = BlockLu::factor(&k)?.solve(&rhs);
     let reaction = bridge.matrices.elastic.mul_vec(&u) - &f;
-    let last = bridge.nodes.len() - 1;
     let mut out =
         vec![SupportLoad { name: "End1".into(), s: bridge.nodes[0].s, carried: reaction[2] / g, target: 0.0 }];
     for (p, t) in bridge.pontoons.iter().zip(targets) {

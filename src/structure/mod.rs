@@ -263,7 +263,13 @@ impl Bridge {
         for node in [0, last] {
             self.matrices.elastic.diag[node][(4, 4)] += ky;
             self.matrices.elastic.diag[node][(5, 5)] += kz;
-            self.fixed.extend((0..4).map(|k| 6 * node + k));
+            for k in 0..3 {
+                match m.ends.support(k) {
+                    Some(spring) => self.matrices.elastic.diag[node][(k, k)] += spring,
+                    None => self.fixed.push(6 * node + k),
+                }
+            }
+            self.fixed.push(6 * node + 3);
         }
     }
 
