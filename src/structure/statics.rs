@@ -69,7 +69,9 @@ pub struct StaticSolution {
     pub displacement: DVector<f64>,
     /// Force vector F applied.
     pub load: DVector<f64>,
-    /// Reactions K u − F at every DOF (non-zero only at supports).
+    /// Reactions K u − F at every DOF (non-zero only at constrained DOFs). A spring's force
+    /// (the end rotational springs, `ends.support_stiffness`) is part of K u at its free DOF,
+    /// so it is not listed here; the end section forces include it.
     pub reaction: DVector<f64>,
 }
 
