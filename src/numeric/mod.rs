@@ -17,10 +17,23 @@
 //!   algorithms are the reason to have it.
 //!
 //! The copy between them is one `DMatrix` → `faer::Mat` conversion per eigenproblem (and back for
-//! the eigenvectors), O(n²) against the O(n³) solve. Replacing either library means moving
-//! those eigenproblems to nalgebra's unblocked solvers, or every fixed-size block to faer's
-//! heap-allocated matrices; neither was judged cheap (not measured). The complex products are neither: [`cgemm`] fixes the summation order that
-//! faer's GEMM does not (see its module doc).
+//! the eigenvectors), O(n²) against the O(n³) solve. The complex products are neither: [`cgemm`]
+//! fixes the summation order that faer's GEMM does not (see its module doc).
+//!
+//! **Why not nalgebra alone (measured, December 2026).** A branch moved both eigenproblems to
+//! nalgebra (Cholesky + `SymmetricEigen`, real Schur for the poles with eigenvectors by inverse
+//! iteration, and the per-mode full-size confirmation by one shifted LU + inverse iteration
+//! instead of a full solve). On the 2-core EPYC, timed alternately with the faer build while
+//! another job ran: `floatbridge modes` was faster (2.7–3.1 s against 4.9–6.5 s, thanks to the
+//! inverse-iteration confirmation), but the calibration loop's path was slower — `calibrate` on
+//! the Table 5 periods with two candidate effects took 232 s against 136 s (× 1.7), the time
+//! going to nalgebra's unblocked Schur iteration (25 % of a `modes --a-inf-only` profile) and
+//! symmetric tridiagonalisation; the integration tests, which run the loop many times, had
+//! finished 84 of 223 after about 20 min (the whole binary takes 6–9 min with faer). It was
+//! reverted (commit 334af86 keeps it). Periods differed by up to 4e-7 relative (the
+//! per-mode iteration's tolerance), and the damped poles of the coupled database by up to
+//! 0.2 % (Z1 6.408 → 6.393 s): their fixed-point iteration and pole choice are sensitive to
+//! the mode shape at that level, which is worth knowing whichever solver is used.
 
 pub mod blocktri;
 pub mod cgemm;
