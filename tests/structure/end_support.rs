@@ -7,13 +7,6 @@ use crate::support::common;
 use floatbridge::frequency::response::{Quantity, section_force};
 use floatbridge::model::ModelFile;
 use floatbridge::structure::Bridge;
-use floatbridge::structure::statics::{self, LoadPoint, StaticLoad};
-
-fn solve(b: &Bridge, at: &str, comp: usize, value: f64) -> statics::StaticSolution {
-    let f =
-        statics::load_vector(b, &[StaticLoad { point: LoadPoint::Named(at.into()), component: comp, value }]).unwrap();
-    statics::solve(b, &f).unwrap()
-}
 
 #[test]
 fn absent_or_infinite_support_stiffness_is_the_fixed_end() {
@@ -39,8 +32,8 @@ fn very_stiff_support_reproduces_the_fixed_end() {
     let fixed = common::default_bridge(&[]);
     let stiff = common::default_bridge(&["ends.support_stiffness=[1e12, 1e12, 1e12]"]);
     for (at, comp) in [("Pos1", 2), ("Pos3", 1)] {
-        let a = solve(&fixed, at, comp, -6396.0);
-        let b = solve(&stiff, at, comp, -6396.0);
+        let a = common::static_solve(&fixed, at, comp, -6396.0);
+        let b = common::static_solve(&stiff, at, comp, -6396.0);
         let scale = a.displacement.amax();
         let diff = (&a.displacement - &b.displacement).amax();
         assert!(diff < 1e-6 * scale, "load at {at}: max displacement difference {diff} of {scale}");
@@ -63,7 +56,7 @@ fn sprung_simply_supported_beam_matches_closed_form() {
         let path = common::temp_file("sprung.toml", &text);
         let file = ModelFile::load(&path, &[format!("ends.support_stiffness=[inf, inf, {k}]")]).unwrap();
         let b = Bridge::build(&file).unwrap();
-        let sol = solve(&b, "Mid", 2, -p);
+        let sol = common::static_solve(&b, "Mid", 2, -p);
         let mid = b.named_node("Mid").unwrap();
         let last = b.nodes.len() - 1;
         let expected = -(p * l.powi(3) / (48.0 * ei) + p / (2.0 * k));

@@ -6,29 +6,22 @@ use crate::support::common;
 use floatbridge::frequency::response::{Quantity, section_force};
 use floatbridge::structure::Bridge;
 use floatbridge::structure::layout;
-use floatbridge::structure::statics::{self, LoadPoint, StaticLoad};
 use nalgebra::{DVector, Vector3};
-
-fn solve(b: &Bridge, at: &str, comp: usize, value: f64) -> statics::StaticSolution {
-    let f =
-        statics::load_vector(b, &[StaticLoad { point: LoadPoint::Named(at.into()), component: comp, value }]).unwrap();
-    statics::solve(b, &f).unwrap()
-}
 
 #[test]
 fn maxwell_betti_reciprocity() {
     let b = common::default_bridge(&[]);
     // Vertical load at Pos2 and torsional moment at Pos4: coupled through the curvature.
-    let u_a = solve(&b, "Pos2", 2, 1000.0);
-    let u_b = solve(&b, "Pos4", 3, 1000.0);
+    let u_a = common::static_solve(&b, "Pos2", 2, 1000.0);
+    let u_b = common::static_solve(&b, "Pos4", 3, 1000.0);
     let n2 = b.named_node("Pos2").unwrap();
     let n4 = b.named_node("Pos4").unwrap();
     let ab = u_a.displacement[6 * n4 + 3];
     let ba = u_b.displacement[6 * n2 + 2];
     assert!(ab.abs() > 1e-9, "the pair must be coupled for the test to mean anything");
     assert!((ab - ba).abs() < 1e-9 * ab.abs().max(ba.abs()) + 1e-15, "{ab} vs {ba}");
-    let u_c = solve(&b, "Pos1", 1, 1000.0);
-    let u_d = solve(&b, "Pos4", 1, 1000.0);
+    let u_c = common::static_solve(&b, "Pos1", 1, 1000.0);
+    let u_d = common::static_solve(&b, "Pos4", 1, 1000.0);
     let n1 = b.named_node("Pos1").unwrap();
     assert!(
         (u_c.displacement[6 * n4 + 1] - u_d.displacement[6 * n1 + 1]).abs() < 1e-9 * u_c.displacement[6 * n4 + 1].abs()
@@ -44,7 +37,7 @@ fn resultant(b: &Bridge, f: &DVector<f64>) -> Vector3<f64> {
 fn reactions_and_hydrostatic_forces_balance_the_load() {
     let b = common::default_bridge(&[]);
     for (at, comp) in [("Pos1", 2), ("Pos3", 1), ("Pos5", 1)] {
-        let sol = solve(&b, at, comp, -6000.0);
+        let sol = common::static_solve(&b, at, comp, -6000.0);
         // Support reactions appear only where the model is constrained or sprung.
         for (d, r) in sol.reaction.iter().enumerate() {
             if !b.fixed.contains(&d) && ![4, 5].contains(&(d % 6)) {
@@ -65,7 +58,7 @@ fn reactions_and_hydrostatic_forces_balance_the_load() {
 #[test]
 fn section_force_at_a_cut_balances_the_part_beyond() {
     let b = common::default_bridge(&[]);
-    let sol = solve(&b, "Pos3", 2, -6396.0);
+    let sol = common::static_solve(&b, "Pos3", 2, -6396.0);
     let u = sol.displacement.as_slice();
     let hydro = b.matrices.restoring.mul_vec(&sol.displacement);
     // Free body: the girder from End1 up to a cut just inside the element after node j.

@@ -2,6 +2,7 @@
 
 use floatbridge::model::ModelFile;
 use floatbridge::structure::Bridge;
+use floatbridge::structure::statics::{self, LoadPoint, StaticLoad, StaticSolution};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -18,6 +19,14 @@ pub fn default_model(overrides: &[&str]) -> ModelFile {
 
 pub fn default_bridge(overrides: &[&str]) -> Bridge {
     Bridge::build(&default_model(overrides)).expect("default bridge builds")
+}
+
+/// Static solution of `b` under one load `value` (kN or kN·m) on DOF component `comp` at the
+/// named position `at`.
+pub fn static_solve(b: &Bridge, at: &str, comp: usize, value: f64) -> StaticSolution {
+    let f = statics::load_vector(b, &[StaticLoad { point: LoadPoint::Named(at.into()), component: comp, value }])
+        .expect("load vector");
+    statics::solve(b, &f).expect("static solution")
 }
 
 /// Writes `text` to a fresh temporary file and returns its path.
