@@ -2,7 +2,6 @@
 //! and report before/after.
 
 use super::ModelArgs;
-use super::stats::default_seastates;
 use floatbridge::calibrate::{self, Filter, Input, Setup, convert, measured, report};
 use floatbridge::report::output::write_text_atomic;
 use floatbridge::waves::SeaStates;
@@ -86,7 +85,8 @@ pub struct Args {
 
 fn setup(args: &Args) -> Result<Setup> {
     let model_path = args.model.model.clone().unwrap_or_else(super::default_model);
-    let seastates = SeaStates::load(args.seastates.clone().unwrap_or_else(default_seastates))?;
+    let seastates =
+        SeaStates::load(args.seastates.clone().unwrap_or_else(floatbridge::analysis::paper_seastates_path))?;
     Ok(Setup { model_path, overrides: args.model.set.clone(), seastates, n_modes: args.n_modes })
 }
 

@@ -16,7 +16,7 @@ pub fn run(args: &Args) -> Result<()> {
     let file = args.model.load()?;
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let paper = args.paper.clone().unwrap_or_else(|| root.join("validation/paper"));
-    let seas = SeaStates::load(args.seastates.clone().unwrap_or_else(super::stats::default_seastates))?;
+    let seas = SeaStates::load(args.seastates.clone().unwrap_or_else(floatbridge::analysis::paper_seastates_path))?;
     let data = root.join("inputs/hydro/interaction");
     let md = interaction_markdown(&InteractionReportInputs {
         model: &file.path,

@@ -42,7 +42,8 @@ pub fn run(args: &Args) -> Result<()> {
         .paper
         .clone()
         .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/validation/paper")));
-    let seas = SeaStates::load(args.common.seastates.clone().unwrap_or_else(super::stats::default_seastates))?;
+    let seas =
+        SeaStates::load(args.common.seastates.clone().unwrap_or_else(floatbridge::analysis::paper_seastates_path))?;
     let hydro = PontoonHydro::load(&bridge)?;
     let out = &args.out;
     let val = &args.common.validation;

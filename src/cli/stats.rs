@@ -13,11 +13,6 @@ use floatbridge::waves::SeaStates;
 use std::path::PathBuf;
 use std::time::Instant;
 
-/// Default sea-state file: the paper's Table 4.
-pub fn default_seastates() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/inputs/seastates.toml"))
-}
-
 /// Options shared by `stats` and `sweep`.
 #[derive(Debug, Clone, clap::Args)]
 pub struct SeaArgs {
@@ -35,7 +30,7 @@ impl SeaArgs {
     pub fn load(&self) -> Result<(Bridge, PontoonHydro, SeaStates)> {
         let bridge = self.model.bridge()?;
         let hydro = PontoonHydro::load(&bridge)?;
-        let seas = SeaStates::load(self.seastates.clone().unwrap_or_else(default_seastates))?;
+        let seas = SeaStates::load(self.seastates.clone().unwrap_or_else(floatbridge::analysis::paper_seastates_path))?;
         Ok((bridge, hydro, seas))
     }
 

@@ -7,7 +7,6 @@ mod options;
 
 pub use args::Args;
 
-use super::stats::default_seastates;
 use floatbridge::analysis::TimeCheck;
 use floatbridge::frequency::response;
 use floatbridge::hydro::PontoonHydro;
@@ -29,7 +28,9 @@ pub fn run(args: &Args) -> Result<()> {
     opts.validate(&check, args.duration, args.welch_segment).map_err(name_flags)?;
     floatbridge::model::args::output_dir(&args.out)?;
     let seas = match &args.case {
-        Some(_) => Some(SeaStates::load(args.seastates.clone().unwrap_or_else(default_seastates))?),
+        Some(_) => {
+            Some(SeaStates::load(args.seastates.clone().unwrap_or_else(floatbridge::analysis::paper_seastates_path))?)
+        }
         None => None,
     };
     let sea = match (&seas, &args.case) {
