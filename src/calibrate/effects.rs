@@ -11,7 +11,7 @@
 
 use super::layout::PontoonLayout;
 use crate::error::{Error, Result};
-use crate::model::{BridgeModel, ModelFile};
+use crate::model::{BridgeModel, CurvatureSide, ModelFile};
 use crate::report::output::fmt_f64;
 
 /// Map between the physical parameter p and the fitted variable x.
@@ -130,6 +130,12 @@ pub enum EffectKind {
     Spreading,
     /// Multiplier on all pontoon drag coefficients (`analysis.drag_scale`).
     DragScale,
+    /// Side of the girder's centre of curvature (`girder.curvature_centre`), i.e. whether the
+    /// arc's convex or concave side faces the waves: the mirror of the input model's.
+    CurvatureSide {
+        /// Side written (the opposite of the input model's).
+        centre: CurvatureSide,
+    },
     /// Multiplier on the heave (bottom) drag coefficient C_z (`analysis.bottom_drag_scale`).
     BottomDragScale,
     /// Drag spread over the hull with moment arms (strips) or at the centre of buoyancy
@@ -292,6 +298,7 @@ impl Effect {
             EffectKind::DirectionOffset => vec![format!("analysis.direction_offset={}", v(0))],
             EffectKind::Spreading => vec![format!("analysis.residual_spreading={}", fmt_f64(spreading_exponent(p[0])))],
             EffectKind::DragScale => vec![format!("analysis.drag_scale={}", v(0))],
+            EffectKind::CurvatureSide { centre } => vec![format!("girder.curvature_centre=\"{}\"", centre.key())],
             EffectKind::BottomDragScale => vec![format!("analysis.bottom_drag_scale={}", v(0))],
             EffectKind::DragStrips { on } => {
                 vec![format!("pontoon_type.drag.distribution=\"{}\"", if *on { "strips" } else { "point" })]
@@ -349,6 +356,7 @@ impl Effect {
             | EffectKind::FrequencyDependentAddedMass { on }
             | EffectKind::CurrentWaveInteraction { on }
             | EffectKind::DragStrips { on } => Some(on),
+            EffectKind::CurvatureSide { centre } => Some(centre == CurvatureSide::PositiveY),
             _ => None,
         }
     }
@@ -422,6 +430,7 @@ pub fn library(file: &ModelFile, coupled_range: Option<(f64, f64)>) -> Vec<Effec
         }],
         Influence { rao: true, ..Influence::SEA },
     ));
+    lib.push(curvature_effect(m.girder.curvature_centre));
     lib.push(Effect::new(
         "wave_spreading",
         "residual short-crestedness of the nominally long-crested seas: cos-s spreading with spread angle (180/π)/√s (analysis.residual_spreading = s, 41 directions)",
@@ -533,6 +542,24 @@ pub fn library(file: &ModelFile, coupled_range: Option<(f64, f64)>) -> Vec<Effec
         lib.push(layout_effect(layout));
     }
     lib
+}
+
+/// The `curvature_side` switch: the mirror of the input model's arc. The paper's text does not
+/// say which side of the arc faces the waves (its Fig. 1 does), so the default model's side is an
+/// assumption; the mirrored bridge has the same modes and static response (a mirror image) but
+/// meets the waves with its other face, which changes the phases of the wave loads along the arc.
+fn curvature_effect(side: CurvatureSide) -> Effect {
+    let centre = match side {
+        CurvatureSide::NegativeY => CurvatureSide::PositiveY,
+        CurvatureSide::PositiveY => CurvatureSide::NegativeY,
+    };
+    Effect::new(
+        "curvature_side",
+        "which face of the arc meets the waves (girder.curvature_centre): the paper's text does not give it (its Fig. 1 does, which we do not have), so the input model's side is an assumption; the candidate is its mirror (enabled = true: centre of curvature on +Y, the concave side facing waves from θ = −90°)",
+        EffectKind::CurvatureSide { centre },
+        Vec::new(),
+        Influence::STRUCTURE,
+    )
 }
 
 /// The `pontoon_layout` effect of a symmetric layout (rules in [`super::layout`]).

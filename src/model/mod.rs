@@ -92,6 +92,16 @@ pub enum CurvatureSide {
     PositiveY,
 }
 
+impl CurvatureSide {
+    /// The model-file spelling (`"negative_y"`, `"positive_y"`).
+    pub fn key(self) -> &'static str {
+        match self {
+            CurvatureSide::NegativeY => "negative_y",
+            CurvatureSide::PositiveY => "positive_y",
+        }
+    }
+}
+
 /// Girder cross-section over `s_from..s_to`.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -2,6 +2,7 @@
 
 mod cli;
 mod conflicts;
+mod curvature;
 mod damping;
 mod direction;
 mod drag;

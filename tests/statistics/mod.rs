@@ -3,5 +3,6 @@
 mod drag;
 mod drag_strips;
 mod irregular_bridge;
+mod mirror;
 mod pontoon_timedomain;
 mod spectral;
