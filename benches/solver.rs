@@ -2,12 +2,18 @@
 //! `floatbridge bench` command (which prints ratios measured in one run): transfer functions of
 //! all standard responses for 300 frequencies, combined for 1 and for 181 wave directions.
 //!
+//! A second group runs the 181-direction case with the hand-vectorised kernels capped at each
+//! instruction-set build ([`floatbridge::numeric::simd::force`]): what the AVX-512 twins buy over
+//! AVX2 + FMA (the build a `pulp` dispatch with faer's `x86-v3` feature would give) and over the
+//! scalar loops. The results are bit-identical in every build (`numeric::simd`).
+//!
 //! Run: `cargo bench --bench solver`. Compare ratios within one run; the machines are noisy.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use floatbridge::Analysis;
 use floatbridge::frequency::response;
 use floatbridge::frequency::solve::{IncidentExcitation, System};
+use floatbridge::numeric::simd::{self, Level};
 
 fn solver(c: &mut Criterion) {
     let analysis = Analysis::paper_bridge().expect("the paper's bridge loads");
@@ -27,6 +33,17 @@ fn solver(c: &mut Criterion) {
             b.iter(|| sys.solve(&omegas, true).and_then(|tf| tf.for_directions(&exc)).expect("solve"))
         });
     }
+    group.finish();
+    let exc = IncidentExcitation::new(hydro, &dirs, env.depth, env.g).expect("excitation");
+    let mut group = c.benchmark_group("181 directions by SIMD build");
+    group.sample_size(10);
+    for level in [Level::Avx512, Level::Avx2, Level::Scalar] {
+        simd::force(Some(level));
+        group.bench_function(format!("{level:?}"), |b| {
+            b.iter(|| sys.solve(&omegas, true).and_then(|tf| tf.for_directions(&exc)).expect("solve"))
+        });
+    }
+    simd::force(None);
     group.finish();
 }
 

@@ -235,7 +235,7 @@ pub struct Effect {
 /// data); the quasi-likelihood priors ([`crate::calibrate::Input::quasi_prior`]) give the mass
 /// balance its due weight. Its effect on the vertical periods with `hydrodynamic_interaction`
 /// is strongly non-linear ([`super::layout`]).
-pub const DEFAULT_EFFECTS: [&str; 16] = [
+pub const DEFAULT_EFFECTS: [&str; 17] = [
     "girder_bending_stiffness",
     "gauge_stiffness",
     "end_spring_stiffness",
@@ -252,6 +252,7 @@ pub const DEFAULT_EFFECTS: [&str; 16] = [
     "frequency_dependent_added_mass",
     "current_wave_interaction",
     "pontoon_layout",
+    "curvature_side",
 ];
 
 const DOF_NAMES: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];

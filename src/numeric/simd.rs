@@ -42,6 +42,11 @@
 //! dispatch cannot be capped from here ([`force`] does not reach it), so the determinism tests
 //! would not catch that. Migrating with `x86-v3` alone would drop the 8-wide AVX-512 builds of the
 //! block LU and of [`crate::numeric::cgemm`]; keeping them is what the hand-written twins buy.
+//! Measured (criterion group "181 directions by SIMD build" of `benches/solver.rs`, the
+//! 300-frequency × 181-direction transfer functions with the kernels capped by [`force`]; one run
+//! on the 2-core AMD EPYC VM, loaded by other jobs): AVX-512 620 ms, AVX2 + FMA 718 ms (×1.16),
+//! no target features 7.0 s (×11: `f64::mul_add` falls back to the software FMA). So a pulp
+//! dispatch with `x86-v3` alone would make the solver about 15 % slower.
 
 use std::sync::atomic::{AtomicU8, Ordering};
 
