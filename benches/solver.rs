@@ -11,7 +11,7 @@ use floatbridge::frequency::solve::{IncidentExcitation, System};
 
 fn solver(c: &mut Criterion) {
     let analysis = Analysis::paper_bridge().expect("the paper's bridge loads");
-    let (bridge, hydro) = (analysis.bridge(), analysis.hydro());
+    let (bridge, hydro) = (analysis.bridge(), analysis.hydro().expect("the paper's hydrodynamics load"));
     let (lo, hi) = hydro.omega_range();
     let (lo, hi) = (lo.max(0.2), hi.min(2.5));
     let omegas: Vec<f64> = (0..300).map(|i| lo + (hi - lo) * i as f64 / 299.0).collect();

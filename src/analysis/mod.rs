@@ -17,6 +17,7 @@
 pub mod options;
 
 use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
 
 pub use options::{ModeOptions, RaoOptions, Responses, SeaOptions, TimeCheck, TimeDomainOptions};
 
@@ -24,12 +25,12 @@ use crate::calibrate::{self, Input, Observation, Report, Setup};
 use crate::error::Result;
 use crate::frequency::modal::{self, Mode};
 use crate::frequency::response::Response;
-use crate::frequency::solve::{self, DirectionalTransfer};
+use crate::frequency::solve::{DirectionalTransfer, RaoSolver};
 use crate::hydro::PontoonHydro;
 use crate::model::ModelFile;
 use crate::statistics::sea_response::{self, SeaResponse};
 use crate::structure::Bridge;
-use crate::structure::statics::{self, StaticSolution};
+use crate::structure::statics::{self, StaticLoad, StaticSolution};
 use crate::timedomain::bridge::driver::RunConfig;
 use crate::timedomain::bridge::reduced::ReducedBridge;
 use crate::timedomain::verify::{self, DecayComparison, Models, RegularComparison, RegularWave, SeaStateComparison};
@@ -47,12 +48,17 @@ pub fn paper_seastates_path() -> PathBuf {
 
 /// A model ready to analyse: the loaded file, the FE model, the pontoon hydrodynamics and the
 /// sea states.
+///
+/// The model file and the FE model are loaded (and validated) when the analysis is opened, and
+/// so is a sea-state file given to [`Self::open_with_seas`]; the pontoons' hydrodynamic databases
+/// ([`Self::hydro`]) and the paper's sea states on first use, so the analyses that do not need
+/// them ([`Self::statics`], [`Self::raos`]) neither read them nor fail on them.
 pub struct Analysis {
     file: ModelFile,
     overrides: Vec<String>,
     bridge: Bridge,
-    hydro: PontoonHydro,
-    seas: SeaStates,
+    hydro: OnceLock<PontoonHydro>,
+    seas: OnceLock<SeaStates>,
 }
 
 /// Transfer functions of [`Analysis::raos`]: per ω, n_resp × n_dir complex amplitudes per metre
@@ -82,16 +88,25 @@ impl Analysis {
 
     /// A model file with overrides `KEY=VALUE` (as `--set`), with the paper's sea states.
     pub fn open(model: &Path, overrides: &[String]) -> Result<Analysis> {
+        Analysis::open_with_seas(model, overrides, None)
+    }
+
+    /// A model file with overrides `KEY=VALUE` (as `--set`) and the sea states of `seastates`
+    /// (TOML, the format of `inputs/seastates.toml`; `None`: the paper's,
+    /// [`paper_seastates_path`], read on first use). Errors name the file and field at fault.
+    pub fn open_with_seas(model: &Path, overrides: &[String], seastates: Option<&Path>) -> Result<Analysis> {
         let file = ModelFile::load(model, overrides)?;
         let bridge = Bridge::build(&file)?;
-        let hydro = PontoonHydro::load(&bridge)?;
-        let seas = SeaStates::load(paper_seastates_path())?;
-        Ok(Analysis { file, overrides: overrides.to_vec(), bridge, hydro, seas })
+        let seas = match seastates {
+            Some(path) => OnceLock::from(SeaStates::load(path)?),
+            None => OnceLock::new(),
+        };
+        Ok(Analysis { file, overrides: overrides.to_vec(), bridge, hydro: OnceLock::new(), seas })
     }
 
     /// Replaces the sea states by those of `path` (TOML, the format of `inputs/seastates.toml`).
     pub fn with_seastates(mut self, path: &Path) -> Result<Analysis> {
-        self.seas = SeaStates::load(path)?;
+        self.seas = OnceLock::from(SeaStates::load(path)?);
         Ok(self)
     }
 
@@ -105,36 +120,53 @@ impl Analysis {
         &self.bridge
     }
 
-    /// The pontoons' hydrodynamic coefficients.
-    pub fn hydro(&self) -> &PontoonHydro {
-        &self.hydro
+    /// The pontoons' hydrodynamic coefficients, read from their databases on the first call (an
+    /// input error names a missing or malformed database).
+    pub fn hydro(&self) -> Result<&PontoonHydro> {
+        if let Some(h) = self.hydro.get() {
+            return Ok(h);
+        }
+        let h = PontoonHydro::load(&self.bridge)?;
+        Ok(self.hydro.get_or_init(|| h))
     }
 
-    /// The sea states.
-    pub fn seastates(&self) -> &SeaStates {
-        &self.seas
+    /// The sea states (the paper's are read on the first call).
+    pub fn seastates(&self) -> Result<&SeaStates> {
+        if let Some(s) = self.seas.get() {
+            return Ok(s);
+        }
+        let s = SeaStates::load(paper_seastates_path())?;
+        Ok(self.seas.get_or_init(|| s))
     }
 
     /// One sea state by its test number, e.g. `"532"`.
     pub fn sea_state(&self, case: &str) -> Result<&SeaState> {
-        self.seas.case(case)
+        self.seastates()?.case(case)
     }
 
     /// Regular-wave transfer functions (no drag: its linearisation depends on the sea state).
     pub fn raos(&self, opts: &RaoOptions) -> Result<Raos> {
         let responses = opts.responses.resolve(&self.bridge);
-        let transfer = solve::raos(&self.bridge, &responses, &opts.periods, &opts.directions_deg)?;
+        let mut transfer = DirectionalTransfer::default();
+        self.rao_solver(&responses, &opts.periods)?.directions_into(&opts.directions_deg, &mut transfer)?;
         Ok(Raos { responses, transfer })
+    }
+
+    /// The regular-wave problem of `responses` solved at the wave periods \[s\], ready to give the
+    /// RAOs of any directions a few at a time ([`RaoSolver::directions_into`]), so that a caller
+    /// can write each chunk before solving the next; [`Self::raos`] in one go.
+    pub fn rao_solver(&self, responses: &[Response], periods: &[f64]) -> Result<RaoSolver> {
+        RaoSolver::new(&self.bridge, responses, periods)
     }
 
     /// Response spectra and statistics in sea state `case`, with linearised drag.
     pub fn sea_response(&self, case: &str, opts: &SeaOptions) -> Result<SeaResponse> {
-        let sea = self.seas.case(case)?;
+        let sea = self.sea_state(case)?;
         let responses = opts.responses.resolve(&self.bridge);
         let omegas = opts.omegas.clone().unwrap_or_else(|| sea_response::omega_grid(&self.bridge));
         sea_response::analyse(
             &self.bridge,
-            &self.hydro,
+            self.hydro()?,
             &responses,
             sea,
             &omegas,
@@ -146,7 +178,8 @@ impl Analysis {
     /// Standard deviation of every response of `base` (a [`Self::sea_response`] of `case`) for
     /// each main-direction offset \[deg\], reusing its transfer functions: `[offset][response]`.
     pub fn sweep(&self, case: &str, base: &SeaResponse, offsets_deg: &[f64]) -> Result<Vec<Vec<f64>>> {
-        sea_response::sweep(&self.bridge, &self.hydro, self.seas.case(case)?, base, offsets_deg)
+        let sea = self.sea_state(case)?;
+        sea_response::sweep(&self.bridge, self.hydro()?, sea, base, offsets_deg)
     }
 
     /// Natural modes with frequency-dependent added mass, labels, damping and damped poles.
@@ -157,8 +190,13 @@ impl Analysis {
     /// Static point loads, e.g. `"Pos3:FZ=-6396"` (see [`statics::parse_load`]), with the
     /// standard responses.
     pub fn statics(&self, loads: &str) -> Result<Statics> {
-        let loads = statics::parse_load(loads)?;
-        let solution = statics::solve(&self.bridge, &statics::load_vector(&self.bridge, &loads)?)?;
+        self.static_loads(&statics::parse_load(loads)?)
+    }
+
+    /// Static point loads already parsed (e.g. several `--load` specifications, each by
+    /// [`statics::parse_load`]), with the standard responses.
+    pub fn static_loads(&self, loads: &[StaticLoad]) -> Result<Statics> {
+        let solution = statics::solve(&self.bridge, &statics::load_vector(&self.bridge, loads)?)?;
         let responses = Responses::Standard.resolve(&self.bridge);
         let values = responses.iter().map(|r| r.evaluate_static(solution.displacement.as_slice())).collect();
         Ok(Statics { solution, responses, values })
@@ -166,26 +204,29 @@ impl Analysis {
 
     /// The reduced time-domain model, ready for its checks against the frequency domain.
     ///
-    /// The sea-state wave record of `opts.run` (lead-in + duration) is checked first
-    /// ([`TimeDomainOptions::check_sea_record`], as `floatbridge time --case` does): an
-    /// oversized record is refused with an input error before the reduced model is built.
+    /// The options every check uses (time step, lead-in, ramp, output step, reduction and fit)
+    /// are validated first ([`TimeDomainOptions::validate_run`], as `floatbridge time` does), so
+    /// a bad value is refused with a usage error naming the field before the reduced model is
+    /// built. What only one check uses (the regular wave, the sea-state duration and its wave
+    /// record) is validated by that check.
     pub fn time_domain(&self, opts: &TimeDomainOptions) -> Result<TimeDomain<'_>> {
-        opts.check_sea_record(&self.bridge)?;
-        let model = ReducedBridge::build(&self.bridge, &self.hydro, &opts.reduction)?;
-        Ok(TimeDomain { analysis: self, model, opts: opts.clone() })
+        opts.validate_run(&TimeCheck::Decay, None)?;
+        let hydro = self.hydro()?;
+        let model = ReducedBridge::build(&self.bridge, hydro, &opts.reduction)?;
+        Ok(TimeDomain { analysis: self, hydro, model, opts: opts.clone() })
     }
 
     /// The calibration input for `observations` with the default settings (all default effects,
     /// default holdout, fit on `fit_n_omega` frequencies); adjust its fields, then
     /// [`Self::calibrate`].
-    pub fn calibration_input(&self, observations: Vec<Observation>, fit_n_omega: Option<usize>) -> Input {
+    pub fn calibration_input(&self, observations: Vec<Observation>, fit_n_omega: Option<usize>) -> Result<Input> {
         let setup = Setup {
             model_path: self.file.path.clone(),
             overrides: self.overrides.clone(),
-            seastates: self.seas.clone(),
+            seastates: self.seastates()?.clone(),
             n_modes: ModeOptions::default().n_modes,
         };
-        Input::new(setup, observations, fit_n_omega)
+        Ok(Input::new(setup, observations, fit_n_omega))
     }
 
     /// Runs the calibration loop (residuals, effect tracing, refit, before/after).
@@ -197,13 +238,14 @@ impl Analysis {
 /// The reduced time-domain model of an [`Analysis`] and its checks.
 pub struct TimeDomain<'a> {
     analysis: &'a Analysis,
+    hydro: &'a PontoonHydro,
     model: ReducedBridge,
     opts: TimeDomainOptions,
 }
 
 impl TimeDomain<'_> {
     fn models(&self) -> Models<'_> {
-        Models { bridge: &self.analysis.bridge, hydro: &self.analysis.hydro, reduced: &self.model }
+        Models { bridge: &self.analysis.bridge, hydro: self.hydro, reduced: &self.model }
     }
 
     /// The reduced model.
@@ -212,19 +254,27 @@ impl TimeDomain<'_> {
     }
 
     /// Steady state in a regular wave against the RAOs of the standard responses; the run lasts
-    /// 20 periods after the lead-in.
+    /// 20 periods after the lead-in. The wave is validated first (a usage error naming
+    /// `regular.period`, ...; [`TimeDomainOptions::validate_run`]).
     pub fn regular_wave(&self, wave: &RegularWave) -> Result<RegularComparison> {
         let a = self.analysis;
         let cfg = RunConfig { duration: 20.0 * wave.period, ..self.opts.run };
+        self.opts.validate_run(&TimeCheck::Regular(wave.clone()), Some(cfg.duration))?;
         let responses = Responses::Standard.resolve(&a.bridge);
         verify::regular_wave(self.models(), &responses, wave, &cfg, None)
     }
 
     /// Irregular sea state `case` against the spectral analysis of the standard responses.
+    ///
+    /// The duration of `opts.run` is validated and the wave record (lead-in + duration) checked
+    /// first ([`TimeDomainOptions::check_sea_record`], as `floatbridge time --case` does): an
+    /// oversized record is refused with an input error before anything is allocated for it.
     pub fn sea_state(&self, case: &str) -> Result<SeaStateComparison> {
         let a = self.analysis;
+        let sea = a.sea_state(case)?;
+        self.opts.validate_run(&TimeCheck::SeaState, Some(self.opts.run.duration))?;
+        self.opts.check_sea_record(&a.bridge)?;
         let responses = Responses::Standard.resolve(&a.bridge);
-        let sea = a.seas.case(case)?;
         verify::sea_state(self.models(), &responses, sea, &self.opts.sea, &self.opts.run, None)
     }
 

@@ -141,6 +141,16 @@ impl TimeDomainOptions {
     /// for ever). `duration` is the requested duration (`None`: the check's default, also in
     /// [`Self::run`]); `welch_segment` \[s\] the segment length of the response spectra.
     pub fn validate(&self, check: &TimeCheck, duration: Option<f64>, welch_segment: f64) -> Result<()> {
+        self.validate_with(check, duration, Some(welch_segment))
+    }
+
+    /// [`Self::validate`] without the spectra's segment length: what a run of `check` itself
+    /// uses (the [`Analysis`](super::Analysis) checks write no spectra).
+    pub fn validate_run(&self, check: &TimeCheck, duration: Option<f64>) -> Result<()> {
+        self.validate_with(check, duration, None)
+    }
+
+    fn validate_with(&self, check: &TimeCheck, duration: Option<f64>, welch_segment: Option<f64>) -> Result<()> {
         use crate::model::limits;
         let positive = |v: f64, name: &str| {
             if v.is_finite() && v > 0.0 {
@@ -155,7 +165,9 @@ impl TimeDomainOptions {
         positive(red.omega_max, "reduction.omega_max")?;
         positive(red.fit.target_error, "reduction.fit.target_error")?;
         positive(red.fit.skip_tolerance, "reduction.fit.skip_tolerance")?;
-        positive(welch_segment, "welch_segment")?;
+        if let Some(w) = welch_segment {
+            positive(w, "welch_segment")?;
+        }
         if let Some(d) = duration {
             positive(d, "run.duration")?;
         }
