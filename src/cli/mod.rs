@@ -14,13 +14,14 @@ pub mod stats;
 pub mod time;
 
 use floatbridge::Result;
+use floatbridge::analysis::Analysis;
 use floatbridge::model::ModelFile;
 use floatbridge::structure::Bridge;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Default model file: the paper's bridge, shipped with the crate.
 pub fn default_model() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/inputs/bridge.toml"))
+    floatbridge::analysis::paper_model_path()
 }
 
 /// Options shared by every command that builds the bridge.
@@ -51,8 +52,19 @@ pub struct ValidationArgs {
 }
 
 impl ModelArgs {
+    /// The model file: `--model`, or the paper's bridge.
+    pub fn path(&self) -> PathBuf {
+        self.model.clone().unwrap_or_else(default_model)
+    }
+
+    /// The front door on this model (`--model`, `--set`) with the sea states of `seastates`
+    /// (`None`: the paper's, inputs/seastates.toml).
+    pub fn analysis(&self, seastates: Option<&Path>) -> Result<Analysis> {
+        Analysis::open_with_seas(&self.path(), &self.set, seastates)
+    }
+
     pub fn load(&self) -> Result<ModelFile> {
-        ModelFile::load(&self.model.clone().unwrap_or_else(default_model), &self.set)
+        ModelFile::load(&self.path(), &self.set)
     }
 
     pub fn bridge(&self) -> Result<Bridge> {
@@ -61,6 +73,6 @@ impl ModelArgs {
 
     /// Provenance of a result of this model (program, command line, model file hash).
     pub fn provenance(&self) -> Result<floatbridge::report::table::Provenance> {
-        floatbridge::report::table::Provenance::of_run(Some(&self.model.clone().unwrap_or_else(default_model)))
+        floatbridge::report::table::Provenance::of_run(Some(&self.path()))
     }
 }

@@ -2,7 +2,8 @@
 
 use super::ModelArgs;
 use floatbridge::Result;
-use floatbridge::frequency::modal::{self, Mode};
+use floatbridge::analysis::ModeOptions;
+use floatbridge::frequency::modal::Mode;
 use floatbridge::report::table::{Column, Format, FormatChoice, Provenance, TableMeta, TableWriter, Value};
 use std::path::{Path, PathBuf};
 
@@ -82,8 +83,8 @@ pub fn run(args: &Args) -> Result<()> {
     }
     floatbridge::model::limits::usage_count(args.n, floatbridge::model::limits::MAX_MODES, "--n")?;
     floatbridge::model::args::output_dir(&args.out)?;
-    let bridge = args.model.bridge()?;
-    let modes = modal::analyse_bridge(&bridge, args.n, !args.a_inf_only)?;
+    let analysis = args.model.analysis(None)?;
+    let modes = analysis.modes(&ModeOptions { n_modes: args.n, frequency_dependent: !args.a_inf_only })?;
     println!(
         "{:>3} {:>6} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8}",
         "n", "label", "T [s]", "T_d [s]", "T_peak", "T_A∞ [s]", "ζ_pot", "ζ_pole"
@@ -104,7 +105,7 @@ pub fn run(args: &Args) -> Result<()> {
     }
     let (path, format) = args.format.path_in(&args.out, "modes", modes.len());
     write_table(&modes, &path, format, args.model.provenance()?)?;
-    floatbridge::report::figures::mode_shapes_figure(&bridge, &modes[..modes.len().min(12)])
+    floatbridge::report::figures::mode_shapes_figure(analysis.bridge(), &modes[..modes.len().min(12)])
         .write_svg(&args.out.join("modes.svg"))?;
     println!("wrote {}", path.display());
     Ok(())

@@ -89,17 +89,18 @@ pub fn run(args: &Args) -> Result<()> {
     }
     check_args::directions(&dirs, "--dir/--dirs")?;
     check_args::output_dir(&args.out)?;
-    let bridge = args.model.bridge()?;
-    let mut responses = response::standard_set(&bridge);
+    let analysis = args.model.analysis(None)?;
+    let bridge = analysis.bridge();
+    let mut responses = response::standard_set(bridge);
     for &n in &args.nodes {
         if n >= bridge.nodes.len() {
             return Err(Error::Usage(format!("--node {n}: the model has nodes 0..{}", bridge.nodes.len() - 1)));
         }
-        responses.extend(response::at_node(&bridge, n));
+        responses.extend(response::at_node(bridge, n));
     }
     let dofs = match args.dofs.as_deref() {
         None => None,
-        Some("all") => Some(response::all_dofs(&bridge)),
+        Some("all") => Some(response::all_dofs(bridge)),
         Some(other) => return Err(Error::Usage(format!("--dofs `{other}`: only `all` is supported"))),
     };
     let measured = match &args.measured {
@@ -107,7 +108,7 @@ pub fn run(args: &Args) -> Result<()> {
         None => Vec::new(),
     };
     let provenance = args.model.provenance()?;
-    let solver = RaoSolver::new(&bridge, &responses, &periods)?;
+    let solver = analysis.rao_solver(&responses, &periods)?;
     let off = bridge.model().analysis.direction_offset;
     let fig_dirs: Vec<f64> = dirs.iter().map(|d| d + off).collect();
     let mut figure = RaoFigureBuilder::new(&responses, &fig_dirs, &periods);
@@ -124,7 +125,7 @@ pub fn run(args: &Args) -> Result<()> {
         periods.len()
     );
     if let Some(all) = dofs {
-        let solver = RaoSolver::new(&bridge, &all, &periods)?;
+        let solver = analysis.rao_solver(&all, &periods)?;
         let rows = transfer::row_count(all.len(), dirs.len(), periods.len());
         let (p, format) = args.format.path_in(&args.out, "dofs", rows);
         let node_s: Vec<f64> = bridge.nodes.iter().map(|n| n.s).collect();

@@ -32,9 +32,8 @@ pub fn run(args: &Args) -> Result<()> {
         .collect::<Result<Vec<_>>>()?
         .concat();
     floatbridge::model::args::output_dir(&args.out)?;
-    let bridge = args.model.bridge()?;
-    let f = statics::load_vector(&bridge, &loads)?;
-    let sol = statics::solve(&bridge, &f)?;
+    let analysis = args.model.analysis(None)?;
+    let (bridge, sol) = (analysis.bridge(), analysis.static_loads(&loads)?.solution);
     let mut t = CsvTable::new(["position", "s_m", "xg_m", "yg_m", "zg_m", "rxg_deg", "ryg_deg", "rzg_deg"]);
     println!("{:>6} {:>9} {:>10} {:>10} {:>10} {:>10}", "pos", "s [m]", "YG [m]", "ZG [m]", "RXG [deg]", "RZG [deg]");
     for p in &bridge.positions {

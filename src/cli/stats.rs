@@ -2,14 +2,12 @@
 
 use super::ModelArgs;
 use floatbridge::Result;
-use floatbridge::hydro::PontoonHydro;
+use floatbridge::analysis::{Analysis, SeaOptions};
 use floatbridge::model::{args as check_args, limits};
 use floatbridge::report::sea_response as tables;
 use floatbridge::report::table::{FormatChoice, TableOut};
 use floatbridge::report::{figures, schemas};
-use floatbridge::statistics::sea_response::{self, DragOptions, SeaResponse, analyse_case};
-use floatbridge::structure::Bridge;
-use floatbridge::waves::SeaStates;
+use floatbridge::statistics::sea_response::{DragOptions, SeaResponse};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -27,15 +25,16 @@ pub struct SeaArgs {
 }
 
 impl SeaArgs {
-    pub fn load(&self) -> Result<(Bridge, PontoonHydro, SeaStates)> {
-        let bridge = self.model.bridge()?;
-        let hydro = PontoonHydro::load(&bridge)?;
-        let seas = SeaStates::load(self.seastates.clone().unwrap_or_else(floatbridge::analysis::paper_seastates_path))?;
-        Ok((bridge, hydro, seas))
+    /// The model (`--model`, `--set`) with the sea states of `--seastates`.
+    pub fn analysis(&self) -> Result<Analysis> {
+        self.model.analysis(self.seastates.as_deref())
     }
 
-    pub fn drag(&self) -> DragOptions {
-        DragOptions { enabled: !self.no_drag, ..Default::default() }
+    /// The paper's responses on the model's frequency grid, the main wave direction offset by
+    /// `offset_deg` \[deg\], drag as `--no-drag` says.
+    pub fn options(&self, offset_deg: f64) -> SeaOptions {
+        let drag = DragOptions { enabled: !self.no_drag, ..Default::default() };
+        SeaOptions { direction_offset_deg: offset_deg, drag, ..Default::default() }
     }
 }
 
@@ -62,13 +61,14 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<()> {
     check_args::finite(args.dir_offset, "--dir-offset")?;
     check_args::output_dir(&args.out)?;
-    let (bridge, hydro, seas) = args.sea.load()?;
+    let analysis = args.sea.analysis()?;
+    let opts = args.sea.options(args.dir_offset);
     let mut stats = tables::stats_table();
     let mut spectra = tables::spectra_table();
     let mut runs = Vec::new();
     for case in &args.cases {
         let t0 = Instant::now();
-        let r = analyse_case(&bridge, &hydro, &seas, case, args.dir_offset, &args.sea.drag())?;
+        let r = analysis.sea_response(case, &opts)?;
         println!(
             "case {case}: {} directions, drag linearisation {} iterations (converged: {}, last change {:.1e}), {:.2} s",
             r.directions.len(),
@@ -126,13 +126,13 @@ pub struct SweepArgs {
 pub fn run_sweep(args: &SweepArgs) -> Result<()> {
     let dirs = floatbridge::model::args::parse_range(&args.dirs, "--dirs", limits::MAX_DIRECTIONS)?;
     check_args::output_dir(&args.out)?;
-    let (bridge, hydro, seas) = args.sea.load()?;
-    let sea = seas.case(&args.case)?;
+    let analysis = args.sea.analysis()?;
+    let main_deg = analysis.sea_state(&args.case)?.direction_deg;
     let t0 = Instant::now();
-    let base = analyse_case(&bridge, &hydro, &seas, &args.case, 0.0, &args.sea.drag())?;
+    let base = analysis.sea_response(&args.case, &args.sea.options(0.0))?;
     let t1 = Instant::now();
-    let offsets: Vec<f64> = dirs.iter().map(|d| d - sea.direction_deg).collect();
-    let stds = sea_response::sweep(&bridge, &hydro, sea, &base, &offsets)?;
+    let offsets: Vec<f64> = dirs.iter().map(|d| d - main_deg).collect();
+    let stds = analysis.sweep(&args.case, &base, &offsets)?;
     let t2 = Instant::now();
     let format = args.format.resolve(dirs.len() * base.responses.len());
     let out = TableOut { dir: args.out.clone(), format, provenance: args.sea.model.provenance()? };

@@ -27,8 +27,7 @@ use crate::numeric::quadrature_weights;
 use crate::statistics::{ResponseStats, linearise_drag};
 use crate::structure::{Bridge, rigid};
 use crate::waves::{
-    DirectionWeight, SeaState, SeaStates, Spreading, intrinsic_frequency, particle_velocity, wave_number,
-    wave_number_in_current,
+    DirectionWeight, SeaState, Spreading, intrinsic_frequency, particle_velocity, wave_number, wave_number_in_current,
 };
 use nalgebra::{DMatrix, DVector, Matrix6, Vector3};
 
@@ -302,22 +301,6 @@ pub fn omega_grid(bridge: &Bridge) -> Vec<f64> {
     let a = &bridge.model().analysis;
     let (lo, hi, n) = (a.omega_range[0], a.omega_range[1], a.n_omega);
     (0..n).map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64).collect()
-}
-
-/// Full analysis of test `case` of `seas` for the paper's standard responses
-/// ([`crate::frequency::response::standard_set`]) on the model's [`omega_grid`], the main wave
-/// direction offset by `offset_deg` \[deg\]: the analysis of `floatbridge stats` and `sweep`.
-pub fn analyse_case(
-    bridge: &Bridge,
-    hydro: &PontoonHydro,
-    seas: &SeaStates,
-    case: &str,
-    offset_deg: f64,
-    drag: &DragOptions,
-) -> Result<SeaResponse> {
-    let sea = seas.case(case)?;
-    let responses = crate::frequency::response::standard_set(bridge);
-    analyse(bridge, hydro, &responses, sea, &omega_grid(bridge), offset_deg, drag)
 }
 
 /// Full analysis of one sea state.
