@@ -7,6 +7,7 @@ use crate::report::output::{CsvTable, fmt_f64};
 use crate::report::table::{Column, TableOut};
 use crate::timedomain::verify::{DecayComparison, RegularComparison, SeaStateComparison};
 use std::f64::consts::SQRT_2;
+use std::path::PathBuf;
 
 const COMPARE_HEADER: [&str; 14] = [
     "case",
@@ -25,8 +26,8 @@ const COMPARE_HEADER: [&str; 14] = [
     "td_tz_s",
 ];
 
-/// `compare.csv` (or `.parquet`, see [`TableOut`]) of a sea-state check.
-pub fn write_sea_comparison(out: &TableOut, case: &str, c: &SeaStateComparison) -> Result<()> {
+/// `compare.csv` (or `.parquet`, see [`TableOut`]) of a sea-state check; returns its path.
+pub fn write_sea_comparison(out: &TableOut, case: &str, c: &SeaStateComparison) -> Result<PathBuf> {
     let mut cmp = CsvTable::new(COMPARE_HEADER);
     for (resp, row) in c.responses.iter().zip(&c.rows) {
         cmp.push_row([
@@ -46,13 +47,18 @@ pub fn write_sea_comparison(out: &TableOut, case: &str, c: &SeaStateComparison) 
             fmt_f64(row.td_tz_s),
         ]);
     }
-    out.write("compare", &cmp, compare_columns(), &TIME_CONVENTIONS)?;
-    Ok(())
+    out.write("compare", &cmp, compare_columns(), &TIME_CONVENTIONS)
 }
 
-/// `regular.csv` (amplitudes and phases) and `compare.csv` (or `.parquet`, see [`TableOut`]) (as stds: amplitude/√2) of a
-/// regular-wave check labelled `label`.
-pub fn write_regular_comparison(out: &TableOut, label: &str, period: f64, c: &RegularComparison) -> Result<()> {
+/// `regular.csv` (amplitudes and phases) and `compare.csv` (as stds: amplitude/√2) (or
+/// `.parquet`, see [`TableOut`]) of a regular-wave check labelled `label`; returns their paths
+/// in that order.
+pub fn write_regular_comparison(
+    out: &TableOut,
+    label: &str,
+    period: f64,
+    c: &RegularComparison,
+) -> Result<[PathBuf; 2]> {
     let mut reg = CsvTable::new([
         "response",
         "position",
@@ -102,20 +108,19 @@ pub fn write_regular_comparison(out: &TableOut, label: &str, period: f64, c: &Re
         Column::float("fd_phase_deg", "deg"),
         Column::float("td_phase_deg", "deg"),
     ];
-    out.write("regular", &reg, regular_columns, &TIME_CONVENTIONS)?;
-    out.write("compare", &cmp, compare_columns(), &TIME_CONVENTIONS)?;
-    Ok(())
+    let regular = out.write("regular", &reg, regular_columns, &TIME_CONVENTIONS)?;
+    Ok([regular, out.write("compare", &cmp, compare_columns(), &TIME_CONVENTIONS)?])
 }
 
 /// `decay.csv` (the record) and `decay_summary.csv` (or `.parquet`, see [`TableOut`]) of a decay
-/// check.
-pub fn write_decay(out: &TableOut, c: &DecayComparison) -> Result<()> {
+/// check; returns their paths in that order.
+pub fn write_decay(out: &TableOut, c: &DecayComparison) -> Result<[PathBuf; 2]> {
     let mut rec = CsvTable::new(["time_s", "amplitude"]);
     for (s, t) in c.record.time.iter().enumerate() {
         rec.push_row([fmt_f64(*t), fmt_f64(c.record.responses[(s, 0)])]);
     }
     let record_columns = vec![Column::float("time_s", "s"), Column::float("amplitude", "(mode)").distinct()];
-    out.write("decay", &rec, record_columns, &TIME_CONVENTIONS)?;
+    let record = out.write("decay", &rec, record_columns, &TIME_CONVENTIONS)?;
     let mut sum = CsvTable::new([
         "label",
         "modal_period_s",
@@ -144,8 +149,7 @@ pub fn write_decay(out: &TableOut, c: &DecayComparison) -> Result<()> {
         Column::float("td_damping_ratio", ""),
         Column::int("cycles"),
     ];
-    out.write("decay_summary", &sum, summary_columns, &TIME_CONVENTIONS)?;
-    Ok(())
+    Ok([record, out.write("decay_summary", &sum, summary_columns, &TIME_CONVENTIONS)?])
 }
 
 /// The columns of `compare.csv` (`z` is missing in Parquet, `NaN` in CSV, for a regular wave).

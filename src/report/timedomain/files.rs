@@ -1,5 +1,6 @@
 //! Every result file of one time-domain check in one call: the records, the comparison tables
-//! and `compare.svg`, in the destination's format; each function returns the paths it wrote.
+//! and `compare.svg`, in the destination's format; each function returns the paths it wrote, as
+//! the writers report them (each table's name is written once, by its writer).
 
 use super::{regular_wave_figure, sea_state_figure, write_compare_figure, write_records};
 use super::{write_decay, write_regular_comparison, write_sea_comparison};
@@ -20,13 +21,11 @@ pub fn write_sea_state(
     series: &[usize],
     welch_segment: f64,
 ) -> Result<Vec<PathBuf>> {
-    let td_spectra = write_records(out, case, &c.responses, &c.simulation, &c.stats, series, welch_segment)?;
-    write_sea_comparison(out, case, c)?;
+    let (td_spectra, records) = write_records(out, case, &c.responses, &c.simulation, &c.stats, series, welch_segment)?;
+    let compare = write_sea_comparison(out, case, c)?;
     let svg = out.dir.join("compare.svg");
     write_compare_figure(&svg, &sea_state_figure(case, drag, c, &td_spectra))?;
-    let mut files: Vec<PathBuf> = ["series", "stats", "spectra", "compare"].map(|t| out.path(t)).into();
-    files.push(svg);
-    Ok(files)
+    Ok(records.into_iter().chain([compare, svg]).collect())
 }
 
 /// The files of a regular-wave check of period `period` \[s\] (labelled `T{period}` in the
@@ -41,18 +40,16 @@ pub fn write_regular_wave(
     welch_segment: f64,
 ) -> Result<Vec<PathBuf>> {
     let label = format!("T{period}");
-    let td_spectra = write_records(out, &label, &c.responses, &c.simulation, &c.stats, series, welch_segment)?;
-    write_regular_comparison(out, &label, period, c)?;
+    let (td_spectra, records) =
+        write_records(out, &label, &c.responses, &c.simulation, &c.stats, series, welch_segment)?;
+    let [regular, compare] = write_regular_comparison(out, &label, period, c)?;
     let svg = out.dir.join("compare.svg");
     write_compare_figure(&svg, &regular_wave_figure(period, c, &td_spectra))?;
-    let mut files: Vec<PathBuf> = ["regular", "series", "stats", "spectra", "compare"].map(|t| out.path(t)).into();
-    files.push(svg);
-    Ok(files)
+    Ok([regular].into_iter().chain(records).chain([compare, svg]).collect())
 }
 
 /// The files of a decay check: `decay` (the record) and `decay_summary`, in `out`'s directory.
 /// Returns their paths in that order.
 pub fn write_decay_check(out: &TableOut, c: &DecayComparison) -> Result<Vec<PathBuf>> {
-    write_decay(out, c)?;
-    Ok(vec![out.path("decay"), out.path("decay_summary")])
+    Ok(write_decay(out, c)?.into())
 }

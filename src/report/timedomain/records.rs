@@ -9,13 +9,15 @@ use crate::report::table::{Column, TableOut};
 use crate::timedomain::bridge::driver::Simulation;
 use crate::timedomain::core::signal::{SeriesStats, welch};
 use std::f64::consts::PI;
+use std::path::PathBuf;
 
 /// Header of the statistics tables (`stats.csv`), shared with `floatbridge stats`.
 pub const STATS_HEADER: [&str; 8] = ["case", "response", "position", "unit", "std", "tz_s", "expected_max", "mean"];
 
 /// Writes, in `out`'s directory and format (`.csv` or `.parquet`), `stats`, `spectra` (Welch, segments of about `welch_segment` s) and
 /// `series` (the responses `series` of `resp`, indices into it, with the wave elevation);
-/// returns the Welch spectra per response.
+/// returns the Welch spectra per response and the paths of `series`, `stats` and `spectra` in
+/// that order.
 pub fn write_records(
     out: &TableOut,
     case: &str,
@@ -24,7 +26,7 @@ pub fn write_records(
     stats: &[SeriesStats],
     series: &[usize],
     welch_segment: f64,
-) -> Result<Vec<Spectrum>> {
+) -> Result<(Vec<Spectrum>, [PathBuf; 3])> {
     let mut st = CsvTable::new(STATS_HEADER);
     for (r, s) in resp.iter().zip(stats) {
         st.push_row([
@@ -38,10 +40,10 @@ pub fn write_records(
             fmt_f64(s.mean),
         ]);
     }
-    out.write("stats", &st, schemas::response_stats(), &TIME_CONVENTIONS)?;
-    let spectra = write_spectra(out, case, resp, sim, welch_segment)?;
-    write_series(out, series, resp, sim)?;
-    Ok(spectra)
+    let stats_path = out.write("stats", &st, schemas::response_stats(), &TIME_CONVENTIONS)?;
+    let (spectra, spectra_path) = write_spectra(out, case, resp, sim, welch_segment)?;
+    let series_path = write_series(out, series, resp, sim)?;
+    Ok((spectra, [series_path, stats_path, spectra_path]))
 }
 
 /// Power-of-two Welch segment nearest `welch_segment` [s] that fits in the record.
@@ -64,7 +66,7 @@ fn write_spectra(
     resp: &[Response],
     sim: &Simulation,
     welch_segment: f64,
-) -> Result<Vec<Spectrum>> {
+) -> Result<(Vec<Spectrum>, PathBuf)> {
     let segment = segment_samples(sim, welch_segment);
     let omega_max = 3.0f64.min(PI / sim.sample_dt);
     let mut sp = CsvTable::new(["case", "response", "position", "omega_rad_s", "density"]);
@@ -76,11 +78,10 @@ fn write_spectra(
         }
         spectra.push((w.omega, w.density));
     }
-    out.write("spectra", &sp, schemas::spectra(), &TIME_CONVENTIONS)?;
-    Ok(spectra)
+    Ok((spectra, out.write("spectra", &sp, schemas::spectra(), &TIME_CONVENTIONS)?))
 }
 
-fn write_series(out: &TableOut, sel: &[usize], resp: &[Response], sim: &Simulation) -> Result<()> {
+fn write_series(out: &TableOut, sel: &[usize], resp: &[Response], sim: &Simulation) -> Result<PathBuf> {
     let header = ["time_s".to_string(), "eta_m".to_string()]
         .into_iter()
         .chain(sel.iter().map(|&i| format!("{}_{}_{}", resp[i].quantity.name(), resp[i].position, resp[i].unit())));
@@ -98,6 +99,5 @@ fn write_series(out: &TableOut, sel: &[usize], resp: &[Response], sim: &Simulati
             sel.iter().zip(t.header().iter().skip(2)).map(|(&i, name)| Column::float(name, resp[i].unit()).distinct()),
         )
         .collect();
-    out.write("series", &t, columns, &TIME_CONVENTIONS)?;
-    Ok(())
+    out.write("series", &t, columns, &TIME_CONVENTIONS)
 }
