@@ -259,7 +259,7 @@ impl TimeDomain<'_> {
     pub fn regular_wave(&self, wave: &RegularWave) -> Result<RegularComparison> {
         let a = self.analysis;
         let cfg = RunConfig { duration: 20.0 * wave.period, ..self.opts.run };
-        self.opts.validate_run(&TimeCheck::Regular(wave.clone()), Some(cfg.duration))?;
+        self.opts.validate_run(&TimeCheck::Regular(*wave), Some(cfg.duration))?;
         let responses = Responses::Standard.resolve(&a.bridge);
         verify::regular_wave(self.models(), &responses, wave, &cfg, None)
     }

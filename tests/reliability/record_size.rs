@@ -22,7 +22,7 @@ fn an_oversized_duration_is_refused_before_the_sea_state_is_simulated() {
     opts.validate_run(&floatbridge::analysis::TimeCheck::SeaState, Some(opts.run.duration)).unwrap();
     // The reduced model is built: only the sea-state check needs the wave record.
     let td = a.time_domain(&opts).expect("the decay and regular-wave checks need no wave record");
-    let e = td.sea_state("532").err().expect("the oversized record was accepted");
+    let e = td.sea_state("532").expect_err("the oversized record was accepted");
     assert!(e.is_user_error(), "{e}");
     assert!(
         matches!(&e, Error::Input { file, field, .. } if file == "wave synthesis" && field == "length/sample_dt"),
