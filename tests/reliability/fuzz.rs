@@ -135,6 +135,7 @@ const KEYS: &[&str] = &[
     "girder.element_length",
     "girder.radius",
     "girder.arc_length",
+    "girder.curvature_centre",
     "girder.sections.0.s_to",
     "girder.sections.9",
     "ends.spring_y",
