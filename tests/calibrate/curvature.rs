@@ -13,18 +13,6 @@ fn template() -> Vec<floatbridge::calibrate::Observation> {
     t
 }
 
-fn summary(r: &floatbridge::calibrate::Report) -> String {
-    format!(
-        "effects {:?}; χ² {:.1} -> {:.1} (n = {}); held out rms {:.4} -> {:.4}",
-        names(r),
-        r.error_before.chi2,
-        r.error_after.chi2,
-        r.error_before.n,
-        r.holdout_before.rms_log,
-        r.holdout_after.rms_log
-    )
-}
-
 #[test]
 fn the_mirrored_arc_is_identified() {
     let s = setup(&["analysis.n_omega=80"]);

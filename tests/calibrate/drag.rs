@@ -14,18 +14,6 @@ fn template() -> Vec<floatbridge::calibrate::Observation> {
     t
 }
 
-fn summary(r: &floatbridge::calibrate::Report) -> String {
-    format!(
-        "effects {:?}; χ² {:.1} -> {:.1} (n = {}); held out rms {:.4} -> {:.4}",
-        names(r),
-        r.error_before.chi2,
-        r.error_after.chi2,
-        r.error_before.n,
-        r.holdout_before.rms_log,
-        r.holdout_after.rms_log
-    )
-}
-
 #[test]
 fn drag_with_moment_arms_is_identified() {
     let s = setup(&["analysis.n_omega=80"]);

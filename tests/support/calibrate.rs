@@ -110,6 +110,19 @@ pub fn found(report: &Report, effect: &str, param: &str) -> (f64, f64) {
     (v, e.uncertainty.get(param).copied().unwrap_or(f64::NAN))
 }
 
+/// One line for a test's log: effects found, χ² before → after, held-out rms log error.
+pub fn summary(r: &Report) -> String {
+    format!(
+        "effects {:?}; χ² {:.1} -> {:.1} (n = {}); held out rms {:.4} -> {:.4}",
+        names(r),
+        r.error_before.chi2,
+        r.error_after.chi2,
+        r.error_before.n,
+        r.holdout_before.rms_log,
+        r.holdout_after.rms_log
+    )
+}
+
 pub fn names(report: &Report) -> Vec<String> {
     report.effects.iter().map(|e| e.name.clone()).collect()
 }
