@@ -19,7 +19,7 @@ pub mod options;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-pub use options::{ModeOptions, RaoOptions, Responses, SeaOptions, TimeCheck, TimeDomainOptions};
+pub use options::{ModeOptions, ProgressCallback, RaoOptions, Responses, SeaOptions, TimeCheck, TimeDomainOptions};
 
 use crate::calibrate::{self, Input, Observation, Report, Setup};
 use crate::error::Result;
@@ -254,33 +254,48 @@ impl TimeDomain<'_> {
     }
 
     /// Steady state in a regular wave against the RAOs of the standard responses; the run lasts
-    /// 20 periods after the lead-in. The wave is validated first (a usage error naming
-    /// `regular.period`, ...; [`TimeDomainOptions::validate_run`]).
+    /// [`TimeDomainOptions::duration`] (default 20 periods) after the lead-in. The wave and the
+    /// duration are validated first (a usage error naming `regular.period`, `run.duration`, ...;
+    /// [`TimeDomainOptions::validate_run`]).
     pub fn regular_wave(&self, wave: &RegularWave) -> Result<RegularComparison> {
         let a = self.analysis;
-        let cfg = RunConfig { duration: 20.0 * wave.period, ..self.opts.run };
-        self.opts.validate_run(&TimeCheck::Regular(*wave), Some(cfg.duration))?;
+        let check = TimeCheck::Regular(*wave);
+        let cfg =
+            RunConfig { duration: self.opts.duration.unwrap_or_else(|| check.default_duration()), ..self.opts.run };
+        self.opts.validate_run(&check, Some(cfg.duration))?;
         let responses = Responses::Standard.resolve(&a.bridge);
-        verify::regular_wave(self.models(), &responses, wave, &cfg, None)
+        self.with_progress(|p| verify::regular_wave(self.models(), &responses, wave, &cfg, p))
     }
 
-    /// Irregular sea state `case` against the spectral analysis of the standard responses.
+    /// Irregular sea state `case` against the spectral analysis of the standard responses, over
+    /// [`TimeDomainOptions::sea_duration`] after the lead-in.
     ///
-    /// The duration of `opts.run` is validated and the wave record (lead-in + duration) checked
-    /// first ([`TimeDomainOptions::check_sea_record`], as `floatbridge time --case` does): an
+    /// The duration is validated and the wave record (lead-in + duration) checked first
+    /// ([`TimeDomainOptions::check_sea_record`], as `floatbridge time --case` does): an
     /// oversized record is refused with an input error before anything is allocated for it.
     pub fn sea_state(&self, case: &str) -> Result<SeaStateComparison> {
         let a = self.analysis;
         let sea = a.sea_state(case)?;
-        self.opts.validate_run(&TimeCheck::SeaState, Some(self.opts.run.duration))?;
+        let cfg = RunConfig { duration: self.opts.sea_duration(), ..self.opts.run };
+        self.opts.validate_run(&TimeCheck::SeaState, Some(cfg.duration))?;
         self.opts.check_sea_record(&a.bridge)?;
         let responses = Responses::Standard.resolve(&a.bridge);
-        verify::sea_state(self.models(), &responses, sea, &self.opts.sea, &self.opts.run, None)
+        self.with_progress(|p| verify::sea_state(self.models(), &responses, sea, &self.opts.sea, &cfg, p))
+    }
+
+    /// Runs `simulate` with the progress callback of the options, if any.
+    fn with_progress<T>(&self, simulate: impl FnOnce(verify::Progress<'_>) -> Result<T>) -> Result<T> {
+        match &self.opts.progress {
+            Some(cb) => simulate(Some(&mut |done, total| cb.report(done, total))),
+            None => simulate(None),
+        }
     }
 
     /// Numerical decay test of mode `key` (label such as `Y2`, or number) against the modal
-    /// analysis.
+    /// analysis, over [`TimeDomainOptions::duration`] (default 30 damped periods of the mode),
+    /// validated first (a usage error naming `run.duration`).
     pub fn decay(&self, key: &str) -> Result<DecayComparison> {
-        verify::decay(self.models(), key, None, self.opts.run.dt)
+        self.opts.validate_run(&TimeCheck::Decay, self.opts.duration)?;
+        verify::decay(self.models(), key, self.opts.duration, self.opts.run.dt)
     }
 }

@@ -2,6 +2,9 @@
 //! reproduces what the CLI does without flags. Units: periods in s, directions in degrees
 //! (propagation, counter-clockwise from global +X), frequencies in rad/s.
 
+use std::fmt;
+use std::sync::Arc;
+
 use crate::error::{Error, Result};
 use crate::frequency::response::{self, Response};
 use crate::statistics::sea_response::DragOptions;
@@ -92,11 +95,41 @@ impl Default for ModeOptions {
 pub struct TimeDomainOptions {
     /// Modal reduction and radiation-memory fit.
     pub reduction: ReductionOptions,
-    /// Time step, lead-in, duration, ramp and output step. The duration is replaced by the
-    /// check's own default where a check says so.
+    /// Time step, lead-in, ramp and output step, and the analysed duration of a sea state
+    /// (3 h by default) when [`Self::duration`] is `None`.
     pub run: RunConfig,
+    /// Analysed duration \[s\] of whichever check runs (after the lead-in); `None`: the check's
+    /// default, `run.duration` for a sea state, 20 wave periods for a regular wave, 30 damped
+    /// periods of the mode for a decay test.
+    pub duration: Option<f64>,
     /// Phases, amplitudes, offset and drag of sea-state simulations.
     pub sea: SeaStateRun,
+    /// Called as the sea-state and regular-wave simulations advance; `None` (the default):
+    /// no progress report.
+    pub progress: Option<ProgressCallback>,
+}
+
+/// A progress report `(done, total)` in time steps of a simulation, called on the simulating
+/// thread (e.g. to move a terminal progress bar).
+#[derive(Clone)]
+pub struct ProgressCallback(Arc<dyn Fn(usize, usize) + Send + Sync>);
+
+impl ProgressCallback {
+    /// Wraps `report(done, total)`.
+    pub fn new(report: impl Fn(usize, usize) + Send + Sync + 'static) -> Self {
+        ProgressCallback(Arc::new(report))
+    }
+
+    /// Reports that `done` of `total` time steps are simulated.
+    pub fn report(&self, done: usize, total: usize) {
+        (self.0)(done, total)
+    }
+}
+
+impl fmt::Debug for ProgressCallback {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("ProgressCallback(..)")
+    }
 }
 
 /// What a time-domain run checks against the frequency domain (the three modes of
@@ -124,13 +157,18 @@ impl TimeCheck {
 }
 
 impl TimeDomainOptions {
+    /// The analysed duration \[s\] of a sea state: [`Self::duration`], else `run.duration`.
+    pub fn sea_duration(&self) -> f64 {
+        self.duration.unwrap_or(self.run.duration)
+    }
+
     /// Refuses, before the expensive reduced model is built, a sea-state wave record of
-    /// `run.lead_in + run.duration` \[s\] (sampled as [`SynthesisOptions::default`] does) for the
+    /// `run.lead_in` + [`Self::sea_duration`] \[s\] (sampled as [`SynthesisOptions::default`] does) for the
     /// pontoons and drag elements of `bridge` that exceeds the limits of
     /// [`check_record_for`] (an input error naming `length/sample_dt`, or
     /// `length/sample_dt/pontoon_type.drag.cells` when the drag strips make it too wide).
     pub fn check_sea_record(&self, bridge: &Bridge) -> Result<()> {
-        check_record_for(bridge, self.run.lead_in + self.run.duration, SynthesisOptions::default().sample_dt)
+        check_record_for(bridge, self.run.lead_in + self.sea_duration(), SynthesisOptions::default().sample_dt)
     }
 
     /// Refuses options a run of `check` cannot use, naming the field (`run.dt`,

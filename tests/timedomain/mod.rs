@@ -6,5 +6,6 @@ mod bridge_cli;
 mod bridge_signal;
 mod coupled;
 mod drag_strips;
+mod front_door;
 mod newmark;
 mod radiation;

@@ -54,18 +54,20 @@ pub fn check_of(args: &Args) -> Result<TimeCheck> {
     }
 }
 
-/// The library's options from the flags.
+/// The library's options from the flags (no progress report: [`super::progress::bar`] adds one).
 pub fn options_of(args: &Args, check: &TimeCheck) -> TimeDomainOptions {
     let duration = args.duration.unwrap_or_else(|| check.default_duration());
     TimeDomainOptions {
         reduction: reduction_options(args),
         run: run_config(args, duration),
+        duration: args.duration,
         sea: SeaStateRun {
             seed: args.seed,
             rayleigh: args.rayleigh,
             direction_offset_deg: args.dir_offset,
             drag: drag_of(args.drag.unwrap_or(DragArg::Nonlinear)),
         },
+        progress: None,
     }
 }
 
