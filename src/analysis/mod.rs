@@ -25,7 +25,7 @@ use crate::calibrate::{self, Input, Observation, Report, Setup};
 use crate::error::Result;
 use crate::frequency::modal::{self, Mode};
 use crate::frequency::response::Response;
-use crate::frequency::solve::{DirectionalTransfer, RaoSolver};
+use crate::frequency::solve::{self, DirectionalTransfer, RaoSolver};
 use crate::hydro::PontoonHydro;
 use crate::model::ModelFile;
 use crate::statistics::sea_response::{self, SeaResponse};
@@ -51,8 +51,9 @@ pub fn paper_seastates_path() -> PathBuf {
 ///
 /// The model file and the FE model are loaded (and validated) when the analysis is opened, and
 /// so is a sea-state file given to [`Self::open_with_seas`]; the pontoons' hydrodynamic databases
-/// ([`Self::hydro`]) and the paper's sea states on first use, so the analyses that do not need
-/// them ([`Self::statics`], [`Self::raos`]) neither read them nor fail on them.
+/// ([`Self::hydro`]) and the paper's sea states on first use, then shared by every analysis
+/// (RAOs, modes, sea responses, time domain); an analysis that needs neither ([`Self::statics`])
+/// neither reads them nor fails on them.
 pub struct Analysis {
     file: ModelFile,
     overrides: Vec<String>,
@@ -154,9 +155,11 @@ impl Analysis {
 
     /// The regular-wave problem of `responses` solved at the wave periods \[s\], ready to give the
     /// RAOs of any directions a few at a time ([`RaoSolver::directions_into`]), so that a caller
-    /// can write each chunk before solving the next; [`Self::raos`] in one go.
-    pub fn rao_solver(&self, responses: &[Response], periods: &[f64]) -> Result<RaoSolver> {
-        RaoSolver::new(&self.bridge, responses, periods)
+    /// can write each chunk before solving the next; [`Self::raos`] in one go. The periods are
+    /// checked before the hydrodynamic databases are read.
+    pub fn rao_solver(&self, responses: &[Response], periods: &[f64]) -> Result<RaoSolver<'_>> {
+        solve::check_periods(periods)?;
+        RaoSolver::with_hydro(&self.bridge, self.hydro()?, responses, periods)
     }
 
     /// Response spectra and statistics in sea state `case`, with linearised drag.
@@ -184,7 +187,7 @@ impl Analysis {
 
     /// Natural modes with frequency-dependent added mass, labels, damping and damped poles.
     pub fn modes(&self, opts: &ModeOptions) -> Result<Vec<Mode>> {
-        modal::analyse_bridge(&self.bridge, opts.n_modes, opts.frequency_dependent)
+        modal::analyse_bridge_with(&self.bridge, self.hydro()?, opts.n_modes, opts.frequency_dependent)
     }
 
     /// Static point loads, e.g. `"Pos3:FZ=-6396"` (see [`statics::parse_load`]), with the

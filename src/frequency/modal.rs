@@ -483,13 +483,25 @@ fn damped_pole(
     Ok((2.0 * PI / wd, zeta))
 }
 
-/// Modal analysis of a built bridge with its pontoons' hydrodynamic databases.
+/// Modal analysis of a built bridge with its pontoons' hydrodynamic databases, read here; see
+/// [`analyse_bridge_with`] for a caller that already holds them.
 pub fn analyse_bridge(bridge: &Bridge, n_modes: usize, frequency_dependent: bool) -> Result<Vec<Mode>> {
-    let hydro = crate::hydro::PontoonHydro::load(bridge)?;
+    analyse_bridge_with(bridge, &crate::hydro::PontoonHydro::load(bridge)?, n_modes, frequency_dependent)
+}
+
+/// Modal analysis of a built bridge with the hydrodynamics `hydro` of its pontoons (as
+/// [`crate::hydro::PontoonHydro::load`] gives them): the first `n_modes` modes in period order,
+/// with the added mass at each mode's own frequency (`frequency_dependent`) or A∞.
+pub fn analyse_bridge_with(
+    bridge: &Bridge,
+    hydro: &crate::hydro::PontoonHydro,
+    n_modes: usize,
+    frequency_dependent: bool,
+) -> Result<Vec<Mode>> {
     let rad = |w: f64| hydro.radiation(w).map(|r| (r.added_mass, r.damping));
     let att = HydroAttachment { nodes: hydro.nodes.clone(), radiation: &rad, a_inf: hydro.added_mass_inf() };
     let mut modes = analyse(bridge, &att, &ModalOptions { n_modes, frequency_dependent, ..Default::default() })?;
-    let sys = crate::frequency::solve::System { bridge, hydro: &hydro, responses: &[], extra_damping: None };
+    let sys = crate::frequency::solve::System { bridge, hydro, responses: &[], extra_damping: None };
     for m in &mut modes {
         m.forced_peak_period = sys.forced_peak_period(&m.shape, m.omega)?;
     }

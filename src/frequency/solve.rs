@@ -18,6 +18,7 @@ use crate::numeric::dense;
 use crate::structure::Bridge;
 use nalgebra::{DMatrix, DVector, Matrix6};
 use rayon::prelude::*;
+use std::borrow::Cow;
 
 /// Everything a frequency-domain solve needs.
 pub struct System<'a> {
@@ -389,21 +390,51 @@ pub fn raos(bridge: &Bridge, responses: &[Response], periods: &[f64], dirs_deg: 
 /// any set of wave directions: a command can then produce a few directions at a time and write
 /// them before the next, so its memory does not grow with the number of directions. Each
 /// direction's values are the same whichever set it is computed in.
-pub struct RaoSolver {
-    hydro: PontoonHydro,
+///
+/// It borrows the pontoon hydrodynamics it is given ([`Self::with_hydro`]) or owns those it read
+/// ([`Self::new`], `RaoSolver<'static>`).
+pub struct RaoSolver<'a> {
+    hydro: Cow<'a, PontoonHydro>,
     tf: TransferFunctions,
     offset_deg: f64,
     depth: crate::waves::Depth,
     g: f64,
 }
 
-impl RaoSolver {
-    /// Solves the unit-force problems at the periods \[s\] (any order; stored by ascending ω).
+impl RaoSolver<'static> {
+    /// Solves the unit-force problems at the periods \[s\] (any order; stored by ascending ω),
+    /// with the pontoon hydrodynamics read from their databases; [`RaoSolver::with_hydro`] for a
+    /// caller that already holds them.
     pub fn new(bridge: &Bridge, responses: &[Response], periods: &[f64]) -> Result<Self> {
-        if periods.iter().any(|&t| !(t > 0.0 && t.is_finite())) {
-            return Err(Error::Usage("periods must be positive".into()));
-        }
+        check_periods(periods)?;
         let hydro = PontoonHydro::load(bridge)?;
+        RaoSolver::solve(bridge, Cow::Owned(hydro), responses, periods)
+    }
+}
+
+/// Refuses wave periods \[s\] that are not finite numbers > 0 (a usage error).
+pub fn check_periods(periods: &[f64]) -> Result<()> {
+    if periods.iter().any(|&t| !(t > 0.0 && t.is_finite())) {
+        return Err(Error::Usage("periods must be positive".into()));
+    }
+    Ok(())
+}
+
+impl<'a> RaoSolver<'a> {
+    /// Solves the unit-force problems at the periods \[s\] (any order; stored by ascending ω)
+    /// with the hydrodynamics `hydro` of the bridge's pontoons (as [`PontoonHydro::load`] gives
+    /// them), which the solver borrows.
+    pub fn with_hydro(
+        bridge: &Bridge,
+        hydro: &'a PontoonHydro,
+        responses: &[Response],
+        periods: &[f64],
+    ) -> Result<Self> {
+        check_periods(periods)?;
+        RaoSolver::solve(bridge, Cow::Borrowed(hydro), responses, periods)
+    }
+
+    fn solve(bridge: &Bridge, hydro: Cow<'a, PontoonHydro>, responses: &[Response], periods: &[f64]) -> Result<Self> {
         let mut omegas: Vec<f64> = periods.iter().map(|t| 2.0 * std::f64::consts::PI / t).collect();
         omegas.sort_by(f64::total_cmp);
         check_frequencies(&hydro, &omegas)?;

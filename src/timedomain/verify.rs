@@ -331,7 +331,7 @@ pub fn decay(m: Models, key: &str, duration: Option<f64>, dt: f64) -> Result<Dec
     let top = 0.9 * hydro.omega_range().1;
     let n_modes = model.omegas[..model.n_eigenmodes].iter().filter(|w| **w < top).count().clamp(1, 30);
     let t = Instant::now();
-    let modes = modal::analyse_bridge(bridge, n_modes, true)?;
+    let modes = modal::analyse_bridge_with(bridge, hydro, n_modes, true)?;
     let mode = driver::find_mode(&modes, key)?.clone();
     let modal_s = t.elapsed().as_secs_f64();
     let duration = duration.unwrap_or(30.0 * mode.damped_period);

@@ -27,11 +27,11 @@ const PERIODS: [f64; 4] = [4.0, 6.5, 9.0, 14.0];
 const DIRS: [f64; 5] = [-90.0, -67.5, 0.0, 33.3, 180.0];
 
 /// The reduced case: standard responses, four periods, five directions.
-fn reduced() -> (Vec<response::Response>, DirectionalTransfer, RaoSolver) {
+fn reduced() -> (Vec<response::Response>, DirectionalTransfer, RaoSolver<'static>) {
     reduced_with(&DIRS)
 }
 
-fn reduced_with(dirs: &[f64]) -> (Vec<response::Response>, DirectionalTransfer, RaoSolver) {
+fn reduced_with(dirs: &[f64]) -> (Vec<response::Response>, DirectionalTransfer, RaoSolver<'static>) {
     let bridge = common::default_bridge(&[]);
     let resp = response::standard_set(&bridge);
     let rao = solve::raos(&bridge, &resp, &PERIODS, dirs).unwrap();
