@@ -3,18 +3,13 @@
 
 use super::ValidationArgs;
 use floatbridge::Result;
-use floatbridge::frequency::modal;
-use floatbridge::frequency::response;
-use floatbridge::frequency::solve::{self};
-use floatbridge::hydro::PontoonHydro;
+use floatbridge::analysis::{Analysis, ModeOptions, RaoOptions, SeaOptions};
 use floatbridge::report::figures;
 use floatbridge::report::output::write_text_atomic;
 use floatbridge::report::paper::{self, Table5Row, Table6Row, Table8Row};
 use floatbridge::report::reproduce as report;
 use floatbridge::report::sea_response::{stats_rows, stats_table};
-use floatbridge::statistics::sea_response::{self, DragOptions, SeaResponse};
-use floatbridge::structure::Bridge;
-use floatbridge::waves::SeaStates;
+use floatbridge::statistics::sea_response::SeaResponse;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -35,61 +30,51 @@ fn step(name: &str, t0: Instant) {
 
 pub fn run(args: &Args) -> Result<()> {
     let t0 = Instant::now();
-    let file = args.common.model.load()?;
-    let bridge = Bridge::build(&file)?;
+    let nominal = args.common.model.analysis(args.common.seastates.as_deref())?;
+    let (file, bridge) = (nominal.model(), nominal.bridge());
     let paper = args
         .common
         .paper
         .clone()
         .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/validation/paper")));
-    let seas =
-        SeaStates::load(args.common.seastates.clone().unwrap_or_else(floatbridge::analysis::paper_seastates_path))?;
-    let hydro = PontoonHydro::load(&bridge)?;
+    let seas = nominal.seastates()?;
+    let hydro = nominal.hydro()?;
     let out = &args.out;
     let val = &args.common.validation;
 
     // Layout and statics.
     write_text_atomic(&val.join("layout.md"), &report::layout_md(&file.path, &args.common.model.set)?)?;
-    write_text_atomic(&val.join("static.md"), &report::static_md(&bridge)?)?;
+    write_text_atomic(&val.join("static.md"), &report::static_md(bridge)?)?;
     step("layout and static tests", t0);
 
     // Modes.
-    let m100 = modal::analyse_bridge(&bridge, 16, true)?;
-    let b116 = Bridge::build(&floatbridge::model::ModelFile::load(
-        &file.path,
-        &[args.common.model.set.clone(), vec!["girder.f_ei=1.16".into()]].concat(),
-    )?)?;
-    let m116 = modal::analyse_bridge(&b116, 16, true)?;
-    let bcpl = Bridge::build(&floatbridge::model::ModelFile::load(
-        &file.path,
-        &[args.common.model.set.clone(), vec!["hydrodynamics.interaction=true".into()]].concat(),
-    )?)?;
-    let mcpl = modal::analyse_bridge(&bcpl, 12, true)?;
+    let modes = |n_modes| ModeOptions { n_modes, frequency_dependent: true };
+    let variant = |set: &str| Analysis::open(&file.path, &[args.common.model.set.clone(), vec![set.into()]].concat());
+    let m100 = nominal.modes(&modes(16))?;
+    let m116 = variant("girder.f_ei=1.16")?.modes(&modes(16))?;
+    let mcpl = variant("hydrodynamics.interaction=true")?.modes(&modes(12))?;
     super::modes::write_csv(&m100, &out.join("modes/modes.csv"))?;
     super::modes::write_csv(&m116, &out.join("modes/modes_fei116.csv"))?;
-    figures::mode_shapes_figure(&bridge, &m100[..m100.len().min(12)]).write_svg(&out.join("modes/modes.svg"))?;
+    figures::mode_shapes_figure(bridge, &m100[..m100.len().min(12)]).write_svg(&out.join("modes/modes.svg"))?;
     let t5: Vec<Table5Row> = paper::read_csv(&paper.join("table5_modes.csv"))?;
-    let mut modes_text = report::modes_md(&t5, &m100, &m116, &mcpl, &hydro, &bridge)?;
-    modes_text += &report::peaks_md(&file.path, &args.common.model.set, &seas)?;
+    let mut modes_text = report::modes_md(&t5, &m100, &m116, &mcpl, hydro, bridge)?;
+    modes_text += &report::peaks_md(&file.path, &args.common.model.set, seas)?;
     write_text_atomic(&val.join("modes.md"), &modes_text)?;
     step("modal analyses (f_EI 1.00, 1.16, coupled database)", t0);
 
     // RAOs.
-    let resp = response::standard_set(&bridge);
     let periods =
         floatbridge::model::args::parse_range("3:16:0.05", "periods", floatbridge::model::limits::MAX_PERIODS)?;
-    let dirs = [-90.0, -89.5, -67.5];
-    let rao = solve::raos(&bridge, &resp, &periods, &dirs)?;
-    super::rao::table(&resp, &rao).write(&out.join("rao/rao.csv"))?;
-    figures::rao_figure(&resp, &rao, &[]).write_svg(&out.join("rao/rao.svg"))?;
+    let raos =
+        nominal.raos(&RaoOptions { periods, directions_deg: vec![-90.0, -89.5, -67.5], ..Default::default() })?;
+    super::rao::table(&raos.responses, &raos.transfer).write(&out.join("rao/rao.csv"))?;
+    figures::rao_figure(&raos.responses, &raos.transfer, &[]).write_svg(&out.join("rao/rao.svg"))?;
     step("RAOs at -90, -89.5, -67.5 deg", t0);
 
     // Irregular waves.
-    let drag = DragOptions::default();
-    let omegas = sea_response::omega_grid(&bridge);
     let run = |case: &str, dir: f64| -> Result<SeaResponse> {
-        let sea = seas.case(case)?;
-        sea_response::analyse(&bridge, &hydro, &resp, sea, &omegas, dir - sea.direction_deg, &drag)
+        let offset = dir - nominal.sea_state(case)?.direction_deg;
+        nominal.sea_response(case, &SeaOptions { direction_offset_deg: offset, ..Default::default() })
     };
     let mut results: Vec<(String, f64, SeaResponse)> = Vec::new();
     for (case, dir) in [
@@ -142,7 +127,7 @@ pub fn run(args: &Args) -> Result<()> {
         [hs("530")?, hs("533")?],
     );
     write_text_atomic(&val.join("table6.md"), &md)?;
-    write_text_atomic(&val.join("blind.md"), &report::blind_md(&results, &seas)?)?;
+    write_text_atomic(&val.join("blind.md"), &report::blind_md(&results, seas)?)?;
     step("validation tables", t0);
 
     // Inter-pontoon interaction (issue 12): the scattering model against the direct BEM reference.
@@ -151,7 +136,7 @@ pub fn run(args: &Args) -> Result<()> {
             model: &file.path,
             overrides: &args.common.model.set,
             paper: &paper,
-            seastates: &seas,
+            seastates: seas,
             data: &PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/inputs/hydro/interaction")),
         },
     )?;
@@ -164,13 +149,7 @@ pub fn run(args: &Args) -> Result<()> {
         floatbridge::model::args::parse_range("-95:-85:0.1", "dirs", floatbridge::model::limits::MAX_DIRECTIONS)?;
     let base = get("532", -90.0);
     let ts = Instant::now();
-    let stds = sea_response::sweep(
-        &bridge,
-        &hydro,
-        sea,
-        base,
-        &sdirs.iter().map(|d| d - sea.direction_deg).collect::<Vec<_>>(),
-    )?;
+    let stds = nominal.sweep("532", base, &sdirs.iter().map(|d| d - sea.direction_deg).collect::<Vec<_>>())?;
     let sweep_s = ts.elapsed().as_secs_f64();
     let mut t =
         floatbridge::report::output::CsvTable::new(["case", "direction_deg", "response", "position", "unit", "std"]);
