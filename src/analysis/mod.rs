@@ -19,13 +19,13 @@ pub mod options;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-pub use options::{ModeOptions, RaoOptions, Responses, SeaOptions, TimeCheck, TimeDomainOptions};
+pub use options::{ModeOptions, ProgressCallback, RaoOptions, Responses, SeaOptions, TimeCheck, TimeDomainOptions};
 
 use crate::calibrate::{self, Input, Observation, Report, Setup};
 use crate::error::Result;
 use crate::frequency::modal::{self, Mode};
 use crate::frequency::response::Response;
-use crate::frequency::solve::{DirectionalTransfer, RaoSolver};
+use crate::frequency::solve::{self, DirectionalTransfer, RaoSolver};
 use crate::hydro::PontoonHydro;
 use crate::model::ModelFile;
 use crate::statistics::sea_response::{self, SeaResponse};
@@ -51,8 +51,9 @@ pub fn paper_seastates_path() -> PathBuf {
 ///
 /// The model file and the FE model are loaded (and validated) when the analysis is opened, and
 /// so is a sea-state file given to [`Self::open_with_seas`]; the pontoons' hydrodynamic databases
-/// ([`Self::hydro`]) and the paper's sea states on first use, so the analyses that do not need
-/// them ([`Self::statics`], [`Self::raos`]) neither read them nor fail on them.
+/// ([`Self::hydro`]) and the paper's sea states on first use, then shared by every analysis
+/// (RAOs, modes, sea responses, time domain); an analysis that needs neither ([`Self::statics`])
+/// neither reads them nor fails on them.
 pub struct Analysis {
     file: ModelFile,
     overrides: Vec<String>,
@@ -154,9 +155,11 @@ impl Analysis {
 
     /// The regular-wave problem of `responses` solved at the wave periods \[s\], ready to give the
     /// RAOs of any directions a few at a time ([`RaoSolver::directions_into`]), so that a caller
-    /// can write each chunk before solving the next; [`Self::raos`] in one go.
-    pub fn rao_solver(&self, responses: &[Response], periods: &[f64]) -> Result<RaoSolver> {
-        RaoSolver::new(&self.bridge, responses, periods)
+    /// can write each chunk before solving the next; [`Self::raos`] in one go. The periods are
+    /// checked before the hydrodynamic databases are read.
+    pub fn rao_solver(&self, responses: &[Response], periods: &[f64]) -> Result<RaoSolver<'_>> {
+        solve::check_periods(periods)?;
+        RaoSolver::with_hydro(&self.bridge, self.hydro()?, responses, periods)
     }
 
     /// Response spectra and statistics in sea state `case`, with linearised drag.
@@ -184,7 +187,7 @@ impl Analysis {
 
     /// Natural modes with frequency-dependent added mass, labels, damping and damped poles.
     pub fn modes(&self, opts: &ModeOptions) -> Result<Vec<Mode>> {
-        modal::analyse_bridge(&self.bridge, opts.n_modes, opts.frequency_dependent)
+        modal::analyse_bridge_with(&self.bridge, self.hydro()?, opts.n_modes, opts.frequency_dependent)
     }
 
     /// Static point loads, e.g. `"Pos3:FZ=-6396"` (see [`statics::parse_load`]), with the
@@ -254,33 +257,48 @@ impl TimeDomain<'_> {
     }
 
     /// Steady state in a regular wave against the RAOs of the standard responses; the run lasts
-    /// 20 periods after the lead-in. The wave is validated first (a usage error naming
-    /// `regular.period`, ...; [`TimeDomainOptions::validate_run`]).
+    /// [`TimeDomainOptions::duration`] (default 20 periods) after the lead-in. The wave and the
+    /// duration are validated first (a usage error naming `regular.period`, `run.duration`, ...;
+    /// [`TimeDomainOptions::validate_run`]).
     pub fn regular_wave(&self, wave: &RegularWave) -> Result<RegularComparison> {
         let a = self.analysis;
-        let cfg = RunConfig { duration: 20.0 * wave.period, ..self.opts.run };
-        self.opts.validate_run(&TimeCheck::Regular(*wave), Some(cfg.duration))?;
+        let check = TimeCheck::Regular(*wave);
+        let cfg =
+            RunConfig { duration: self.opts.duration.unwrap_or_else(|| check.default_duration()), ..self.opts.run };
+        self.opts.validate_run(&check, Some(cfg.duration))?;
         let responses = Responses::Standard.resolve(&a.bridge);
-        verify::regular_wave(self.models(), &responses, wave, &cfg, None)
+        self.with_progress(|p| verify::regular_wave(self.models(), &responses, wave, &cfg, p))
     }
 
-    /// Irregular sea state `case` against the spectral analysis of the standard responses.
+    /// Irregular sea state `case` against the spectral analysis of the standard responses, over
+    /// [`TimeDomainOptions::sea_duration`] after the lead-in.
     ///
-    /// The duration of `opts.run` is validated and the wave record (lead-in + duration) checked
-    /// first ([`TimeDomainOptions::check_sea_record`], as `floatbridge time --case` does): an
+    /// The duration is validated and the wave record (lead-in + duration) checked first
+    /// ([`TimeDomainOptions::check_sea_record`], as `floatbridge time --case` does): an
     /// oversized record is refused with an input error before anything is allocated for it.
     pub fn sea_state(&self, case: &str) -> Result<SeaStateComparison> {
         let a = self.analysis;
         let sea = a.sea_state(case)?;
-        self.opts.validate_run(&TimeCheck::SeaState, Some(self.opts.run.duration))?;
+        let cfg = RunConfig { duration: self.opts.sea_duration(), ..self.opts.run };
+        self.opts.validate_run(&TimeCheck::SeaState, Some(cfg.duration))?;
         self.opts.check_sea_record(&a.bridge)?;
         let responses = Responses::Standard.resolve(&a.bridge);
-        verify::sea_state(self.models(), &responses, sea, &self.opts.sea, &self.opts.run, None)
+        self.with_progress(|p| verify::sea_state(self.models(), &responses, sea, &self.opts.sea, &cfg, p))
+    }
+
+    /// Runs `simulate` with the progress callback of the options, if any.
+    fn with_progress<T>(&self, simulate: impl FnOnce(verify::Progress<'_>) -> Result<T>) -> Result<T> {
+        match &self.opts.progress {
+            Some(cb) => simulate(Some(&mut |done, total| cb.report(done, total))),
+            None => simulate(None),
+        }
     }
 
     /// Numerical decay test of mode `key` (label such as `Y2`, or number) against the modal
-    /// analysis.
+    /// analysis, over [`TimeDomainOptions::duration`] (default 30 damped periods of the mode),
+    /// validated first (a usage error naming `run.duration`).
     pub fn decay(&self, key: &str) -> Result<DecayComparison> {
-        verify::decay(self.models(), key, None, self.opts.run.dt)
+        self.opts.validate_run(&TimeCheck::Decay, self.opts.duration)?;
+        verify::decay(self.models(), key, self.opts.duration, self.opts.run.dt)
     }
 }
