@@ -107,14 +107,19 @@ fn huge_sizes_are_refused_with_the_limit_named() {
 
 #[test]
 fn a_closed_stdout_ends_the_run_quietly() {
-    // `floatbridge layout | head -0`: the reader is gone before the first line is printed.
+    // `floatbridge layout | head -0`: the reader is gone before the first line is printed. The
+    // read end is closed before the child is spawned: with `Stdio::piped()` and the parent's
+    // copy dropped afterwards, a child that another test thread forks at that moment holds a
+    // copy of the read end until it execs, and a short output then fits into the pipe unread
+    // (exit 0 instead of SIGPIPE: seen under load).
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
     let mut child = Command::new(env!("CARGO_BIN_EXE_floatbridge"))
         .args(["layout"])
-        .stdout(Stdio::piped())
+        .stdout(Stdio::from(writer))
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    drop(child.stdout.take());
     let t = Instant::now();
     let status = loop {
         if let Some(s) = child.try_wait().unwrap() {
