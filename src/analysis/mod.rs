@@ -148,8 +148,8 @@ impl Analysis {
     /// Regular-wave transfer functions (no drag: its linearisation depends on the sea state).
     pub fn raos(&self, opts: &RaoOptions) -> Result<Raos> {
         let responses = opts.responses.resolve(&self.bridge);
-        let mut transfer = DirectionalTransfer::default();
-        self.rao_solver(&responses, &opts.periods)?.directions_into(&opts.directions_deg, &mut transfer)?;
+        solve::check_periods(&opts.periods)?;
+        let transfer = solve::raos_with(&self.bridge, self.hydro()?, &responses, &opts.periods, &opts.directions_deg)?;
         Ok(Raos { responses, transfer })
     }
 

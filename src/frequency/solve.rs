@@ -378,11 +378,24 @@ pub fn check_frequencies(hydro: &PontoonHydro, omegas: &[f64]) -> Result<()> {
 }
 
 /// RAOs of `responses` at wave periods `periods` \[s\] for directions `dirs_deg` \[deg\] (the model's
-/// direction offset added), without current.
+/// direction offset added), without current; the pontoon hydrodynamics are read from their
+/// databases ([`raos_with`] for a caller that already holds them).
 pub fn raos(bridge: &Bridge, responses: &[Response], periods: &[f64], dirs_deg: &[f64]) -> Result<DirectionalTransfer> {
-    let solver = RaoSolver::new(bridge, responses, periods)?;
+    check_periods(periods)?;
+    raos_with(bridge, &PontoonHydro::load(bridge)?, responses, periods, dirs_deg)
+}
+
+/// [`raos`] with the hydrodynamics `hydro` of the bridge's pontoons (as [`PontoonHydro::load`]
+/// gives them).
+pub fn raos_with(
+    bridge: &Bridge,
+    hydro: &PontoonHydro,
+    responses: &[Response],
+    periods: &[f64],
+    dirs_deg: &[f64],
+) -> Result<DirectionalTransfer> {
     let mut out = DirectionalTransfer::default();
-    solver.directions_into(dirs_deg, &mut out)?;
+    RaoSolver::with_hydro(bridge, hydro, responses, periods)?.directions_into(dirs_deg, &mut out)?;
     Ok(out)
 }
 

@@ -139,7 +139,7 @@ pub fn regular_wave(
     let k_only = stiffness_only(responses);
     let n_r = k_only.len();
     let both: Vec<Response> = k_only.iter().chain(responses).cloned().collect();
-    let rao = solve::raos(bridge, &both, &[wave.period], &[wave.direction_deg])?;
+    let rao = solve::raos_with(bridge, hydro, &both, &[wave.period], &[wave.direction_deg])?;
     let omega = 2.0 * PI / wave.period;
     let theta = (wave.direction_deg + bridge.model().analysis.direction_offset).to_radians();
     let waves = WaveRecord::regular(model, bridge, hydro, omega, wave.amplitude, theta)?;
