@@ -4,7 +4,7 @@
 //! the damped poles of the frequency-dependent system.
 //!
 //! Method. (1) Modes with A∞ (or A at `start_omega`) from the dense generalised symmetric
-//! eigenproblem (Cholesky of the mass, faer's self-adjoint eigensolver). (2) For each mode, the
+//! eigenproblem (Cholesky of the mass, symmetric QR: [`crate::numeric::eigen`]). (2) For each mode, the
 //! Ritz problem in the span of the first `basis` modes is re-solved with A(ω_n) until ω_n changes
 //! less than `tol`, following the mode by its modal assurance criterion. (3) One full-size solve
 //! with the converged A(ω_n) confirms the period. (4) Damped poles: the quadratic eigenproblem
@@ -12,10 +12,10 @@
 //! pole (tabulated coefficients cannot be evaluated at complex frequency), iterated to a fixed
 //! point; the damped period is 2π/Im λ and the damping ratio −Re λ/|λ|.
 
+use crate::C64;
 use crate::error::{Error, Result};
 use crate::numeric::blocktri::BlockTridiag;
 use crate::structure::Bridge;
-use faer::{Mat, Side};
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 
@@ -159,29 +159,13 @@ impl FreeSystem {
     }
 }
 
-fn to_faer(a: &DMatrix<f64>) -> Mat<f64> {
-    Mat::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)])
-}
+use crate::numeric::eigen::{self, generalized_symmetric};
 
-/// Generalised symmetric eigenproblem K φ = λ M φ; returns (λ ascending, mass-normalised φ).
-pub fn generalized_symmetric(k: &DMatrix<f64>, m: &DMatrix<f64>) -> Result<(Vec<f64>, DMatrix<f64>)> {
-    let n = k.nrows();
-    let mf = to_faer(&((m + m.transpose()) * 0.5));
-    let llt = mf.llt(Side::Lower).map_err(|_| Error::Numerical("mass matrix is not positive definite".into()))?;
-    let l = llt.L().to_owned();
-    // C = L⁻¹ K L⁻ᵀ.
-    let mut x = to_faer(&((k + k.transpose()) * 0.5));
-    l.solve_lower_triangular_in_place(x.as_mut());
-    let mut c = x.transpose().to_owned();
-    l.solve_lower_triangular_in_place(c.as_mut());
-    let c = Mat::from_fn(n, n, |i, j| 0.5 * (c[(i, j)] + c[(j, i)]));
-    let evd = c.self_adjoint_eigen(Side::Lower).map_err(|_| Error::Numerical("eigensolver did not converge".into()))?;
-    let lam: Vec<f64> = (0..n).map(|i| evd.S().column_vector()[i]).collect();
-    // φ = L⁻ᵀ y.
-    let mut y = evd.U().to_owned();
-    l.transpose().solve_upper_triangular_in_place(y.as_mut());
-    Ok((lam, DMatrix::from_fn(n, n, |i, j| y[(i, j)])))
-}
+/// Poles whose modulus |λ| lies outside [ω/POLE_BAND, ω·POLE_BAND] of a mode's undamped ω are
+/// not candidates for its damped pole. |λ| is the undamped frequency of a pole for any damping
+/// ratio (single degree of freedom); the factor 3 leaves room for the added mass changing with
+/// frequency, and the bound only saves computing eigenvectors of far poles.
+const POLE_BAND: f64 = 3.0;
 
 /// Runs the modal analysis.
 pub fn analyse(bridge: &Bridge, hydro: &HydroAttachment, opts: &ModalOptions) -> Result<Vec<Mode>> {
@@ -361,8 +345,9 @@ fn iterate_mode(
     Ok((w, q, 260 + steps))
 }
 
-/// Confirms the Ritz result with one full-size eigen solve at the converged added mass and
-/// returns (ω, φ) of the full-size mode that best matches the Ritz vector.
+/// Confirms the Ritz result on the full-size system at the converged added mass and returns
+/// (ω, φ) of the full-size mode nearest the Ritz pair: inverse iteration with the fixed shift
+/// σ = ω² of the Ritz value, see [`crate::numeric::eigen::nearest_generalized_symmetric`].
 fn refine_full(
     sys: &FreeSystem,
     m_full: &DMatrix<f64>,
@@ -373,12 +358,8 @@ fn refine_full(
     if !enabled {
         return Ok((omega, ritz.clone()));
     }
-    let (lam, vecs) = generalized_symmetric(&sys.k, m_full)?;
-    // The modes are mass-normalised, so the MAC with the Ritz vector is (φᵢᵀ M r)² up to a
-    // common factor.
-    let proj = vecs.transpose() * (m_full * ritz);
-    let best = (0..lam.len()).max_by(|&i, &j| proj[i].abs().total_cmp(&proj[j].abs())).unwrap_or(0);
-    Ok((lam[best].max(0.0).sqrt(), vecs.column(best).into_owned()))
+    let (lam, phi) = crate::numeric::eigen::nearest_generalized_symmetric(&sys.k, m_full, omega * omega, ritz)?;
+    Ok((lam.max(0.0).sqrt(), phi))
 }
 
 /// Energy fractions (diagonal mass terms) in Y, Z and RX and the dominant one.
@@ -447,25 +428,22 @@ fn damped_pole(
         s.view_mut((0, n), (n, n)).copy_from(&DMatrix::identity(n, n));
         s.view_mut((n, 0), (n, n)).copy_from(&(-&minv * k_r));
         s.view_mut((n, n), (n, n)).copy_from(&(-&minv * &c));
-        let evd = to_faer(&s).eigen().map_err(|_| Error::Numerical("pole eigensolver failed".into()))?;
-        let vals = evd.S().column_vector();
-        let vecs = evd.U();
-        // The pole whose displacement part best matches the mode.
+        // The pole whose displacement part best matches the mode, among the poles near the
+        // undamped frequency (see POLE_BAND).
         let mut best = None;
         let mut best_score = -1.0;
-        for j in 0..2 * n {
-            let l = vals[j];
-            if l.im <= 0.0 {
+        for l in eigen::oscillatory_eigenvalues(&s)? {
+            if l.norm() > POLE_BAND * omega || l.norm() < omega / POLE_BAND {
                 continue;
             }
-            let mut dot = num_complex::Complex64::new(0.0, 0.0);
-            let mut nv = 0.0;
+            // Displacement part of the eigenvector: the null vector of λ²M + λC + K.
+            let pencil = m.map(|x| l * l * x) + c.map(|x| l * x) + k_r.map(|x| C64::new(x, 0.0));
+            let q = eigen::null_vector(&pencil, l.norm_sqr() * m.norm() + l.norm() * c.norm() + k_r.norm())?;
+            let mut dot = C64::new(0.0, 0.0);
             for i in 0..n {
-                let v = vecs[(i, j)];
-                dot += v * target[i];
-                nv += v.norm_sqr();
+                dot += q[i] * target[i];
             }
-            let score = dot.norm_sqr() / nv.max(f64::MIN_POSITIVE);
+            let score = dot.norm_sqr();
             if score > best_score {
                 best_score = score;
                 best = Some(l);

@@ -10,7 +10,6 @@ use crate::hydro::interaction::{self, ArrayBody, ArraySolution, FarField};
 use crate::hydro::{HeadingWeights, HydroDatabase, WamitConvention};
 use crate::model::Interaction;
 #[cfg(target_arch = "x86_64")]
-use crate::numeric::blocktri::has_avx2_fma;
 use crate::structure::Bridge;
 use crate::waves::phase::cis;
 use nalgebra::{DMatrix, DVector, Matrix6};
@@ -441,12 +440,11 @@ impl PontoonExcitation<'_> {
     }
 
     fn fill_isolated(&self, plan: &DirectionPlan, k: &[f64], out: &mut DMatrix<C64>) {
-        #[cfg(target_arch = "x86_64")]
-        if has_avx2_fma() {
-            // SAFETY: the CPU supports the features the function is compiled for (checked above).
-            return unsafe { self.fill_avx2(plan, k, out) };
-        }
-        self.fill_kernel(plan, k, out);
+        crate::numeric::simd::vectorize(
+            crate::numeric::simd::Level::Avx2,
+            #[inline(always)]
+            || self.fill_kernel(plan, k, out),
+        );
     }
 
     /// Adds the scattering model's interaction excitation (e^{−iωt} → e^{+iωt}: conjugate; SI →
@@ -480,13 +478,6 @@ impl PontoonExcitation<'_> {
             }
         }
         out
-    }
-
-    /// [`Self::fill`] compiled for AVX2 and FMA.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    fn fill_avx2(&self, plan: &DirectionPlan, k: &[f64], out: &mut DMatrix<C64>) {
-        self.fill_kernel(plan, k, out);
     }
 
     #[inline(always)]

@@ -11,16 +11,6 @@ use crate::C64;
 use crate::error::{Error, Result};
 use nalgebra::{ComplexField, DMatrix, DVector, Matrix6};
 
-/// True when the AVX2 + FMA builds of the kernels here and in the excitation assembly run
-/// (`#[target_feature(enable = "avx2,fma")]` functions, the same plain loops compiled four-wide):
-/// the CPU has the features and [`crate::numeric::simd::force`] does not cap them. Every build
-/// gives the same bits (see [`crate::numeric::simd`]).
-#[cfg(target_arch = "x86_64")]
-#[inline]
-pub(crate) fn has_avx2_fma() -> bool {
-    crate::numeric::simd::level() >= crate::numeric::simd::Level::Avx2
-}
-
 /// Square block-tridiagonal matrix of `n` nodes × 6 DOFs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BlockTridiag<T: ComplexField + Copy> {
@@ -121,20 +111,12 @@ impl<T: ComplexField + Copy> BlockTridiag<T> {
     where
         T: Into<C64>,
     {
-        #[cfg(target_arch = "x86_64")]
-        if has_avx2_fma() {
-            // SAFETY: the CPU supports the features the function is compiled for (checked above).
-            return unsafe { combine_avx2(terms) };
-        }
-        combine_kernel(terms)
+        crate::numeric::simd::vectorize(
+            crate::numeric::simd::Level::Avx2,
+            #[inline(always)]
+            || combine_kernel(terms),
+        )
     }
-}
-
-/// [`BlockTridiag::combine`] compiled for AVX2 and FMA.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn combine_avx2(terms: &[(&BlockTridiag<f64>, C64)]) -> BlockTridiag<C64> {
-    combine_kernel(terms)
 }
 
 #[inline(always)]
@@ -185,19 +167,11 @@ impl<T: ComplexField + Copy> BlockLu<T> {
 
     /// Factorises `a` in its own storage (no allocation).
     pub fn factor_owned(a: BlockTridiag<T>) -> Result<Self> {
-        #[cfg(target_arch = "x86_64")]
-        if has_avx2_fma() {
-            // SAFETY: the CPU supports the features the function is compiled for (checked above).
-            return unsafe { Self::factor_avx2(a) };
-        }
-        Self::factor_kernel(a)
-    }
-
-    /// [`Self::factor_owned`] compiled for AVX2 and FMA.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    fn factor_avx2(a: BlockTridiag<T>) -> Result<Self> {
-        Self::factor_kernel(a)
+        crate::numeric::simd::vectorize(
+            crate::numeric::simd::Level::Avx2,
+            #[inline(always)]
+            || Self::factor_kernel(a),
+        )
     }
 
     #[inline(always)]
@@ -538,33 +512,19 @@ impl BlockLu<C64> {
     /// `leading_zero[j]` and the columns are ordered by it; the forward sweep then skips the
     /// columns that are still zero.
     pub fn solve_planar(&self, b: &mut PlanarRhs, leading_zero: Option<&[usize]>) {
-        #[cfg(target_arch = "x86_64")]
-        if crate::numeric::simd::level() == crate::numeric::simd::Level::Avx512 {
-            // SAFETY: the CPU supports the features the function is compiled for (checked above).
-            unsafe { self.solve_planar_avx512(b, leading_zero) };
-            return;
+        use crate::numeric::simd;
+        match simd::lanes() {
+            8 => simd::vectorize(
+                simd::Level::Avx512,
+                #[inline(always)]
+                || self.solve_planar_kernel::<8>(b, leading_zero),
+            ),
+            _ => simd::vectorize(
+                simd::Level::Avx512,
+                #[inline(always)]
+                || self.solve_planar_kernel::<4>(b, leading_zero),
+            ),
         }
-        #[cfg(target_arch = "x86_64")]
-        if has_avx2_fma() {
-            // SAFETY: the CPU supports the features the function is compiled for (checked above).
-            unsafe { self.solve_planar_avx2(b, leading_zero) };
-            return;
-        }
-        self.solve_planar_kernel::<4>(b, leading_zero);
-    }
-
-    /// [`Self::solve_planar`] compiled for AVX-512 (eight-wide fused multiply-adds).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx512f,avx2,fma")]
-    fn solve_planar_avx512(&self, b: &mut PlanarRhs, leading_zero: Option<&[usize]>) {
-        self.solve_planar_kernel::<8>(b, leading_zero);
-    }
-
-    /// [`Self::solve_planar`] compiled for AVX2 and FMA (four-wide fused multiply-adds).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    fn solve_planar_avx2(&self, b: &mut PlanarRhs, leading_zero: Option<&[usize]>) {
-        self.solve_planar_kernel::<4>(b, leading_zero);
     }
 
     #[inline(always)]

@@ -2,7 +2,7 @@
 //! that the result is bit-identical on every CPU and for every SIMD build (see
 //! [`crate::numeric::simd`]).
 //!
-//! Written by hand because the general-purpose GEMMs (faer, matrixmultiply) choose their
+//! Written by hand because the general-purpose GEMMs (matrixmultiply under nalgebra, faer) choose their
 //! micro-kernels and their k-blocking by CPU features and cache sizes, which changes the order of
 //! the sums and so the last bits of the result from one machine to the next.
 //!
@@ -13,7 +13,7 @@
 //! `COLS` = 4 columns of C stays in registers over the whole k loop.
 
 use crate::C64;
-use crate::numeric::simd::{self, Level};
+use crate::numeric::simd;
 use nalgebra::DMatrix;
 
 /// Columns of C per register tile.
@@ -25,27 +25,18 @@ pub fn matmul(c: &mut DMatrix<C64>, a: &DMatrix<C64>, b: &DMatrix<C64>) {
     if c.shape() != (a.nrows(), b.ncols()) {
         *c = DMatrix::zeros(a.nrows(), b.ncols());
     }
-    match simd::level() {
-        #[cfg(target_arch = "x86_64")]
-        // SAFETY: `simd::level` reports AVX-512 only when the CPU has avx512f, avx2 and fma.
-        Level::Avx512 => unsafe { matmul_avx512(c, a, b) },
-        #[cfg(target_arch = "x86_64")]
-        // SAFETY: `simd::level` reports AVX2 only when the CPU has avx2 and fma.
-        Level::Avx2 => unsafe { matmul_avx2(c, a, b) },
-        _ => matmul_kernel::<4>(c, a, b),
+    match simd::lanes() {
+        8 => simd::vectorize(
+            simd::Level::Avx512,
+            #[inline(always)]
+            || matmul_kernel::<8>(c, a, b),
+        ),
+        _ => simd::vectorize(
+            simd::Level::Avx512,
+            #[inline(always)]
+            || matmul_kernel::<4>(c, a, b),
+        ),
     }
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx2,fma")]
-fn matmul_avx512(c: &mut DMatrix<C64>, a: &DMatrix<C64>, b: &DMatrix<C64>) {
-    matmul_kernel::<8>(c, a, b);
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn matmul_avx2(c: &mut DMatrix<C64>, a: &DMatrix<C64>, b: &DMatrix<C64>) {
-    matmul_kernel::<4>(c, a, b);
 }
 
 #[inline(always)]
@@ -95,10 +86,11 @@ fn matmul_kernel<const ROWS: usize>(c: &mut DMatrix<C64>, a: &DMatrix<C64>, b: &
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::numeric::simd::Level;
 
     #[test]
     #[ignore = "timing, run by hand"]
-    fn speed_against_faer() {
+    fn speed_against_nalgebra() {
         let (a, b) = (sample(45, 48, 0.5), sample(48, 181, 1.5));
         let mut c = DMatrix::zeros(45, 181);
         let t = std::time::Instant::now();
@@ -108,12 +100,13 @@ mod tests {
         let ours = t.elapsed().as_secs_f64();
         let t = std::time::Instant::now();
         for _ in 0..300 {
-            let z = faer::MatRef::from_column_major_slice(a.as_slice(), 45, 48);
-            let fm = faer::MatRef::from_column_major_slice(b.as_slice(), 48, 181);
-            let hm = faer::MatMut::from_column_major_slice_mut(c.as_mut_slice(), 45, 181);
-            faer::linalg::matmul::matmul(hm, faer::Accum::Replace, z, fm, C64::new(1.0, 0.0), faer::Par::Seq);
+            c = std::hint::black_box(&a * &b);
         }
-        println!("300 products 45x48x181: ours {ours:.4} s, faer {:.4} s", t.elapsed().as_secs_f64());
+        println!(
+            "300 products 45x48x181: ours {ours:.4} s, nalgebra {:.4} s ({})",
+            t.elapsed().as_secs_f64(),
+            c[(0, 0)]
+        );
     }
 
     fn sample(m: usize, n: usize, seed: f64) -> DMatrix<C64> {

@@ -3,8 +3,10 @@
 //!
 //! The kernels (block LU and planar solves in [`crate::numeric::blocktri`], the excitation
 //! assembly in `hydro::pontoons`, the complex products in [`crate::numeric::cgemm`]) are plain
-//! loops compiled several times: for AVX-512, for AVX2 + FMA, and without target features. The
-//! fastest build the CPU supports is chosen at run time.
+//! loops that [`vectorize`] runs inside `pulp`'s instruction-set tokens: `V4` (AVX-512),
+//! `V3` (AVX2 + FMA, x86-64-v3) or none. pulp compiles the loops once per token with that
+//! token's target features and checks the CPU once; the fastest build the CPU supports runs,
+//! capped by [`force`].
 //!
 //! **Determinism across machines.** Results are bit-identical for every build, so outputs do not
 //! churn between an AVX-512 and an AVX2 machine (or a scalar one):
@@ -23,30 +25,14 @@
 //! O(1e3)), which no number of significant digits makes stable, and a rounding boundary always
 //! catches some values. The tests force each build with [`force`] and compare bit for bit.
 //!
+//! The dense eigenproblems and LU solves use nalgebra's generic code (no run-time dispatch), so
+//! they give the same bits on every x86-64 CPU too. (Before December 2026 faer did the
+//! eigenproblems; its GEMM picks micro-kernels by CPU features, and enabling pulp's `x86-v4`
+//! feature, which faer shares, changed faer's results on AVX-512 machines — one reason it was
+//! replaced, see [`crate::numeric::eigen`].)
+//!
 //! Not covered: the standard library's transcendental functions (`sin`, `exp`, ...) come from
 //! the platform's libm, which may differ in the last bit between libm versions.
-//!
-//! **Why not `pulp`.** `pulp` (in the tree through faer: `cargo tree -i pulp`) would replace
-//! [`detected`] and the `#[target_feature]` twins by its `Arch` tokens, and nothing in its dispatch
-//! changes the arithmetic, so the guarantees above would hold with it too. It is not used for one
-//! reason: faer builds pulp with the `x86-v3` feature only (`cargo tree -e features -i pulp`), and
-//! pulp offers an AVX-512 token (`V4`) only behind its `x86-v4` feature. Cargo unifies features, so
-//! enabling `x86-v4` for these kernels also switches faer's own dispatch to its AVX-512 kernels,
-//! and faer's results then change on AVX-512 machines (presumably because its GEMM picks
-//! micro-kernels by CPU features, which changes the order of its sums: the reason for
-//! [`crate::numeric::cgemm`]).
-//! Measured on an AVX-512 machine (December 2026): with `pulp = { version = "0.22.3", features =
-//! ["x86-v4"] }` added and nothing else changed, `floatbridge modes` differs in 170 of the 238
-//! cells of `modes.csv`, periods by up to 2e-9 relative and the energy fractions by up to 3e-7, so
-//! `modes` and everything after it would then differ between AVX-512 and AVX2 machines. faer's
-//! dispatch cannot be capped from here ([`force`] does not reach it), so the determinism tests
-//! would not catch that. Migrating with `x86-v3` alone would drop the 8-wide AVX-512 builds of the
-//! block LU and of [`crate::numeric::cgemm`]; keeping them is what the hand-written twins buy.
-//! Measured (criterion group "181 directions by SIMD build" of `benches/solver.rs`, the
-//! 300-frequency × 181-direction transfer functions with the kernels capped by [`force`]; one run
-//! on the 2-core AMD EPYC VM, loaded by other jobs): AVX-512 620 ms, AVX2 + FMA 718 ms (×1.16),
-//! no target features 7.0 s (×11: `f64::mul_add` falls back to the software FMA). So a pulp
-//! dispatch with `x86-v3` alone would make the solver about 15 % slower.
 
 use std::sync::atomic::{AtomicU8, Ordering};
 
@@ -70,15 +56,14 @@ pub fn force(level: Option<Level>) {
     FORCED.store(level.map_or(u8::MAX, |l| l as u8), Ordering::Relaxed);
 }
 
-/// The best build the CPU supports.
+/// The best build the CPU supports (pulp's detection of the x86-64-v4 and -v3 feature sets).
 pub fn detected() -> Level {
     #[cfg(target_arch = "x86_64")]
     {
-        let avx2 = std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma");
-        if avx2 && std::arch::is_x86_feature_detected!("avx512f") {
+        if pulp::x86::V4::try_new().is_some() {
             return Level::Avx512;
         }
-        if avx2 {
+        if pulp::x86::V3::try_new().is_some() {
             return Level::Avx2;
         }
     }
@@ -95,4 +80,41 @@ pub fn level() -> Level {
         2 => d,
         _ => d,
     }
+}
+
+/// Runs `kernel` compiled for the build [`level`] selects, capped at `widest`: inside pulp's
+/// `V4` or `V3` token
+/// (the kernel's loops are inlined into a function with those target features) or as plain
+/// code. The closure must be marked `#[inline(always)]` and call only `#[inline(always)]` code:
+/// a closure left to the inliner's judgement may be compiled on its own, without the target
+/// features, and its `f64::mul_add` then become calls to the software FMA (measured: the
+/// direction sweep of `reproduce` 15 times slower). Its result is the same for every build
+/// (module doc). Kernels on 6 × 6 blocks pass `widest` = [`Level::Avx2`]: their loops are too
+/// short for eight lanes, and their AVX-512 build was measured slower (solver benchmark (a)
+/// about 14 % slower on the EPYC).
+#[inline(always)]
+pub fn vectorize<R>(widest: Level, kernel: impl FnOnce() -> R) -> R {
+    #[cfg(target_arch = "x86_64")]
+    {
+        match level().min(widest) {
+            Level::Avx512 => {
+                if let Some(v4) = pulp::x86::V4::try_new() {
+                    return v4.vectorize(kernel);
+                }
+            }
+            Level::Avx2 => {
+                if let Some(v3) = pulp::x86::V3::try_new() {
+                    return v3.vectorize(kernel);
+                }
+            }
+            Level::Scalar => {}
+        }
+    }
+    kernel()
+}
+
+/// f64 lanes of the build [`level`] selects (8 for AVX-512, 4 otherwise): the tile height the
+/// kernels use. Scalar code keeps 4 so that its loops have the AVX2 build's shape.
+pub fn lanes() -> usize {
+    if level() == Level::Avx512 { 8 } else { 4 }
 }

@@ -4,10 +4,10 @@
 
 use crate::support::common;
 use floatbridge::C64;
-use floatbridge::frequency::modal::generalized_symmetric;
 use floatbridge::frequency::solve::{System, Workspace};
 use floatbridge::hydro::PontoonHydro;
 use floatbridge::model::ModelFile;
+use floatbridge::numeric::eigen::generalized_symmetric;
 use nalgebra::{DMatrix, DVector};
 
 const MODAL: [&str; 4] = [

@@ -77,7 +77,7 @@ fn cantilever_frequencies_from_direct_assembly() {
     let (kd, md) = (k.to_dense(), mm.to_dense());
     let free: Vec<usize> = (6..kd.nrows()).collect();
     let pick = |a: &DMatrix<f64>| DMatrix::from_fn(free.len(), free.len(), |i, j| a[(free[i], free[j])]);
-    let (lam, _) = modal::generalized_symmetric(&pick(&kd), &pick(&md)).unwrap();
+    let (lam, _) = floatbridge::numeric::eigen::generalized_symmetric(&pick(&kd), &pick(&md)).unwrap();
     let w: Vec<f64> = lam.iter().map(|x| x.sqrt()).collect();
     let close = |target: f64| w.iter().any(|&x| (x / target - 1.0).abs() < 2e-3);
     for beta_l in [1.875_104_07, 4.694_091_13] {

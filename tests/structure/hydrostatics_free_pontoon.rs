@@ -4,8 +4,8 @@
 
 use crate::support::common;
 
-use floatbridge::frequency::modal::generalized_symmetric;
 use floatbridge::hydro::{HydroDatabase, WamitConvention};
+use floatbridge::numeric::eigen::generalized_symmetric;
 use floatbridge::structure::rigid::{body_mass, dead_load_stiffness, link, to_node};
 use nalgebra::{DMatrix, Matrix3, Matrix6, Vector3};
 use std::f64::consts::PI;
