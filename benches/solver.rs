@@ -3,9 +3,9 @@
 //! all standard responses for 300 frequencies, combined for 1 and for 181 wave directions.
 //!
 //! A second group runs the 181-direction case with the hand-vectorised kernels capped at each
-//! instruction-set build ([`floatbridge::numeric::simd::force`]): what the AVX-512 twins buy over
-//! AVX2 + FMA (the build a `pulp` dispatch with faer's `x86-v3` feature would give) and over the
-//! scalar loops. The results are bit-identical in every build (`numeric::simd`).
+//! instruction-set build ([`floatbridge::numeric::simd::force`]): what pulp's AVX-512 token buys
+//! over its AVX2 + FMA token and over the scalar loops. The results are bit-identical in every
+//! build (`numeric::simd`).
 //!
 //! Run: `cargo bench --bench solver`. Compare ratios within one run; the machines are noisy.
 

@@ -19,6 +19,7 @@ use super::evaluate::{Setup, std_analysis};
 use super::measured::{Kind, Observation, expected_unit, instrument_floor};
 use crate::error::{Error, Result};
 use crate::frequency::response::Quantity;
+use crate::hydro::PontoonHydro;
 use crate::statistics::sea_response::DragOptions;
 use crate::structure::Bridge;
 use std::collections::HashMap;
@@ -44,6 +45,7 @@ pub fn std_uncertainty(q: Quantity, d: f64, sampling: f64) -> f64 {
 /// the model `setup` (its own grid, default drag options).
 pub fn sampling_errors(setup: &Setup, obs: &[Observation]) -> Result<Vec<f64>> {
     let bridge = Bridge::build(&setup.load(&[])?)?;
+    let hydro = PontoonHydro::load(&bridge)?;
     let mut out = vec![0.0; obs.len()];
     let mut groups: HashMap<(String, String), Vec<usize>> = HashMap::new();
     for (i, o) in obs.iter().enumerate().filter(|(_, o)| o.kind == Kind::Std) {
@@ -53,7 +55,7 @@ pub fn sampling_errors(setup: &Setup, obs: &[Observation]) -> Result<Vec<f64>> {
         let sea = setup.seastates.case(&case)?;
         let members: Vec<&Observation> = idx.iter().map(|&i| &obs[i]).collect();
         let offset = members[0].direction_deg.unwrap_or(sea.direction_deg) - sea.direction_deg;
-        let r = std_analysis(&bridge, &setup.seastates, &case, offset, &members, &DragOptions::default())?;
+        let r = std_analysis(&bridge, &hydro, sea, offset, &members, &DragOptions::default())?;
         for (k, &i) in idx.iter().enumerate() {
             let e = crate::statistics::relative_std_sampling_error(&r.omegas, &r.spectra[k], sea.duration_s)?;
             out[i] = if e.is_finite() { e } else { 0.0 };

@@ -27,7 +27,7 @@ use crate::hydro::PontoonHydro;
 use crate::model::ModelFile;
 use crate::statistics::sea_response::{self, DragOptions, SeaResponse};
 use crate::structure::Bridge;
-use crate::waves::SeaStates;
+use crate::waves::{SeaState, SeaStates};
 use rayon::prelude::*;
 use std::collections::{BTreeSet, HashMap};
 use std::path::PathBuf;
@@ -316,13 +316,15 @@ impl<'a> Evaluator<'a> {
         let extra: Vec<String> = self.grid.overrides.iter().chain(&ov).cloned().collect();
         let bridge = Bridge::build(&self.setup.load(&extra)?)?;
         let members: Vec<&Observation> = self.members[g].iter().map(|&i| &self.obs[i]).collect();
+        // Read once for this model variant: the modes and the sea responses below share it.
+        let hydro = || PontoonHydro::load(&bridge);
         let vals = match group {
-            Group::Modal => self.modal_values(&bridge, &members, freq_dep)?,
+            Group::Modal => self.modal_values(&bridge, &hydro()?, &members, freq_dep)?,
             Group::Peak { case, offset_deg } => super::peaks::readings(
                 &bridge,
-                &self.setup.seastates,
+                &hydro()?,
+                self.setup.seastates.case(case)?,
                 self.setup.n_modes,
-                case,
                 *offset_deg,
                 &members,
                 &self.grid.drag,
@@ -333,7 +335,14 @@ impl<'a> Evaluator<'a> {
             Group::Static => static_values(&bridge, &members)?,
             Group::Rao => rao_values(&bridge, &members)?,
             Group::Std { case, offset_deg, .. } => {
-                let r = std_analysis(&bridge, &self.setup.seastates, case, *offset_deg, &members, &self.grid.drag)?;
+                let r = std_analysis(
+                    &bridge,
+                    &hydro()?,
+                    self.setup.seastates.case(case)?,
+                    *offset_deg,
+                    &members,
+                    &self.grid.drag,
+                )?;
                 r.stats.iter().map(|s| s.std).collect()
             }
         };
@@ -345,9 +354,15 @@ impl<'a> Evaluator<'a> {
         Ok(vals)
     }
 
-    fn modal_values(&self, bridge: &Bridge, members: &[&Observation], freq_dep: bool) -> Result<Vec<f64>> {
+    fn modal_values(
+        &self,
+        bridge: &Bridge,
+        hydro: &PontoonHydro,
+        members: &[&Observation],
+        freq_dep: bool,
+    ) -> Result<Vec<f64>> {
         let labels: Vec<&str> = members.iter().map(|o| o.label.as_str()).collect();
-        let modes = modes_for_labels(bridge, self.setup.n_modes, freq_dep, &labels)?;
+        let modes = modes_for_labels(bridge, hydro, self.setup.n_modes, freq_dep, &labels)?;
         members
             .iter()
             .map(|o| {
@@ -364,10 +379,16 @@ impl<'a> Evaluator<'a> {
 /// Modes enough to contain every label: starts with `n` modes, adds four at a time (up to 30)
 /// while a label is missing, and backs off by two when the highest modes lie above the
 /// hydrodynamic database's frequency range.
-pub fn modes_for_labels(bridge: &Bridge, n: usize, frequency_dependent: bool, labels: &[&str]) -> Result<Vec<Mode>> {
+pub fn modes_for_labels(
+    bridge: &Bridge,
+    hydro: &PontoonHydro,
+    n: usize,
+    frequency_dependent: bool,
+    labels: &[&str],
+) -> Result<Vec<Mode>> {
     let mut n = n.max(2);
     let mut got = loop {
-        match modes(bridge, n, frequency_dependent) {
+        match modes(bridge, hydro, n, frequency_dependent) {
             Ok(m) => break m,
             Err(_) if n > 4 => n -= 2,
             Err(e) => return Err(e),
@@ -375,7 +396,7 @@ pub fn modes_for_labels(bridge: &Bridge, n: usize, frequency_dependent: bool, la
     };
     while n < 30 && labels.iter().any(|l| !got.iter().any(|m| m.label == *l)) {
         n += 4;
-        match modes(bridge, n, frequency_dependent) {
+        match modes(bridge, hydro, n, frequency_dependent) {
             Ok(m) => got = m,
             Err(_) => break,
         }
@@ -388,11 +409,12 @@ pub fn modes_for_labels(bridge: &Bridge, n: usize, frequency_dependent: bool, la
 /// per-mode added-mass iteration: the damped pole iterates A and B to its own frequency anyway
 /// (the damped periods agree with the iterated analysis to 1e-4 s) and this is faster and cannot
 /// fail on closely spaced modes.
-pub fn modes(bridge: &Bridge, n_modes: usize, frequency_dependent: bool) -> Result<Vec<Mode>> {
+///
+/// `hydro` is the bridge's pontoon hydrodynamics, as [`PontoonHydro::load`] gives them.
+pub fn modes(bridge: &Bridge, hydro: &PontoonHydro, n_modes: usize, frequency_dependent: bool) -> Result<Vec<Mode>> {
     if frequency_dependent {
-        return modal::analyse_bridge(bridge, n_modes, false);
+        return modal::analyse_bridge_with(bridge, hydro, n_modes, false);
     }
-    let hydro = PontoonHydro::load(bridge)?;
     let a_inf = hydro
         .added_mass_inf()
         .ok_or_else(|| Error::Numerical("the hydrodynamic database has no infinite-frequency added mass".into()))?;
@@ -470,20 +492,19 @@ fn find_response(set: &[Response], o: &Observation) -> Result<Response> {
         .ok_or_else(|| Error::input(&o.source, "position", format!("no {} at `{}`", q.name(), o.position)))
 }
 
-/// Irregular-sea analysis of test `case` for the responses of `members` (in their order).
+/// Irregular-sea analysis of the test `sea` for the responses of `members` (in their order), with
+/// the waves turned by `offset_deg` [deg].
 pub fn std_analysis(
     bridge: &Bridge,
-    seas: &SeaStates,
-    case: &str,
+    hydro: &PontoonHydro,
+    sea: &SeaState,
     offset_deg: f64,
     members: &[&Observation],
     drag: &DragOptions,
 ) -> Result<SeaResponse> {
     let set = response::standard_set(bridge);
     let responses: Vec<Response> = members.iter().map(|o| find_response(&set, o)).collect::<Result<_>>()?;
-    let hydro = PontoonHydro::load(bridge)?;
-    let sea = seas.case(case)?;
-    sea_response::analyse(bridge, &hydro, &responses, sea, &sea_response::omega_grid(bridge), offset_deg, drag)
+    sea_response::analyse(bridge, hydro, &responses, sea, &sea_response::omega_grid(bridge), offset_deg, drag)
 }
 
 fn static_values(bridge: &Bridge, members: &[&Observation]) -> Result<Vec<f64>> {

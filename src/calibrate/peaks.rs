@@ -31,9 +31,10 @@ use super::evaluate::{find_mode, modes_for_labels, std_analysis};
 use super::measured::{Kind, Observation, parse_label};
 use crate::error::{Error, Result};
 use crate::frequency::response::Quantity;
+use crate::hydro::PontoonHydro;
 use crate::statistics::sea_response::DragOptions;
 use crate::structure::Bridge;
-use crate::waves::SeaStates;
+use crate::waves::SeaState;
 use std::f64::consts::TAU;
 
 /// Segments assumed in the measured spectral estimate (Welch averaging).
@@ -140,15 +141,15 @@ pub fn is_peak(o: &Observation) -> bool {
 /// from that test; see the module doc).
 pub fn readings(
     bridge: &Bridge,
-    seas: &SeaStates,
+    hydro: &PontoonHydro,
+    sea: &SeaState,
     n_modes: usize,
-    case: &str,
     offset_deg: f64,
     members: &[&Observation],
     drag: &DragOptions,
 ) -> Result<Vec<Peak>> {
     let labels: Vec<&str> = members.iter().map(|o| o.label.as_str()).collect();
-    let modes = modes_for_labels(bridge, n_modes, true, &labels)?;
+    let modes = modes_for_labels(bridge, hydro, n_modes, true, &labels)?;
     let positions: Vec<String> =
         (1..=5).map(|i| format!("Pos{i}")).filter(|p| bridge.named_node(p).is_some()).collect();
     let mut probes: Vec<Observation> = Vec::new();
@@ -156,7 +157,7 @@ pub fn readings(
         for p in &positions {
             probes.push(Observation {
                 kind: Kind::Std,
-                case: case.into(),
+                case: sea.id.clone(),
                 response: Some(q),
                 position: p.clone(),
                 label: String::new(),
@@ -170,7 +171,7 @@ pub fn readings(
         }
     }
     let refs: Vec<&Observation> = probes.iter().collect();
-    let r = std_analysis(bridge, seas, case, offset_deg, &refs, drag)?;
+    let r = std_analysis(bridge, hydro, sea, offset_deg, &refs, drag)?;
     let wave_max = r.wave_spectrum.iter().copied().fold(0.0, f64::max);
     let curve = |q: Quantity, rao: bool| -> Vec<f64> {
         (0..r.omegas.len())
@@ -254,10 +255,11 @@ pub fn with_identification(
         return Ok((out, reports));
     }
     let bridge = Bridge::build(&setup.load(extra)?)?;
+    let hydro = PontoonHydro::load(&bridge)?;
     for case in cases {
         let idx: Vec<usize> = (0..obs.len()).filter(|&i| is_peak(&obs[i]) && obs[i].case == case).collect();
         let members: Vec<&Observation> = idx.iter().map(|&i| &obs[i]).collect();
-        let peaks = readings(&bridge, &setup.seastates, setup.n_modes, case, 0.0, &members, drag)?;
+        let peaks = readings(&bridge, &hydro, setup.seastates.case(case)?, setup.n_modes, 0.0, &members, drag)?;
         let duration = setup.seastates.case(case)?.duration_s;
         for (&i, p) in idx.iter().zip(&peaks) {
             let o = &obs[i];

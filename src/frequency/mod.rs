@@ -3,6 +3,7 @@
 //! mass ([`modal`]).
 
 pub mod modal;
+pub mod poles;
 pub mod response;
 pub mod solve;
 pub mod structural_modal;

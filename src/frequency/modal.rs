@@ -12,7 +12,6 @@
 //! pole (tabulated coefficients cannot be evaluated at complex frequency), iterated to a fixed
 //! point; the damped period is 2π/Im λ and the damping ratio −Re λ/|λ|.
 
-use crate::C64;
 use crate::error::{Error, Result};
 use crate::numeric::blocktri::BlockTridiag;
 use crate::structure::Bridge;
@@ -159,13 +158,8 @@ impl FreeSystem {
     }
 }
 
-use crate::numeric::eigen::{self, generalized_symmetric};
-
-/// Poles whose modulus |λ| lies outside [ω/POLE_BAND, ω·POLE_BAND] of a mode's undamped ω are
-/// not candidates for its damped pole. |λ| is the undamped frequency of a pole for any damping
-/// ratio (single degree of freedom); the factor 3 leaves room for the added mass changing with
-/// frequency, and the bound only saves computing eigenvectors of far poles.
-const POLE_BAND: f64 = 3.0;
+use crate::frequency::poles;
+use crate::numeric::eigen::generalized_symmetric;
 
 /// Runs the modal analysis.
 pub fn analyse(bridge: &Bridge, hydro: &HydroAttachment, opts: &ModalOptions) -> Result<Vec<Mode>> {
@@ -224,15 +218,12 @@ pub fn analyse(bridge: &Bridge, hydro: &HydroAttachment, opts: &ModalOptions) ->
         let shape = sys.expand(&(phi_free / mm.sqrt()), bridge.n_dof());
         let (dominant, energy) = classify(&shape, &m_full, &sys);
         let half_waves = count_half_waves(bridge, &shape, dominant);
-        let (damped_period, damping_ratio) = damped_pole(
-            omega,
-            &(basis.transpose() * &m_full * &shape_free(&sys, &shape)),
-            &k_r,
-            &m_r,
-            &c_r,
-            &project,
-            hydro,
-        )?;
+        let coefficients = |w: f64| -> Result<(DMatrix<f64>, DMatrix<f64>)> {
+            let (a, b) = (hydro.radiation)(w)?;
+            Ok((&m_r + project(&a), &c_r + project(&b)))
+        };
+        let target = basis.transpose() * &m_full * &shape_free(&sys, &shape);
+        let (damped_period, damping_ratio) = poles::damped_pole(omega, &target, &k_r, &coefficients)?;
         modes.push(Mode {
             omega,
             period: 2.0 * PI / omega,
@@ -404,61 +395,6 @@ pub fn count_half_waves(bridge: &Bridge, shape: &DVector<f64>, dom: Dominant) ->
         last = v.signum();
     }
     changes + 1
-}
-
-/// Damped pole of the mode nearest `omega` whose reduced M-projection is `target`.
-fn damped_pole(
-    omega: f64,
-    target: &DVector<f64>,
-    k_r: &DMatrix<f64>,
-    m_r: &DMatrix<f64>,
-    c_r: &DMatrix<f64>,
-    project: &Projector,
-    hydro: &HydroAttachment,
-) -> Result<(f64, f64)> {
-    let n = k_r.nrows();
-    let mut wd = omega;
-    let mut zeta = 0.0;
-    for _ in 0..50 {
-        let (a, b) = (hydro.radiation)(wd)?;
-        let m = m_r + project(&a);
-        let c = c_r + project(&b);
-        let minv = m.clone().try_inverse().ok_or_else(|| Error::Numerical("singular reduced mass".into()))?;
-        let mut s = DMatrix::<f64>::zeros(2 * n, 2 * n);
-        s.view_mut((0, n), (n, n)).copy_from(&DMatrix::identity(n, n));
-        s.view_mut((n, 0), (n, n)).copy_from(&(-&minv * k_r));
-        s.view_mut((n, n), (n, n)).copy_from(&(-&minv * &c));
-        // The pole whose displacement part best matches the mode, among the poles near the
-        // undamped frequency (see POLE_BAND).
-        let mut best = None;
-        let mut best_score = -1.0;
-        for l in eigen::oscillatory_eigenvalues(&s)? {
-            if l.norm() > POLE_BAND * omega || l.norm() < omega / POLE_BAND {
-                continue;
-            }
-            // Displacement part of the eigenvector: the null vector of λ²M + λC + K.
-            let pencil = m.map(|x| l * l * x) + c.map(|x| l * x) + k_r.map(|x| C64::new(x, 0.0));
-            let q = eigen::null_vector(&pencil, l.norm_sqr() * m.norm() + l.norm() * c.norm() + k_r.norm())?;
-            let mut dot = C64::new(0.0, 0.0);
-            for i in 0..n {
-                dot += q[i] * target[i];
-            }
-            let score = dot.norm_sqr();
-            if score > best_score {
-                best_score = score;
-                best = Some(l);
-            }
-        }
-        let l = best.ok_or_else(|| Error::Numerical("no oscillatory pole found".into()))?;
-        let new_wd = l.im;
-        zeta = -l.re / l.norm();
-        if (new_wd - wd).abs() < 1e-7 * wd {
-            wd = new_wd;
-            break;
-        }
-        wd = new_wd;
-    }
-    Ok((2.0 * PI / wd, zeta))
 }
 
 /// Modal analysis of a built bridge with its pontoons' hydrodynamic databases, read here; see

@@ -152,13 +152,8 @@ impl System<'_> {
         Ok(g)
     }
 
-    /// Solves one frequency ω [rad/s] (fresh scratch storage; use [`Self::solve_frequency_in`]
-    /// in a loop over frequencies).
-    pub fn solve_frequency(&self, omega: f64) -> Result<FrequencySolution> {
-        self.solve_frequency_in(&mut Workspace::default(), omega)
-    }
-
-    /// Solves one frequency using the scratch storage `ws` (reused across frequencies).
+    /// Solves one frequency ω [rad/s] using the scratch storage `ws` (reused across frequencies;
+    /// `&mut Workspace::default()` for a single frequency).
     pub fn solve_frequency_in(&self, ws: &mut Workspace, omega: f64) -> Result<FrequencySolution> {
         let rad = self.hydro.radiation(omega)?;
         let (s, off) = self.assemble(omega, &rad);

@@ -76,6 +76,49 @@ pub fn null_vector(a: &DMatrix<C64>, scale: f64) -> Result<DVector<C64>> {
     (norm.is_finite() && norm > 0.0).then(|| v / C64::new(norm, 0.0)).ok_or_else(failed)
 }
 
+/// The eigenpair of the quadratic eigenproblem (λ²M + λC + K) q = 0 (M, C, K real symmetric)
+/// nearest a start (`lambda`, `start`): Rayleigh-quotient iteration. Each step solves
+/// T(λ) y = T′(λ) q with T(λ) = λ²M + λC + K and T′(λ) = 2λM + C, takes q = y/‖y‖, and moves λ by
+/// the Newton step −(qᵀT(λ)q)/(qᵀT′(λ)q) (the bilinear form: for complex-symmetric T the left
+/// eigenvector is the right one, so the step is that of the two-sided Rayleigh quotient and the
+/// convergence is cubic). It stops when the step is below 1e-14 |λ| (at most 30 steps, else an
+/// error). Returns (λ, q) with ‖q‖ = 1.
+pub fn nearest_quadratic(
+    m: &DMatrix<f64>,
+    c: &DMatrix<f64>,
+    k: &DMatrix<f64>,
+    lambda: C64,
+    start: &DVector<C64>,
+) -> Result<(C64, DVector<C64>)> {
+    let failed = || Error::Numerical("pole iteration on the quadratic eigenproblem did not converge".into());
+    let complex = |a: &DMatrix<f64>| a.map(|x| C64::new(x, 0.0));
+    let (mc, cc, kc) = (complex(m), complex(c), complex(k));
+    let mut l = lambda;
+    let mut q = start.clone();
+    for _ in 0..30 {
+        let t = &mc * (l * l) + &cc * l + &kc;
+        let dt = &mc * (l * 2.0) + &cc;
+        let Some(y) = t.clone().lu().solve(&(&dt * &q)) else {
+            // T(λ) exactly singular: λ is an eigenvalue to working precision.
+            return Ok((l, q));
+        };
+        let norm = y.norm();
+        if !(norm.is_finite() && norm > 0.0) {
+            return Err(failed());
+        }
+        q = y / C64::new(norm, 0.0);
+        let step = q.dot(&(&t * &q)) / q.dot(&(&dt * &q));
+        if !(step.re.is_finite() && step.im.is_finite()) {
+            return Err(failed());
+        }
+        l -= step;
+        if step.norm() <= 1e-14 * l.norm() {
+            return Ok((l, q));
+        }
+    }
+    Err(failed())
+}
+
 /// +1 if the entry of largest magnitude (the first on a tie) is non-negative, else −1.
 fn sign_of_largest(v: impl Iterator<Item = f64>) -> f64 {
     let mut best = 0.0_f64;
@@ -191,6 +234,20 @@ mod tests {
         let q = DMatrix::from_element(1, 1, l * l + l * (2.0 * z * w) + C64::new(w * w, 0.0));
         let v = null_vector(&q, w * w).unwrap();
         assert!((v[0].norm() - 1.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn quadratic_pole_of_a_damped_oscillator_pair() {
+        // Two uncoupled oscillators: λ = −ζω ± iω√(1 − ζ²) each; start near the second.
+        let m = DMatrix::from_diagonal(&DVector::from_vec(vec![1.0, 2.0]));
+        let (w, z) = ([1.0_f64, 3.0], [0.05_f64, 0.25]);
+        let c = DMatrix::from_diagonal(&DVector::from_fn(2, |i, _| 2.0 * z[i] * w[i] * m[(i, i)]));
+        let k = DMatrix::from_diagonal(&DVector::from_fn(2, |i, _| w[i] * w[i] * m[(i, i)]));
+        let start = DVector::from_vec(vec![C64::new(0.2, 0.0), C64::new(1.0, 0.0)]);
+        let (l, q) = nearest_quadratic(&m, &c, &k, C64::new(0.0, 3.0), &start).unwrap();
+        let exact = C64::new(-z[1] * w[1], w[1] * (1.0 - z[1] * z[1]).sqrt());
+        assert!((l - exact).norm() < 1e-13 * exact.norm(), "{l} vs {exact}");
+        assert!(q[0].norm() < 1e-12 && (q[1].norm() - 1.0).abs() < 1e-14);
     }
 
     #[test]

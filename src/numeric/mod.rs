@@ -8,14 +8,24 @@
 //! rotations and 6 × 6 / 12 × 12 element, pontoon and rigid-link blocks (stack-allocated
 //! `SMatrix`, no heap traffic in the per-frequency loops), the dense `DMatrix` of the FE assembly,
 //! the small dense LU of the interaction ([`dense`]) and the eigenproblems of the modal analysis
-//! ([`eigen`]). Until December 2026 faer did those eigenproblems, with a copy `DMatrix` →
-//! `faer::Mat` each way. Measured on the 2-core EPYC (loaded by two other builds, ratios from one
-//! run, `floatbridge modes`): with nalgebra and the per-mode full-size confirmation done by one
-//! shifted LU and inverse iteration instead of a full eigen solve, 2.7–3.1 s against faer's
-//! 4.9–6.5 s; `modes --a-inf-only` (the calibration loop's path, no confirmation) 1.9–2.3 s
-//! against 1.6–2.6 s. nalgebra's generic code has no run-time dispatch, so its results are the
-//! same bits on every CPU. The complex products are neither library's: [`cgemm`] fixes the
-//! summation order that general GEMMs do not (see its module doc).
+//! ([`eigen`]). nalgebra's generic code has no run-time dispatch, so its results are the same
+//! bits on every CPU. The complex products are neither library's: [`cgemm`] fixes the summation
+//! order that general GEMMs do not (see its module doc).
+//!
+//! Until December 2026 faer did the two large eigenproblems, with a copy `DMatrix` → `faer::Mat`
+//! each way. What made one library affordable (measured on the 2-core AMD EPYC VM, one run each,
+//! one after the other):
+//! - the per-mode full-size confirmation is one shifted LU and inverse iteration
+//!   ([`eigen::nearest_generalized_symmetric`]) instead of a full eigen solve;
+//! - the damped poles are found by Rayleigh-quotient iteration on the reduced quadratic
+//!   eigenproblem ([`eigen::nearest_quadratic`], [`crate::frequency::poles`]), one small complex
+//!   LU per step, instead of the real Schur form of the 120 × 120 state matrix at every step of
+//!   the frequency iteration; nalgebra's unblocked Schur took 21 % of the calibration loop.
+//!
+//! `calibrate --measured validation/measured/table5_periods.csv --effects
+//! girder_bending_stiffness,pontoon_added_mass`: faer 45.1 s; nalgebra with the Schur poles
+//! 80.6 s (× 1.79); nalgebra with the local poles 45.0 s (× 1.00). `floatbridge modes`: 2.03 s
+//! (faer) against 1.77 s.
 
 pub mod blocktri;
 pub mod cgemm;

@@ -49,11 +49,15 @@ fn nearest_of_two_peaks_and_an_unresolved_side() {
 fn model_peaks_of_test_532_sit_near_their_poles() {
     let s = setup(&[]);
     let bridge = Bridge::build(&s.load(&[]).expect("model")).expect("bridge");
+    let hydro = floatbridge::hydro::PontoonHydro::load(&bridge).expect("hydrodynamics");
     let obs = periods(&[("Z1", false), ("Z2", false), ("RX1", false), ("Y3", false)]);
     let refs: Vec<_> = obs.iter().collect();
-    let peaks = readings(&bridge, &s.seastates, 10, "532", 0.0, &refs, &DragOptions::default()).expect("peaks");
-    let modes = floatbridge::calibrate::evaluate::modes_for_labels(&bridge, 10, true, &["Z1", "Z2", "RX1", "Y3"])
-        .expect("modes");
+    let peaks =
+        readings(&bridge, &hydro, s.seastates.case("532").expect("case"), 10, 0.0, &refs, &DragOptions::default())
+            .expect("peaks");
+    let modes =
+        floatbridge::calibrate::evaluate::modes_for_labels(&bridge, &hydro, 10, true, &["Z1", "Z2", "RX1", "Y3"])
+            .expect("modes");
     for (o, p) in obs.iter().zip(&peaks) {
         let m = modes.iter().find(|m| m.label == o.label).expect("mode");
         let w_pole = std::f64::consts::TAU / m.damped_period;

@@ -1,4 +1,5 @@
 //! Integration tests of the `frequency` stage.
 
+mod pinned_modes;
 mod shared_hydro;
 mod solve_frequency;
