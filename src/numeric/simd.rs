@@ -31,6 +31,18 @@
 //! feature, which faer shares, changed faer's results on AVX-512 machines — one reason it was
 //! replaced, see [`crate::numeric::eigen`].)
 //!
+//! **Measured** (criterion group "181 directions by SIMD build" of `benches/solver.rs`: the
+//! 300-frequency × 181-direction transfer functions with the kernels capped by [`force`]; the
+//! 2-core AMD EPYC VM, December 2026, the two builds one after the other):
+//!
+//! | build | pulp tokens (this module) | hand-written `#[target_feature]` twins (before) |
+//! |---|---|---|
+//! | AVX-512 | 129 ms | 149 ms |
+//! | AVX2 + FMA | 141 ms (× 1.09) | 158 ms |
+//! | no target features | 1.26 s (× 9.8: `f64::mul_add` falls back to the software FMA) | 1.38 s |
+//!
+//! So pulp's dispatch costs nothing against the twins it replaced.
+//!
 //! Not covered: the standard library's transcendental functions (`sin`, `exp`, ...) come from
 //! the platform's libm, which may differ in the last bit between libm versions.
 
