@@ -493,7 +493,7 @@ fn find_response(set: &[Response], o: &Observation) -> Result<Response> {
 }
 
 /// Irregular-sea analysis of the test `sea` for the responses of `members` (in their order), with
-/// the waves turned by `offset_deg` [deg].
+/// the waves turned by `offset_deg` \[deg\].
 pub fn std_analysis(
     bridge: &Bridge,
     hydro: &PontoonHydro,

@@ -4,7 +4,7 @@
 //! cannot be evaluated at a complex frequency), iterated to a fixed point. The damped period is
 //! 2π/Im λ and the damping ratio −Re λ/|λ|.
 //!
-//! Two searches, each solved for its fixed point by [`fixed_point`]:
+//! Two searches, each solved for its fixed point (see `fixed_point` below):
 //! - **local** (used first): at each frequency, Rayleigh-quotient iteration on the quadratic
 //!   problem from the undamped mode, (iω, t) ([`crate::numeric::eigen::nearest_quadratic`]): one
 //!   complex LU of the reduced size per step;
@@ -37,11 +37,11 @@ pub const MIN_MATCH: f64 = 0.5;
 /// Largest number of fixed-point steps on the pole's frequency.
 const MAX_STEPS: usize = 50;
 
-/// Reduced mass and damping (M, C) at a frequency ω [rad/s].
+/// Reduced mass and damping (M, C) at a frequency ω \[rad/s\].
 pub type Coefficients<'a> = dyn Fn(f64) -> Result<(DMatrix<f64>, DMatrix<f64>)> + 'a;
 
-/// (damped period [s], damping ratio) of the pole of the mode with undamped frequency `omega`
-/// [rad/s] and reduced M-projection `target`, for the reduced stiffness `k` and the reduced
+/// (damped period \[s\], damping ratio) of the pole of the mode with undamped frequency `omega`
+/// \[rad/s\] and reduced M-projection `target`, for the reduced stiffness `k` and the reduced
 /// mass and damping `coefficients(ω)`. An error when neither search finds a fixed point.
 pub fn damped_pole(
     omega: f64,
