@@ -1,7 +1,7 @@
 //! Checks of the committed single-pontoon database `inputs/hydro/pontoon/pontoon.{1,3,hst}`
 //! (Capytaine, see that directory's README) against the paper's Table 2 and against exact
 //! properties of linear potential flow: the Haskind (energy) relation, the double symmetry of
-//! the stadium-shaped pontoon, and the low-frequency heave excitation.
+//! the stadium-shaped pontoon, and the low-frequency heave and horizontal excitation.
 //!
 //! These tests fail (they do not skip) when the data files are absent.
 
@@ -178,6 +178,34 @@ fn low_frequency_heave_excitation_tends_to_the_hydrostatic_force() {
     // The database's own ω → 0 limit is exactly C33 (from the hydrostatics).
     let x0 = db.excitation(0.0, 1.0).unwrap();
     within(x0[2].re, rga, 1e-6, "X3(0)");
+}
+
+#[test]
+fn low_frequency_horizontal_excitation_is_the_taylor_inertia_force() {
+    // Long waves: the horizontal force is the inertia force of the displaced water plus the added
+    // mass on the fluid acceleration (G. I. Taylor), X_x → ω² (ρ∇ + A11(0)) |cos β| and
+    // X_y → ω² (ρ∇ + A22(0)) |sin β|, a quarter period from the crest; corrections are of order
+    // (kL)², 0.2 % at 0.1 rad/s (L = 45 m). This checks the surge and sway excitation, which
+    // set the horizontal response, against a limit that does not come from the BEM's own
+    // diffraction solution (the Haskind check uses it). Within 1 % (the mesh's volume is 0.2 %
+    // below the analytic one).
+    let db = database();
+    let p = props();
+    let t = db.excitation_table();
+    let a0 = db.a_zero().expect("zero-frequency added mass");
+    let w = t.omegas()[0];
+    assert!((w / 0.1 - 1.0).abs() < 1e-6, "lowest frequency {w}");
+    for (ib, &b) in t.headings().iter().enumerate() {
+        let x = t.value(0, ib);
+        for (m, arm) in [(0, b.cos().abs()), (1, b.sin().abs())] {
+            if arm < 0.2 {
+                continue;
+            }
+            let taylor = w * w * (p.displacement_t + a0[(m, m)]) * arm;
+            within(x[m].norm(), taylor, 0.01, "|X| vs the long-wave inertia force");
+            assert!(x[m].arg().cos().abs() < 0.01, "β {b}: X{} a quarter period from the crest: {}", m + 1, x[m].arg());
+        }
+    }
 }
 
 /// Deep-water Haskind (energy) relation: B_jj(ω) = k / (8π ρ g c_g) ∫₀^{2π} |X_j(β)|² dβ with
