@@ -103,14 +103,16 @@ fn global(omega: f64, target: &DVector<f64>, k: &DMatrix<f64>, coefficients: &Co
 /// The pole at a fixed point ω = Im λ(ω) of a pole map `pole`, started at `omega`: the plain
 /// iteration for five steps, then under-relaxed by ½ (at most [`MAX_STEPS`] in all), until ω
 /// changes by less than 1e-7 relative; if that does not settle (coefficients that change fast
-/// with frequency make the plain map oscillate), bisection of g(ω) = Im λ(ω) − ω on a bracket
-/// found by widening [ω/1.02ᵏ, ω·1.02ᵏ]. A sign change of g at a jump of the map (the pole
-/// followed changes) is not a fixed point: `None` then, and when no bracket is found or the pole
-/// leaves the upper half plane.
+/// with frequency make the plain map oscillate) or leaves the hydrodynamic database's frequency
+/// range, bisection ([`bisect`]). `None` when the pole leaves the upper half plane or no fixed
+/// point is found.
 fn fixed_point(omega: f64, pole: &mut dyn FnMut(f64) -> Result<C64>) -> Result<Option<C64>> {
     let mut w = omega;
     for step in 1..=MAX_STEPS {
-        let l = pole(w)?;
+        let l = match pole(w) {
+            Err(Error::OutOfRange { .. }) => break,
+            r => r?,
+        };
         if l.im <= 0.0 {
             return Ok(None);
         }
@@ -119,25 +121,49 @@ fn fixed_point(omega: f64, pole: &mut dyn FnMut(f64) -> Result<C64>) -> Result<O
         }
         w += if step <= 5 { l.im - w } else { 0.5 * (l.im - w) };
     }
-    let mut g = |w: f64| pole(w).map(|l| (l.im - w, l));
-    let (mut lo, mut hi) = (omega, omega);
-    let mut g_lo = g(lo)?.0;
-    let mut g_hi = g_lo;
+    bisect(omega, pole)
+}
+
+/// Bisection of g(ω) = Im λ(ω) − ω on a bracket found by widening [ω/1.02ᵏ, ω·1.02ᵏ] around
+/// `omega` (k ≤ 30 on each side, a side stopping where the database's frequency range ends),
+/// to 1e-7 relative. A sign change of g at a jump of the map (the pole followed
+/// changes) is not a fixed point: `None` then (|g| must end below 1e-5 ω), and when no bracket is
+/// found within the database's frequency range.
+fn bisect(omega: f64, pole: &mut dyn FnMut(f64) -> Result<C64>) -> Result<Option<C64>> {
+    let mut g = |w: f64| -> Result<Option<(f64, C64)>> {
+        match pole(w) {
+            Ok(l) => Ok(Some((l.im - w, l))),
+            Err(Error::OutOfRange { .. }) => Ok(None),
+            Err(e) => Err(e),
+        }
+    };
+    let Some((g0, _)) = g(omega)? else { return Ok(None) };
+    let (mut lo, mut hi, mut g_lo, mut g_hi) = (omega, omega, g0, g0);
+    // Each side widens until it leaves the database's range (then only the other one does).
+    let (mut lo_open, mut hi_open) = (true, true);
     for _ in 0..30 {
-        if g_lo * g_hi <= 0.0 {
+        if lo_open && g_lo * g_hi > 0.0 {
+            match g(lo / 1.02)? {
+                Some((a, _)) => (lo, g_lo) = (lo / 1.02, a),
+                None => lo_open = false,
+            }
+        }
+        if hi_open && g_lo * g_hi > 0.0 {
+            match g(hi * 1.02)? {
+                Some((b, _)) => (hi, g_hi) = (hi * 1.02, b),
+                None => hi_open = false,
+            }
+        }
+        if g_lo * g_hi <= 0.0 || !(lo_open || hi_open) {
             break;
         }
-        lo /= 1.02;
-        hi *= 1.02;
-        g_lo = g(lo)?.0;
-        g_hi = g(hi)?.0;
     }
     if g_lo * g_hi > 0.0 {
         return Ok(None);
     }
     for _ in 0..100 {
         let mid = 0.5 * (lo + hi);
-        let (gm, l) = g(mid)?;
+        let Some((gm, l)) = g(mid)? else { return Ok(None) };
         if hi - lo <= 1e-7 * mid {
             return Ok((gm.abs() <= 1e-5 * mid && l.im > 0.0).then_some(l));
         }
@@ -206,5 +232,23 @@ mod tests {
         let f = |w: f64| (1.0 / mass(w) - (c / (2.0 * mass(w))).powi(2)).sqrt();
         let (w1, w2, w3) = (f(1.05), f(f(1.05)), f(f(f(1.05))));
         assert!((w3 - w2).abs() > (w2 - w1).abs());
+    }
+
+    /// The same system with the hydrodynamic database ending at 1.08 rad/s: the oscillating
+    /// iteration leaves the range, and the bracket grows on the side that stays inside it.
+    #[test]
+    fn the_fixed_point_is_found_when_the_iteration_leaves_the_database() {
+        let mass = |w: f64| 1.0 + 0.5 * (16.0 * (w - 1.0)).tanh();
+        let coefficients = |w: f64| -> Result<(DMatrix<f64>, DMatrix<f64>)> {
+            if w > 1.08 {
+                return Err(Error::OutOfRange { file: "test database".into(), message: format!("ω = {w} > 1.08") });
+            }
+            Ok((DMatrix::from_element(1, 1, mass(w)), DMatrix::from_element(1, 1, 0.02)))
+        };
+        let k = DMatrix::from_element(1, 1, 1.0);
+        let (period, _) = damped_pole(1.05, &DVector::from_element(1, 1.0), &k, &coefficients).unwrap();
+        let w = 2.0 * PI / period;
+        let im = (1.0 / mass(w) - (0.02 / (2.0 * mass(w))).powi(2)).sqrt();
+        assert!((im - w).abs() < 1e-6 * w, "Im λ {im} vs ω {w}");
     }
 }
