@@ -1,4 +1,4 @@
-//! Signal processing for simulated records: radix-2 FFT, Welch spectra, record statistics and
+//! Signal processing for simulated records: the FFT (rustfft), Welch spectra, record statistics and
 //! the least-squares harmonic fit used for steady-state amplitudes.
 //!
 //! Spectra are one-sided in angular frequency, S(ω) [unit²·s/rad] with ∫₀^∞ S dω = variance,
