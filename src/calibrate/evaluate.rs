@@ -316,7 +316,8 @@ impl<'a> Evaluator<'a> {
         let extra: Vec<String> = self.grid.overrides.iter().chain(&ov).cloned().collect();
         let bridge = Bridge::build(&self.setup.load(&extra)?)?;
         let members: Vec<&Observation> = self.members[g].iter().map(|&i| &self.obs[i]).collect();
-        // Read once for this model variant: the modes and the sea responses below share it.
+        // Read only by the groups that need it, once each (a peak group's modes and sea response
+        // share one reading).
         let hydro = || PontoonHydro::load(&bridge);
         let vals = match group {
             Group::Modal => self.modal_values(&bridge, &hydro()?, &members, freq_dep)?,

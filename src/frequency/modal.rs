@@ -8,12 +8,15 @@
 //! Ritz problem in the span of the first `basis` modes is re-solved with A(ω_n) until ω_n changes
 //! less than `tol`, following the mode by its modal assurance criterion. (3) One full-size solve
 //! with the converged A(ω_n) confirms the period. (4) Damped poles: the quadratic eigenproblem
-//! (λ²(M + A) + λ(C + B) + K) q = 0 in the same Ritz basis, with A and B at the real part of the
-//! pole (tabulated coefficients cannot be evaluated at complex frequency), iterated to a fixed
-//! point; the damped period is 2π/Im λ and the damping ratio −Re λ/|λ|.
+//! (λ²(M + A) + λ(C + B) + K) q = 0 in the same Ritz basis, with A and B at the pole's damped
+//! frequency Im λ (tabulated coefficients cannot be evaluated at complex frequency), iterated to
+//! a fixed point ([`crate::frequency::poles`]); the damped period is 2π/Im λ and the damping
+//! ratio −Re λ/|λ|.
 
 use crate::error::{Error, Result};
+use crate::frequency::poles;
 use crate::numeric::blocktri::BlockTridiag;
+use crate::numeric::eigen::generalized_symmetric;
 use crate::structure::Bridge;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
@@ -157,9 +160,6 @@ impl FreeSystem {
         out
     }
 }
-
-use crate::frequency::poles;
-use crate::numeric::eigen::generalized_symmetric;
 
 /// Runs the modal analysis.
 pub fn analyse(bridge: &Bridge, hydro: &HydroAttachment, opts: &ModalOptions) -> Result<Vec<Mode>> {

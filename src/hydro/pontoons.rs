@@ -9,7 +9,6 @@ use crate::frames::body_rotation;
 use crate::hydro::interaction::{self, ArrayBody, ArraySolution, FarField};
 use crate::hydro::{HeadingWeights, HydroDatabase, WamitConvention};
 use crate::model::Interaction;
-#[cfg(target_arch = "x86_64")]
 use crate::structure::Bridge;
 use crate::waves::phase::cis;
 use nalgebra::{DMatrix, DVector, Matrix6};

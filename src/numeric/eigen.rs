@@ -43,8 +43,7 @@ pub fn generalized_symmetric(k: &DMatrix<f64>, m: &DMatrix<f64>) -> Result<(Vec<
     let y = DMatrix::from_fn(n, n, |i, j| evd.eigenvectors[(i, order[j])]);
     let mut phi = l.transpose().solve_upper_triangular(&y).ok_or_else(singular)?;
     for mut col in phi.column_iter_mut() {
-        let v = DVector::from_column_slice(col.as_slice());
-        if sign_of_largest(v.iter().copied()) < 0.0 {
+        if sign_of_largest(col.iter().copied()) < 0.0 {
             col.neg_mut();
         }
     }
