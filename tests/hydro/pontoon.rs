@@ -1,13 +1,15 @@
 //! Checks of the committed single-pontoon database `inputs/hydro/pontoon/pontoon.{1,3,hst}`
 //! (Capytaine, see that directory's README) against the paper's Table 2 and against exact
 //! properties of linear potential flow: the Haskind (energy) relation, the double symmetry of
-//! the stadium-shaped pontoon, and the low-frequency heave and horizontal excitation.
+//! the stadium-shaped pontoon, and the low-frequency excitation (heave, horizontal, and surge to pitch as the
+//! force that makes the displaced water follow a long wave; yaw vanishes to this order).
 //!
 //! These tests fail (they do not skip) when the data files are absent.
 
 use std::f64::consts::{PI, TAU};
 use std::path::{Path, PathBuf};
 
+use floatbridge::C64;
 use floatbridge::hydro::{HydroDatabase, PontoonProps, WamitConvention};
 use floatbridge::waves::{Depth, wave_number};
 use nalgebra::DMatrix;
@@ -204,6 +206,88 @@ fn low_frequency_horizontal_excitation_is_the_taylor_inertia_force() {
             let taylor = w * w * (p.displacement_t + a0[(m, m)]) * arm;
             within(x[m].norm(), taylor, 0.01, "|X| vs the long-wave inertia force");
             assert!(x[m].arg().cos().abs() < 0.01, "β {b}: X{} a quarter period from the crest: {}", m + 1, x[m].arg());
+        }
+    }
+}
+
+#[test]
+fn low_frequency_excitation_is_the_force_that_makes_the_displaced_water_follow_the_wave() {
+    // Long waves (kL ≪ 1; yaw is O((kL)²) for this doubly symmetric hull and is not checked):
+    // a body that moved with the water would not disturb it, so the
+    // excitation is the force that makes the displaced water, with the added mass, follow the
+    // wave: X = [C_w − ω² (M_w + A(ω))] ξ + O((kL)²). ξ is the water's motion at the pontoon
+    // per unit amplitude: heave 1, horizontal displacement i k̂ times e^{kz} averaged over the
+    // draft, roll and pitch the surface slopes ik sin β and −ik cos β. C_w is the water plane's
+    // stiffness (ρg A_wp, ρg I_xx, ρg I_yy: the buoyancy's lever cancels the displaced water's
+    // weight) and M_w the displaced water's rigid-body mass matrix about the water-plane centre
+    // (a prism of the draft, centre of buoyancy at −T/2). The heave and horizontal tests above
+    // are its diagonal terms; this one also checks the roll and pitch moments, i.e. the
+    // moments' reference point and the sway–roll coupling A24 (about −5.3e3 t·m, 4 % of the
+    // roll moment), which set the girder's torsional excitation. Every DOF and heading wherever
+    // the prediction exceeds 5 % of that DOF's largest, within 1 % (the mesh's volume is 0.2 %
+    // below the analytic one), at the lowest two frequencies.
+    let db = database();
+    let p = props();
+    let t = db.excitation_table();
+    let (rho, g, draft) = (p.rho, p.g, p.draft_m);
+    let (awp, ixx, iyy) = (p.waterplane_area_m2, p.ixx_wp_m4, p.iyy_wp_m4);
+    let m = rho * awp * draft;
+    let z_b = -0.5 * draft;
+    let mut c_w = DMatrix::<f64>::zeros(6, 6);
+    c_w[(2, 2)] = rho * g * awp;
+    c_w[(3, 3)] = rho * g * ixx;
+    c_w[(4, 4)] = rho * g * iyy;
+    let zz = rho * awp * draft.powi(3) / 3.0;
+    let mut m_w = DMatrix::<f64>::zeros(6, 6);
+    for j in 0..3 {
+        m_w[(j, j)] = m;
+    }
+    (m_w[(1, 3)], m_w[(3, 1)], m_w[(0, 4)], m_w[(4, 0)]) = (-m * z_b, -m * z_b, m * z_b, m * z_b);
+    m_w[(3, 3)] = rho * draft * ixx + zz;
+    m_w[(4, 4)] = rho * draft * iyy + zz;
+    m_w[(5, 5)] = rho * draft * (ixx + iyy);
+    for iw in 0..2 {
+        let w = t.omegas()[iw];
+        assert!(w < 0.151, "lowest frequencies {w}");
+        let k = wave_number(w, Depth::Deep, g).unwrap();
+        let ez = (1.0 - (-k * draft).exp()) / (k * draft);
+        let a = db.added_mass(w).unwrap();
+        let dynamic = &c_w - (&m_w + &a) * (w * w);
+        let predicted: Vec<Vec<C64>> = t
+            .headings()
+            .iter()
+            .map(|&b| {
+                let i = C64::i();
+                let xi = [
+                    i * b.cos() * ez,
+                    i * b.sin() * ez,
+                    C64::from(1.0),
+                    i * k * b.sin(),
+                    -i * k * b.cos(),
+                    C64::from(0.0),
+                ];
+                (0..6).map(|r| (0..6).map(|c| xi[c] * dynamic[(r, c)]).sum()).collect()
+            })
+            .collect();
+        let largest: Vec<f64> = (0..6).map(|j| predicted.iter().map(|x| x[j].norm()).fold(0.0, f64::max)).collect();
+        for (ib, pred) in predicted.iter().enumerate() {
+            let x = t.value(iw, ib);
+            for j in 0..5 {
+                if pred[j].norm() < 0.05 * largest[j] {
+                    continue;
+                }
+                // The files' time convention may be e^{+iωt}: then every value is conjugated.
+                let d = (x[j] - pred[j]).norm().min((x[j] - pred[j].conj()).norm()) / pred[j].norm();
+                assert!(
+                    d <= 0.01,
+                    "ω {w}, β {:.3}: X{} = {:.5e} vs {:.5e} ({:.2} %)",
+                    t.headings()[ib],
+                    j + 1,
+                    x[j],
+                    pred[j],
+                    100.0 * d
+                );
+            }
         }
     }
 }
