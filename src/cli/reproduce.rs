@@ -124,7 +124,7 @@ pub fn run(args: &Args) -> Result<()> {
         &t8,
         [get("532", -89.0), get("532", -89.5), get("532", -90.0)],
         [(get("530", -89.5), get("533", -89.5)), (get("530", -90.0), get("533", -90.0))],
-        [hs("530")?, hs("533")?],
+        [hs("530")?, hs("533")?, hs("532")?],
     );
     write_text_atomic(&val.join("table6.md"), &md)?;
     write_text_atomic(&val.join("blind.md"), &report::blind_md(&results, seas)?)?;

@@ -2,7 +2,8 @@
 //! temporary files removed on SIGINT/SIGTERM by [`crate::io::interrupt`]), result tables
 //! streamed as CSV or Parquet ([`table`], the transfer-function table in [`transfer`], the
 //! irregular-sea tables in [`sea_response`]), the SVG plotting layer ([`plot`]), the figures
-//! built from results ([`figures`]), the Markdown comparisons with the paper ([`paper`]), the
+//! built from results ([`figures`]), the Markdown comparisons with the paper ([`paper`], and
+//! test 532 against test 530 in [`test_pairs`]), the
 //! result files of the time-domain checks ([`timedomain`]) and the wall-time/peak-memory
 //! measurement of a child run ([`measure`]).
 
@@ -18,5 +19,6 @@ pub mod reproduce;
 pub mod schemas;
 pub mod sea_response;
 pub mod table;
+pub mod test_pairs;
 pub mod timedomain;
 pub mod transfer;
