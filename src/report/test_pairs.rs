@@ -58,13 +58,13 @@ pub fn pair_ratios_markdown(ratios: &[PairRatio]) -> String {
     );
     let _ = writeln!(s, "| response | position | measured R | SIMO-RIFLEX R | ours R | measured R / ours R |");
     let _ = writeln!(s, "|---|---|---|---|---|---|");
+    // A zero standard deviation (a quantity the symmetric sea does not excite) would make a
+    // ratio infinite or NaN: such cells are written as "–", never as a non-finite number.
+    let cell = |v: Option<f64>| v.filter(|x| x.is_finite() && *x > 0.0).map_or("–".into(), |x| format!("{x:.2}"));
     for r in ratios {
-        let (ours, rel) = match r.ours {
-            Some(o) if o > 0.0 => (format!("{o:.2}"), format!("{:.2}", r.measured / o)),
-            _ => ("–".into(), "–".into()),
-        };
-        let _ =
-            writeln!(s, "| {} | {} | {:.2} | {:.2} | {} | {} |", r.response, r.position, r.measured, r.simo, ours, rel);
+        let rel = r.ours.map(|o| r.measured / o);
+        let (m, si, o, q) = (cell(Some(r.measured)), cell(Some(r.simo)), cell(r.ours), cell(rel));
+        let _ = writeln!(s, "| {} | {} | {m} | {si} | {o} | {q} |", r.response, r.position);
     }
     s
 }
@@ -118,6 +118,10 @@ mod tests {
         let none = pair_ratios(&a, &b, 1.32, |_, _| None);
         assert!(none[0].ours.is_none());
         assert!(pair_ratios_markdown(&none).contains("| – | – |"));
+        // A quantity our symmetric sea does not excite in test 530 (σ = 0): no inf or NaN.
+        let zero = pair_ratios(&a, &b, 1.32, |_, _| Some((2.55e4, 0.0)));
+        let md = pair_ratios_markdown(&zero);
+        assert!(!md.contains("inf") && !md.contains("NaN"), "{md}");
     }
 
     #[test]
