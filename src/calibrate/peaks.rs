@@ -259,8 +259,9 @@ pub fn with_identification(
     for case in cases {
         let idx: Vec<usize> = (0..obs.len()).filter(|&i| is_peak(&obs[i]) && obs[i].case == case).collect();
         let members: Vec<&Observation> = idx.iter().map(|&i| &obs[i]).collect();
-        let peaks = readings(&bridge, &hydro, setup.seastates.case(case)?, setup.n_modes, 0.0, &members, drag)?;
-        let duration = setup.seastates.case(case)?.duration_s;
+        let sea = setup.seastates.case(case)?;
+        let peaks = readings(&bridge, &hydro, sea, setup.n_modes, 0.0, &members, drag)?;
+        let duration = sea.duration_s;
         for (&i, p) in idx.iter().zip(&peaks) {
             let o = &obs[i];
             // The relative uncertainty of the model's reading, applied to the measured period.

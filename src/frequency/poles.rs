@@ -79,8 +79,7 @@ fn local(omega: f64, target: &DVector<f64>, k: &DMatrix<f64>, coefficients: &Coe
         Err(Error::Numerical(_)) => return Ok(None),
         Err(e) => return Err(e),
     };
-    let dot: C64 = q.iter().zip(target.iter()).map(|(a, b)| a * b).sum();
-    let fit = dot.norm_sqr() / (q.norm_squared() * target.norm_squared()).max(f64::MIN_POSITIVE);
+    let fit = projection(&q, target).norm_sqr() / (q.norm_squared() * target.norm_squared()).max(f64::MIN_POSITIVE);
     Ok(found.filter(|_| fit >= MIN_MATCH))
 }
 
@@ -195,13 +194,19 @@ fn best_matching_pole(
         }
         let pencil = m.map(|x| l * l * x) + c.map(|x| l * x) + k.map(|x| C64::new(x, 0.0));
         let q = eigen::null_vector(&pencil, l.norm_sqr() * m.norm() + l.norm() * c.norm() + k.norm())?;
-        let dot: C64 = q.iter().zip(target.iter()).map(|(a, b)| a * b).sum();
-        if dot.norm_sqr() > best_score {
-            best_score = dot.norm_sqr();
+        let score = projection(&q, target).norm_sqr();
+        if score > best_score {
+            best_score = score;
             best = Some(l);
         }
     }
     best.ok_or_else(|| Error::Numerical("no oscillatory pole found".into()))
+}
+
+/// The projection qᵀt of a pole's displacement vector `q` on the mode's M-projection `t` (the
+/// unconjugated product: the match of the two searches).
+fn projection(q: &DVector<C64>, t: &DVector<f64>) -> C64 {
+    q.iter().zip(t.iter()).map(|(a, b)| a * b).sum()
 }
 
 #[cfg(test)]

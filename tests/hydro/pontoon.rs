@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use floatbridge::C64;
 use floatbridge::hydro::{HydroDatabase, PontoonProps, WamitConvention};
 use floatbridge::waves::{Depth, wave_number};
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 
 fn dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/hydro/pontoon")
@@ -220,7 +220,8 @@ fn low_frequency_excitation_is_the_force_that_makes_the_displaced_water_follow_t
     // draft, roll and pitch the surface slopes ik sin β and −ik cos β. C_w is the water plane's
     // stiffness (ρg A_wp, ρg I_xx, ρg I_yy: the buoyancy's lever cancels the displaced water's
     // weight) and M_w the displaced water's rigid-body mass matrix about the water-plane centre
-    // (a prism of the draft, centre of buoyancy at −T/2). The heave and horizontal tests above
+    // (mass and centre of buoyancy from the properties file; rotary inertia of a prism of the
+    // draft, the walls being vertical). The heave and horizontal tests above
     // are its diagonal terms; this one also checks the roll and pitch moments, i.e. the
     // moments' reference point and the sway–roll coupling A24 (about −5.3e3 t·m, 4 % of the
     // roll moment), which set the girder's torsional excitation. Every DOF and heading wherever
@@ -231,8 +232,7 @@ fn low_frequency_excitation_is_the_force_that_makes_the_displaced_water_follow_t
     let t = db.excitation_table();
     let (rho, g, draft) = (p.rho, p.g, p.draft_m);
     let (awp, ixx, iyy) = (p.waterplane_area_m2, p.ixx_wp_m4, p.iyy_wp_m4);
-    let m = rho * awp * draft;
-    let z_b = -0.5 * draft;
+    let (m, z_b) = (p.displacement_t, p.z_cob_m);
     let mut c_w = DMatrix::<f64>::zeros(6, 6);
     c_w[(2, 2)] = rho * g * awp;
     c_w[(3, 3)] = rho * g * ixx;
@@ -252,21 +252,21 @@ fn low_frequency_excitation_is_the_force_that_makes_the_displaced_water_follow_t
         let k = wave_number(w, Depth::Deep, g).unwrap();
         let ez = (1.0 - (-k * draft).exp()) / (k * draft);
         let a = db.added_mass(w).unwrap();
-        let dynamic = &c_w - (&m_w + &a) * (w * w);
+        let dynamic = (&c_w - (&m_w + &a) * (w * w)).map(C64::from);
         let predicted: Vec<Vec<C64>> = t
             .headings()
             .iter()
             .map(|&b| {
                 let i = C64::i();
-                let xi = [
+                let xi = DVector::from_vec(vec![
                     i * b.cos() * ez,
                     i * b.sin() * ez,
                     C64::from(1.0),
                     i * k * b.sin(),
                     -i * k * b.cos(),
                     C64::from(0.0),
-                ];
-                (0..6).map(|r| (0..6).map(|c| xi[c] * dynamic[(r, c)]).sum()).collect()
+                ]);
+                (&dynamic * xi).as_slice().to_vec()
             })
             .collect();
         let largest: Vec<f64> = (0..6).map(|j| predicted.iter().map(|x| x[j].norm()).fold(0.0, f64::max)).collect();
