@@ -26,13 +26,25 @@
 //! for a record of duration T averaged over [`SEGMENTS`] segments (an assumption: the paper
 //! does not state how its spectra were estimated). σ_T = T_peak σ_ω/ω_peak. The reading's own
 //! accuracy ([`READING`] of T) is added in quadrature.
+//!
+//! Mirror symmetry. On a bridge whose positions come in pairs mirrored about its middle (s and
+//! −s, plus any at s = 0), the summed curve splits exactly into a symmetric part, Σ S[(r_s +
+//! r_−s)/√2] + S[r_0], and an antisymmetric part, Σ S[(r_s − r_−s)/√2] (the cross-spectra cancel
+//! from the sum in any sea, long- or short-crested). A mode whose shape at those positions is
+//! symmetric or antisymmetric ([`Parity`], |p| ≥ [`PARITY_MIN`]) is read from the part of its own
+//! symmetry: on a mirror-symmetric bridge a mode's resonance can only show there, and a maximum
+//! in the other part belongs to another mode. In a sea from −90° a symmetric bridge has no
+//! antisymmetric response, so an antisymmetric mode (Y2, Z2, RX2) shows no peak and its pole is
+//! the reading; the summed curve would instead offer the nearest symmetric mode's maximum (e.g.
+//! Y3's torsion inside RX2's band). A mode of mixed parity, or a layout of positions that is not
+//! mirrored, is read from the whole sum.
 
-use super::evaluate::{find_mode, modes_for_labels, std_analysis};
+use super::evaluate::{find_mode, modes_for_labels};
 use super::measured::{Kind, Observation, parse_label};
 use crate::error::{Error, Result};
-use crate::frequency::response::Quantity;
+use crate::frequency::response::{self, Quantity, Response, Term};
 use crate::hydro::PontoonHydro;
-use crate::statistics::sea_response::DragOptions;
+use crate::statistics::sea_response::{self, DragOptions};
 use crate::structure::Bridge;
 use crate::waves::SeaState;
 use std::f64::consts::TAU;
@@ -56,6 +68,8 @@ pub struct Peak {
     /// A local maximum was found within [`WINDOW`] of the mode; false: the curve shows no peak
     /// there and the reading is the pole itself (width 2ζω_d of the pole).
     pub visible: bool,
+    /// The symmetry part of the curve it was read from ([`Parity::Mixed`]: the whole sum).
+    pub parity: Parity,
 }
 
 /// Largest ratio between a peak's frequency and the labelled mode's pole frequency.
@@ -64,6 +78,117 @@ pub const WINDOW: f64 = 1.25;
 /// Smallest relative band around a pole in which its peak is looked for (the grid and the
 /// wave spectrum's pull on a lightly damped mode's response-spectrum peak).
 pub const MIN_BAND: f64 = 0.05;
+
+/// Smallest |parity| for which a mode counts as symmetric or antisymmetric (module doc).
+pub const PARITY_MIN: f64 = 0.9;
+
+/// Smallest share of the whole summed curve that a symmetry part must carry at a frequency to
+/// count there; below it the part is zero (a symmetric bridge in a symmetric sea leaves only
+/// round-off in its antisymmetric part, whose local maxima are not peaks). 1e-6 in power is
+/// 1e-3 in amplitude, far below what any record shows.
+pub const VISIBLE_SHARE: f64 = 1e-6;
+
+/// Mirror parity of a mode about the bridge's middle, seen in the quantity it is read from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Parity {
+    /// Even in s: read from the symmetric part.
+    Symmetric,
+    /// Odd in s: read from the antisymmetric part.
+    Antisymmetric,
+    /// Neither (or the positions are not mirrored): read from the whole sum.
+    Mixed,
+}
+
+impl Parity {
+    /// The part of the summed curve a mode of this parity is read from, for reports.
+    pub fn part(self) -> &'static str {
+        match self {
+            Parity::Symmetric => "symmetric part",
+            Parity::Antisymmetric => "antisymmetric part",
+            Parity::Mixed => "whole sum",
+        }
+    }
+}
+
+/// Measurement positions as mirror pairs about s = 0 (node indices) and those on it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Mirror {
+    /// Pairs (node at s, node at −s).
+    pub pairs: Vec<(usize, usize)>,
+    /// Nodes at s = 0.
+    pub centre: Vec<usize>,
+}
+
+impl Mirror {
+    /// Pairs the nodes `nodes` of `bridge` by arc position; `None` if any node has no mirror.
+    pub fn of(bridge: &Bridge, nodes: &[usize]) -> Option<Mirror> {
+        let s = |n: usize| bridge.nodes[n].s;
+        let tol = 0.1 + 1e-9 * bridge.nodes.last().map_or(0.0, |n| n.s.abs());
+        let mut m = Mirror { pairs: Vec::new(), centre: Vec::new() };
+        for &a in nodes {
+            if s(a).abs() <= tol {
+                m.centre.push(a);
+            } else if s(a) < 0.0 {
+                let b = *nodes.iter().find(|&&b| (s(a) + s(b)).abs() <= tol)?;
+                m.pairs.push((a, b));
+            } else {
+                nodes.iter().find(|&&b| (s(a) + s(b)).abs() <= tol)?;
+            }
+        }
+        Some(m)
+    }
+
+    /// Parity p ∈ [−1, 1] of the values `value(node)`: +1 even, −1 odd in s.
+    pub fn parity_index(&self, value: impl Fn(usize) -> f64) -> f64 {
+        let (mut num, mut den) = (0.0, 0.0);
+        for &(a, b) in &self.pairs {
+            let (x, y) = (value(a), value(b));
+            num += 2.0 * x * y;
+            den += x * x + y * y;
+        }
+        for &c in &self.centre {
+            let x = value(c);
+            num += x * x;
+            den += x * x;
+        }
+        if den > 0.0 { num / den } else { 0.0 }
+    }
+
+    /// The parity class of a mode `shape` seen in quantity `q`.
+    pub fn parity(&self, q: Quantity, shape: &[f64]) -> Parity {
+        let p = self.parity_index(|n| response::displacement(q, "", n).evaluate_static(shape));
+        if p >= PARITY_MIN {
+            Parity::Symmetric
+        } else if p <= -PARITY_MIN {
+            Parity::Antisymmetric
+        } else {
+            Parity::Mixed
+        }
+    }
+
+    /// The probe responses of quantity `q`: per pair (r_s + r_−s)/√2 (symmetric) and
+    /// (r_s − r_−s)/√2 (antisymmetric), and r_0 (symmetric) at the centre.
+    pub fn probes(&self, q: Quantity) -> Vec<(Response, Parity)> {
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        let mut out = Vec::new();
+        for &(a, b) in &self.pairs {
+            for (sign, class) in [(1.0, Parity::Symmetric), (-1.0, Parity::Antisymmetric)] {
+                let (ra, rb) = (response::displacement(q, "", a), response::displacement(q, "", b));
+                let scaled = |r: Response, f: f64| {
+                    r.terms.into_iter().map(move |t| Term { dof: t.dof, k: f * t.k, m: f * t.m, c: f * t.c })
+                };
+                let terms = scaled(ra, h).chain(scaled(rb, sign * h)).collect();
+                let name = format!("N{a}{}N{b}", if sign > 0.0 { "+" } else { "-" });
+                out.push((Response { quantity: q, position: name, node: a, terms }, class));
+            }
+        }
+        for &c in &self.centre {
+            out.push((response::displacement(q, "", c), Parity::Symmetric));
+        }
+        out
+    }
+}
 
 /// The ratio within which a mode's peak is looked for: 1 + max(2ζ, [`MIN_BAND`]), at most
 /// [`WINDOW`].
@@ -119,7 +244,14 @@ pub fn read_peak(omegas: &[f64], curve: &[f64], guess: f64, window: f64) -> Opti
         }
     };
     let ((lo, ok_lo), (hi, ok_hi)) = (side(-1), side(1));
-    Some(Peak { omega, period: TAU / omega, half_power_width: lo + hi, resolved: ok_lo && ok_hi, visible: true })
+    Some(Peak {
+        omega,
+        period: TAU / omega,
+        half_power_width: lo + hi,
+        resolved: ok_lo && ok_hi,
+        visible: true,
+        parity: Parity::Mixed,
+    })
 }
 
 /// The girder quantity a mode type is read from.
@@ -150,34 +282,31 @@ pub fn readings(
 ) -> Result<Vec<Peak>> {
     let labels: Vec<&str> = members.iter().map(|o| o.label.as_str()).collect();
     let modes = modes_for_labels(bridge, hydro, n_modes, true, &labels)?;
-    let positions: Vec<String> =
-        (1..=5).map(|i| format!("Pos{i}")).filter(|p| bridge.named_node(p).is_some()).collect();
-    let mut probes: Vec<Observation> = Vec::new();
+    let nodes: Vec<usize> = (1..=5).filter_map(|i| bridge.named_node(&format!("Pos{i}"))).collect();
+    let mirror = Mirror::of(bridge, &nodes);
+    let mut probes: Vec<(Response, Parity)> = Vec::new();
     for q in [Quantity::YG, Quantity::ZG, Quantity::RXG] {
-        for p in &positions {
-            probes.push(Observation {
-                kind: Kind::Std,
-                case: sea.id.clone(),
-                response: Some(q),
-                position: p.clone(),
-                label: String::new(),
-                direction_deg: None,
-                period_s: None,
-                value: 1.0,
-                uncertainty: 1.0,
-                unit: String::new(),
-                source: "peak reading".into(),
-            });
+        match &mirror {
+            Some(m) => probes.extend(m.probes(q)),
+            None => probes.extend(nodes.iter().map(|&n| (response::displacement(q, "", n), Parity::Mixed))),
         }
     }
-    let refs: Vec<&Observation> = probes.iter().collect();
-    let r = std_analysis(bridge, hydro, sea, offset_deg, &refs, drag)?;
+    let responses: Vec<Response> = probes.iter().map(|(r, _)| r.clone()).collect();
+    let r = sea_response::analyse(bridge, hydro, &responses, sea, &sea_response::omega_grid(bridge), offset_deg, drag)?;
     let wave_max = r.wave_spectrum.iter().copied().fold(0.0, f64::max);
-    let curve = |q: Quantity, rao: bool| -> Vec<f64> {
+    let curve = |q: Quantity, class: Parity, rao: bool| -> Vec<f64> {
+        let part = |k: usize, class: Parity| -> f64 {
+            probes
+                .iter()
+                .zip(&r.spectra)
+                .filter(|((p, c), _)| p.quantity == q && (class == Parity::Mixed || *c == class))
+                .map(|(_, sp)| sp[k])
+                .sum()
+        };
         (0..r.omegas.len())
             .map(|k| {
-                let s: f64 =
-                    probes.iter().zip(&r.spectra).filter(|(o, _)| o.response == Some(q)).map(|(_, sp)| sp[k]).sum();
+                let s = part(k, class);
+                let s = if s >= VISIBLE_SHARE * part(k, Parity::Mixed) { s } else { 0.0 };
                 if !rao {
                     s
                 } else if r.wave_spectrum[k] > 1e-4 * wave_max {
@@ -201,13 +330,16 @@ pub fn readings(
                 )
             })?;
             let w = TAU / m.damped_period;
-            Ok(read_peak(&r.omegas, &curve(q, rao), w, band(m.damping_ratio)).unwrap_or(Peak {
+            let class = mirror.as_ref().map_or(Parity::Mixed, |mi| mi.parity(q, m.shape.as_slice()));
+            let peak = read_peak(&r.omegas, &curve(q, class, rao), w, band(m.damping_ratio)).unwrap_or(Peak {
                 omega: w,
                 period: m.damped_period,
                 half_power_width: 2.0 * m.damping_ratio * w,
                 resolved: false,
                 visible: false,
-            }))
+                parity: class,
+            });
+            Ok(Peak { parity: class, ..peak })
         })
         .collect()
 }
@@ -234,6 +366,8 @@ pub struct PeakReport {
     pub resolved: bool,
     /// The model shows a peak near the mode (false: no local maximum, the pole is used).
     pub visible: bool,
+    /// The symmetry part of the summed curve the mode is read from.
+    pub parity: Parity,
 }
 
 /// Replaces the uncertainty of every period read from a peak by the identification uncertainty
@@ -276,6 +410,7 @@ pub fn with_identification(
                 half_power_width: p.half_power_width,
                 resolved: p.resolved,
                 visible: p.visible,
+                parity: p.parity,
             });
             out[i].uncertainty = sigma;
         }

@@ -4,6 +4,7 @@
 use super::ValidationArgs;
 use floatbridge::Result;
 use floatbridge::analysis::{Analysis, ModeOptions, RaoOptions, SeaOptions};
+use floatbridge::model::calibrated::CalibratedModel;
 use floatbridge::report::figures;
 use floatbridge::report::output::write_text_atomic;
 use floatbridge::report::paper::{self, Table5Row, Table6Row, Table8Row};
@@ -22,6 +23,27 @@ pub struct Args {
     /// Output directory for results and figures.
     #[arg(long, default_value = "outputs")]
     pub out: PathBuf,
+}
+
+/// The withheld tests of the calibrated model's blind predictions, each at its declared direction
+/// plus the calibrated model's own offset (`analysis.direction_offset`).
+const BLIND_CASES: [&str; 3] = ["531", "534", "540"];
+
+/// The calibrated model's responses in the withheld tests, if `calibrated.toml` lies beside the
+/// model file ([`floatbridge::model::calibrated`]).
+fn blind_calibrated(args: &Args, model: &std::path::Path) -> Result<Option<report::CalibratedBlind>> {
+    let path = model.with_file_name("calibrated.toml");
+    let Some(cal) = CalibratedModel::load(&path)? else { return Ok(None) };
+    let overrides = [args.common.model.set.clone(), cal.overrides.clone()].concat();
+    let a = Analysis::open_with_seas(model, &overrides, args.common.seastates.as_deref())?;
+    let offset = a.model().model.analysis.direction_offset;
+    let results = BLIND_CASES
+        .iter()
+        .map(|c| {
+            Ok((c.to_string(), a.sea_state(c)?.direction_deg + offset, a.sea_response(c, &SeaOptions::default())?))
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok(Some(report::CalibratedBlind { model: cal, results }))
 }
 
 fn step(name: &str, t0: Instant) {
@@ -127,7 +149,8 @@ pub fn run(args: &Args) -> Result<()> {
         [hs("530")?, hs("533")?, hs("532")?],
     );
     write_text_atomic(&val.join("table6.md"), &md)?;
-    write_text_atomic(&val.join("blind.md"), &report::blind_md(&results, seas)?)?;
+    let calibrated = blind_calibrated(args, &file.path)?;
+    write_text_atomic(&val.join("blind.md"), &report::blind_md(&results, seas, calibrated.as_ref())?)?;
     step("validation tables", t0);
 
     // Inter-pontoon interaction (issue 12): the scattering model against the direct BEM reference.

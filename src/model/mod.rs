@@ -7,6 +7,7 @@
 //! `--set path.to.field=value` (array elements by index, e.g. `pontoons.3.mass=1353`).
 
 pub mod args;
+pub mod calibrated;
 pub mod limits;
 
 use crate::error::{Error, Result};

@@ -1,5 +1,5 @@
 //! Guards against over-fitting: data from the nominal model itself add no effect, and data
-//! carrying an effect outside the candidate list (pontoons with 2.5 times the roll inertia) are
+//! carrying an effect outside the candidate list (pontoons with 1.84 times the roll inertia) are
 //! not "explained": the report says the residual remains.
 
 use crate::support::calibrate::*;
@@ -41,7 +41,7 @@ fn data_from_the_nominal_model_add_no_effect() {
 #[test]
 fn an_effect_outside_the_library_leaves_the_residual() {
     let s = setup(&["analysis.n_omega=80"]);
-    // Pontoon roll inertia 2.5 times Table 2 (1.47e5 → 3.675e5 t·m²): not a candidate.
+    // Pontoon roll inertia 1.84 times the default (2.00e5 → 3.675e5 t·m²): not a candidate.
     // Calibrated on the periods and test 532 together, test 530 held out.
     let mut t = template();
     t.extend(stds("530", -90.0, &TABLE6));

@@ -3,6 +3,10 @@
 //! labels, undamped periods, damped periods and damping ratios of the default bridge, with the
 //! added mass at each mode's frequency and with A∞ (the calibration loop's path).
 //!
+//! The pinned model is the default bridge as it was then, with Table 2's pontoon roll inertia
+//! 1.47e5 t·m² (the default now derives 2.00e5, `inputs/bridge.toml`); the override keeps this a
+//! test of the numerics, not of the inputs.
+//!
 //! Tolerances: the per-mode added-mass iteration stops at 1e-6 relative in ω, so the undamped
 //! periods may move by round-off times the iteration's sensitivity (4e-7 measured); the damped
 //! poles are iterated to 1e-7 (moved by 5e-9 measured).
@@ -52,8 +56,11 @@ const A_INF: [(&str, f64, f64, f64); 17] = [
     ("RX6b", 2.251931615393e+00, 2.235802655937e+00, 4.956677485251e-03),
 ];
 
+/// The pontoon inertia of the pinned build: paper Table 2 as printed (roll, pitch, yaw) [t·m²].
+const TABLE2_ROLL_INERTIA: &str = "pontoon_type.inertia=[1.47e5, 4.42e4, 2.40e5]";
+
 fn check(frequency_dependent: bool, pinned: &[(&str, f64, f64, f64)]) {
-    let bridge = common::default_bridge(&[]);
+    let bridge = common::default_bridge(&[TABLE2_ROLL_INERTIA]);
     let modes = modal::analyse_bridge(&bridge, 20, frequency_dependent).unwrap();
     assert_eq!(modes.len(), pinned.len());
     for (m, &(label, period, damped, zeta)) in modes.iter().zip(pinned) {

@@ -471,19 +471,20 @@ fn peaks_markdown_into(peaks: &[crate::calibrate::peaks::PeakReport], s: &mut St
     let _ = writeln!(s, "## Periods read from peaks\n");
     let _ = writeln!(
         s,
-        "Model: the peak of the same quantity in the same test (RAO S_r/S_η of ZG, RXG or response spectrum of YG, summed over Pos1–Pos5), nearest the labelled mode. σ: identification uncertainty from the nominal model's half-power width and the spectral resolution (replacing the stated value).\n"
+        "Model: the peak of the same quantity in the same test (RAO S_r/S_η of ZG, RXG or response spectrum of YG, summed over Pos1–Pos5), nearest the labelled mode, in the part of the sum with the mode's own mirror symmetry (symmetric: (r_s + r_−s)/√2 and r_0; antisymmetric: (r_s − r_−s)/√2; `src/calibrate/peaks.rs`). σ: identification uncertainty from the nominal model's half-power width and the spectral resolution (replacing the stated value).\n"
     );
     let _ = writeln!(
         s,
-        "| mode | test | measured [s] | stated σ [s] | derived σ [s] | nominal model peak [s] | half-power width [rad/s] | peak separated | (model − measured)/σ |"
+        "| mode | test | read from | measured [s] | stated σ [s] | derived σ [s] | nominal model peak [s] | half-power width [rad/s] | peak separated | (model − measured)/σ |"
     );
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|");
     for p in peaks {
         let _ = writeln!(
             s,
-            "| {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.3} | {} | {:+.1} |",
+            "| {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.3} | {} | {:+.1} |",
             p.label,
             p.case,
+            p.parity.part(),
             p.measured,
             p.stated_sigma,
             p.sigma,
@@ -507,8 +508,9 @@ fn peaks_markdown_into(peaks: &[crate::calibrate::peaks::PeakReport], s: &mut St
         if !p.visible {
             let _ = writeln!(
                 s,
-                "- {}: the nominal model shows no peak within this mode's band in test {} (its pole at {:.2} s, half-power width {:.3} rad/s; the band is 1 + max(2ζ, 5 %) of the pole, so a broad mode shows only a shoulder and a maximum farther away is another mode's); the measured peak at {:.2} s is {:+.1} % and {:+.1} σ from the pole, so as a peak reading it carries σ = {:.2} s ({:.0} % of the period).",
+                "- {}: the nominal model shows no peak within this mode's band in the {} of test {} (its pole at {:.2} s, half-power width {:.3} rad/s; the band is 1 + max(2ζ, 5 %) of the pole, so a broad mode shows only a shoulder and a maximum farther away is another mode's; a part the sea does not excite shows none); the measured peak at {:.2} s is {:+.1} % and {:+.1} σ from the pole, so as a peak reading it carries σ = {:.2} s ({:.0} % of the period).",
                 p.label,
+                p.parity.part(),
                 p.case,
                 p.model_peak,
                 p.half_power_width,
