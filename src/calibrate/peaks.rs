@@ -28,9 +28,10 @@
 //! accuracy ([`READING`] of T) is added in quadrature.
 //!
 //! Mirror symmetry. On a bridge whose positions come in pairs mirrored about its middle (s and
-//! −s, plus any at s = 0), the summed curve splits exactly into a symmetric part, Σ S[(r_s +
-//! r_−s)/√2] + S[r_0], and an antisymmetric part, Σ S[(r_s − r_−s)/√2] (the cross-spectra cancel
-//! from the sum in any sea, long- or short-crested). A mode whose shape at those positions is
+//! −s, plus any at s = 0), the summed curve splits exactly into a symmetric part, Σ S((r_s +
+//! r_−s)/√2) + S(r_0), and an antisymmetric part, Σ S((r_s − r_−s)/√2), where S(r) is the
+//! response spectrum of r (the cross-spectra cancel from the sum in any sea, long- or
+//! short-crested). A mode whose shape at those positions is
 //! symmetric or antisymmetric ([`Parity`], |p| ≥ [`PARITY_MIN`]) is read from the part of its own
 //! symmetry: on a mirror-symmetric bridge a mode's resonance can only show there, and a maximum
 //! in the other part belongs to another mode. In a sea from −90° a symmetric bridge has no

@@ -201,12 +201,12 @@ Damped period at f_EI = 1.16 against the measurement: Y2 {}, Y3 {}, Z1 {}, Z2 {}
     Ok(paper::modes_markdown(t5, m100, m116, mcpl, &header))
 }
 
-/// The calibrated model's responses in the withheld tests: (case, main direction [deg],
+/// The calibrated model's responses in the withheld tests: (case, main direction \[deg\],
 /// response), and the overrides that make it.
 pub struct CalibratedBlind {
     /// The calibrated model (name, source, overrides).
     pub model: crate::model::calibrated::CalibratedModel,
-    /// (case, main direction [deg], response) per withheld test.
+    /// (case, main direction \[deg\], response) per withheld test.
     pub results: Vec<(String, f64, SeaResponse)>,
 }
 
