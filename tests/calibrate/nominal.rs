@@ -1,5 +1,5 @@
 //! Guards against over-fitting: data from the nominal model itself add no effect, and data
-//! carrying an effect outside the candidate list (pontoons with 1.84 times the roll inertia) are
+//! carrying an effect outside the candidate list (pontoons with heavier roll and pitch inertia) are
 //! not "explained": the report says the residual remains.
 
 use crate::support::calibrate::*;
@@ -41,11 +41,13 @@ fn data_from_the_nominal_model_add_no_effect() {
 #[test]
 fn an_effect_outside_the_library_leaves_the_residual() {
     let s = setup(&["analysis.n_omega=80"]);
-    // Pontoon roll inertia 1.84 times the default (2.00e5 → 3.675e5 t·m²): not a candidate.
-    // Calibrated on the periods and test 532 together, test 530 held out.
+    // Pontoon roll inertia 1.84 times the default (2.00e5 → 3.675e5 t·m²) and pitch 2.9 times
+    // Table 2's (4.42e4 → 1.3e5, so that the body still satisfies the rigid-body triangle
+    // inequalities, roll ≤ pitch + yaw): not a candidate. Calibrated on the periods and test 532
+    // together, test 530 held out.
     let mut t = template();
     t.extend(stds("530", -90.0, &TABLE6));
-    let data = measured(&s, &t, &["pontoon_type.inertia=[3.675e5, 4.42e4, 2.4e5]"], 5);
+    let data = measured(&s, &t, &["pontoon_type.inertia=[3.675e5, 1.3e5, 2.4e5]"], 5);
     let r = run(&input(s, data, &CANDIDATES, &["case=530"]));
     eprintln!(
         "heavier pontoon roll inertia: effects {:?}, χ² {:.1} -> {:.1} (n = {}), p = {:.2e}, Birge {:.2}",
