@@ -332,15 +332,16 @@ pub fn readings(
             })?;
             let w = TAU / m.damped_period;
             let class = mirror.as_ref().map_or(Parity::Mixed, |mi| mi.parity(q, m.shape.as_slice()));
-            let peak = read_peak(&r.omegas, &curve(q, class, rao), w, band(m.damping_ratio)).unwrap_or(Peak {
+            let pole = Peak {
                 omega: w,
                 period: m.damped_period,
                 half_power_width: 2.0 * m.damping_ratio * w,
                 resolved: false,
                 visible: false,
                 parity: class,
-            });
-            Ok(Peak { parity: class, ..peak })
+            };
+            Ok(read_peak(&r.omegas, &curve(q, class, rao), w, band(m.damping_ratio))
+                .map_or(pole, |p| Peak { parity: class, ..p }))
         })
         .collect()
 }
