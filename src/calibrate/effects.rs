@@ -122,6 +122,9 @@ pub enum EffectKind {
     EndSprings,
     /// Factor on the girder torsional stiffness GJ (`girder.f_gj`).
     Torsion,
+    /// Torsional compliance of both end supports (`ends.spring_x`), parameter in deg/(MN·m):
+    /// 0 is a fixed end, c > 0 a spring of 1000/c kN·m/deg.
+    EndTorsion,
     /// Offset of the wave direction of every test (`analysis.direction_offset`), parameter in
     /// degrees.
     DirectionOffset,
@@ -174,6 +177,12 @@ pub enum EffectKind {
     },
     /// Doppler change of the wave number by the current (`analysis.current_wave_interaction`).
     CurrentWaveInteraction {
+        /// Setting written (the opposite of the input model's).
+        on: bool,
+    },
+    /// Still-water excitation at the intrinsic frequency σ (on) or at ω (off) in the tests with
+    /// current (`analysis.current_excitation_at_intrinsic`).
+    CurrentExcitation {
         /// Setting written (the opposite of the input model's).
         on: bool,
     },
@@ -235,11 +244,12 @@ pub struct Effect {
 /// data); the quasi-likelihood priors ([`crate::calibrate::Input::quasi_prior`]) give the mass
 /// balance its due weight. Its effect on the vertical periods with `hydrodynamic_interaction`
 /// is strongly non-linear ([`super::layout`]).
-pub const DEFAULT_EFFECTS: [&str; 17] = [
+pub const DEFAULT_EFFECTS: [&str; 19] = [
     "girder_bending_stiffness",
     "gauge_stiffness",
     "end_spring_stiffness",
     "torsional_stiffness",
+    "end_torsion_stiffness",
     "wave_direction_offset",
     "wave_spreading",
     "drag_scale",
@@ -251,6 +261,7 @@ pub const DEFAULT_EFFECTS: [&str; 17] = [
     "hydrodynamic_interaction",
     "frequency_dependent_added_mass",
     "current_wave_interaction",
+    "current_excitation_frequency",
     "pontoon_layout",
     "curvature_side",
 ];
@@ -296,6 +307,7 @@ impl Effect {
             }
             EffectKind::EndSprings => vec![format!("ends.f_bc={}", v(0))],
             EffectKind::Torsion => vec![format!("girder.f_gj={}", v(0))],
+            EffectKind::EndTorsion => vec![format!("ends.spring_x={}", end_torsion_stiffness(p[0]))],
             EffectKind::DirectionOffset => vec![format!("analysis.direction_offset={}", v(0))],
             EffectKind::Spreading => vec![format!("analysis.residual_spreading={}", fmt_f64(spreading_exponent(p[0])))],
             EffectKind::DragScale => vec![format!("analysis.drag_scale={}", v(0))],
@@ -319,6 +331,7 @@ impl Effect {
             }
             EffectKind::FrequencyDependentAddedMass { .. } => Vec::new(),
             EffectKind::CurrentWaveInteraction { on } => vec![format!("analysis.current_wave_interaction={on}")],
+            EffectKind::CurrentExcitation { on } => vec![format!("analysis.current_excitation_at_intrinsic={on}")],
             EffectKind::PontoonMass { index } => vec![format!("pontoons.{index}.mass={}", v(0))],
             EffectKind::PontoonLayout(layout) => layout.overrides(p),
         }
@@ -356,6 +369,7 @@ impl Effect {
             EffectKind::Interaction { on, .. }
             | EffectKind::FrequencyDependentAddedMass { on }
             | EffectKind::CurrentWaveInteraction { on }
+            | EffectKind::CurrentExcitation { on }
             | EffectKind::DragStrips { on } => Some(on),
             EffectKind::CurvatureSide { centre } => Some(centre == CurvatureSide::PositiveY),
             _ => None,
@@ -368,6 +382,19 @@ impl Effect {
 pub fn spreading_exponent(spread_deg: f64) -> f64 {
     let r = spread_deg.to_radians();
     if r < 1e-4 { 1e9 } else { (1.0 / (r * r)).min(1e9) }
+}
+
+/// Torsional end-spring stiffness \[kN·m/deg\] of an end compliance `c` \[deg/(MN·m)\], as an
+/// override value: `inf` (fixed torsion) when the spring would be stiffer than
+/// [`crate::model::MAX_SUPPORT_STIFFNESS`].
+fn end_torsion_stiffness(c: f64) -> String {
+    let k = 1000.0 / c;
+    if c > 0.0 && k <= crate::model::MAX_SUPPORT_STIFFNESS { fmt_f64(k) } else { "inf".into() }
+}
+
+/// End torsional compliance \[deg/(MN·m)\] of a model's `ends.spring_x` (0 when fixed).
+fn end_torsion_compliance(spring_x: Option<f64>) -> f64 {
+    spring_x.filter(|k| k.is_finite()).map_or(0.0, |k| 1000.0 / k)
 }
 
 fn spread_deg_of(s: Option<f64>) -> f64 {
@@ -412,6 +439,23 @@ pub fn library(file: &ModelFile, coupled_range: Option<(f64, f64)>) -> Vec<Effec
         "modifier on the girder torsional stiffness GJ (girder.f_gj)",
         EffectKind::Torsion,
         vec![factor("f_gj", m.girder.f_gj, 0.5, 2.0, 0.3, 0.03)],
+        structure,
+    ));
+    lib.push(Effect::new(
+        "end_torsion_stiffness",
+        "torsional compliance of both end supports (ends.spring_x = 1000/c kN·m/deg; c = 0 is the paper's fixed torsion): the abutment, its attachment and the 6-axis force transducer that measures MXG End; prior σ = 0.1 deg/(MN·m), assumed: a spring of 1e4 kN·m/deg (218 N·m/rad in the 1:40 model, Froude scaling λ⁴ × 1.025), about an eighth of the 24 m end span's own torsional stiffness GJ/L, is a 1σ departure from \"restricted\"",
+        EffectKind::EndTorsion,
+        vec![Parameter {
+            name: "compliance".into(),
+            unit: "deg/(MN·m)".into(),
+            nominal: end_torsion_compliance(m.ends.spring_x),
+            lower: 0.0,
+            upper: 2.0,
+            prior_sigma: 0.1,
+            transform: Transform::Identity,
+            step: 0.01,
+            scan: vec![0.02, 0.05, 0.1, 0.3],
+        }],
         structure,
     ));
     lib.push(Effect::new(
@@ -524,6 +568,14 @@ pub fn library(file: &ModelFile, coupled_range: Option<(f64, f64)>) -> Vec<Effec
         "current_wave_interaction",
         "Doppler change of the wave number by the current (wave–current interaction) in the tests with current (analysis.current_wave_interaction); the candidate is the opposite of the input model's setting",
         EffectKind::CurrentWaveInteraction { on: !cw },
+        Vec::new(),
+        Influence { std_current: true, ..Influence::default() },
+    ));
+    let ce = m.analysis.current_excitation_at_intrinsic;
+    lib.push(Effect::new(
+        "current_excitation_frequency",
+        "in the tests with current, the pontoons' still-water excitation at the intrinsic frequency σ = ω − kU cos(θ − θc), whose still-water wave number is the current's k (enabled = true), or at the earth-fixed ω (analysis.current_excitation_at_intrinsic); the candidate is the opposite of the input model's setting",
+        EffectKind::CurrentExcitation { on: !ce },
         Vec::new(),
         Influence { std_current: true, ..Influence::default() },
     ));

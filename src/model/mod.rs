@@ -125,8 +125,9 @@ pub struct SectionEntry {
     pub gj: f64,
 }
 
-/// End supports: torsion fixed, rotational springs about Y_G and Z_G, translations fixed unless
-/// `support_stiffness` gives them a finite spring.
+/// End supports: rotational springs about Y_G and Z_G; torsion about X_G fixed unless
+/// `spring_x` gives it a finite spring; translations fixed unless `support_stiffness` gives them
+/// a finite spring.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Ends {
@@ -144,6 +145,13 @@ pub struct Ends {
     /// force, read from the end element as before.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub support_stiffness: Option<[f64; 3]>,
+    /// Torsional spring about X_G at each end \[kN·m/deg\] (the torsional compliance of the
+    /// abutment and its 6-axis force transducer). Absent or `inf`: torsion is fixed, the paper's
+    /// "torsional rotation around the X_G axis is restricted". A finite value is a spring to
+    /// ground in 0 < k ≤ [`MAX_SUPPORT_STIFFNESS`]; the end torsional moment MXG is then the
+    /// spring's moment. Not scaled by `f_bc`, which the paper defines for the bending springs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spring_x: Option<f64>,
 }
 
 /// Largest finite end-support stiffness accepted (`ends.support_stiffness`) \[kN/m\]: 10³–10⁵
@@ -158,6 +166,11 @@ impl Ends {
     /// when that translation is rigid (constrained).
     pub fn support(&self, k: usize) -> Option<f64> {
         self.support_stiffness.map(|s| s[k]).filter(|v| v.is_finite())
+    }
+
+    /// Torsional end-spring stiffness \[kN·m/rad\], `None` when torsion is fixed.
+    pub fn torsion_spring(&self) -> Option<f64> {
+        self.spring_x.filter(|v| v.is_finite()).map(|k| k * 180.0 / std::f64::consts::PI)
     }
 }
 
@@ -460,6 +473,15 @@ pub struct Analysis {
     /// Include the Doppler change of wave number with current (wave–current interaction).
     #[serde(default = "yes")]
     pub current_wave_interaction: bool,
+    /// With current (and `current_wave_interaction`): evaluate the pontoons' still-water
+    /// excitation transfer functions at the intrinsic frequency σ = ω − k U cos(θ − θc), whose
+    /// still-water wave number is the current's k, instead of at the earth-fixed ω
+    /// ([`crate::waves::current`]). The Froude–Krylov part is then exact (the incident pressure
+    /// depends on k only); the forward-speed terms of the diffraction problem are still left out.
+    /// Default true: the seakeeping practice of evaluating zero-speed excitation at the wave's
+    /// frequency relative to the water; false is the excitation at ω, as before December 2026.
+    #[serde(default = "yes")]
+    pub current_excitation_at_intrinsic: bool,
 }
 
 impl Default for Analysis {
@@ -472,6 +494,7 @@ impl Default for Analysis {
             drag_scale: 1.0,
             bottom_drag_scale: 1.0,
             current_wave_interaction: true,
+            current_excitation_at_intrinsic: true,
         }
     }
 }
@@ -613,6 +636,16 @@ impl BridgeModel {
                     ),
                 )?;
             }
+        }
+        if let Some(k) = ends.spring_x {
+            check(
+                k == f64::INFINITY || (k.is_finite() && k > 0.0 && k <= MAX_SUPPORT_STIFFNESS),
+                file,
+                "ends.spring_x",
+                &format!(
+                    "must be a torsional stiffness in kN·m/deg with 0 < k <= {MAX_SUPPORT_STIFFNESS:e}, or inf for fixed torsion, got {k}"
+                ),
+            )?;
         }
         non_negative(self.damping.mass_coefficient, file, "damping.mass_coefficient")?;
         non_negative(self.damping.stiffness_coefficient, file, "damping.stiffness_coefficient")?;

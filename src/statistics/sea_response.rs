@@ -14,8 +14,10 @@
 //! Current. The structure is fixed, so the encounter frequency equals the earth-fixed ω; the
 //! current changes the wave number (Doppler, `waves::wave_number_in_current`), hence the phase
 //! between pontoons and the particle kinematics (computed with the intrinsic frequency), and adds
-//! the mean relative velocity in the drag. Radiation coefficients and the diffraction excitation
-//! at the pontoon are those without current (the paper's Wadam run changed the excitation only).
+//! the mean relative velocity in the drag. Radiation coefficients are those without current; the
+//! pontoons' still-water excitation is evaluated at the intrinsic frequency σ, whose still-water
+//! wave number is k (`analysis.current_excitation_at_intrinsic`, default), or at ω without it.
+//! The paper's Wadam run changed the excitation only.
 
 use crate::C64;
 use crate::error::{Error, Result};
@@ -136,10 +138,32 @@ struct Excitation<'a> {
 }
 
 impl<'a> Excitation<'a> {
+    /// The frequency at which to evaluate the still-water excitation of a wave of earth-fixed
+    /// frequency ω and intrinsic frequency σ, when it is not ω: σ if the model asks for the
+    /// excitation at the intrinsic frequency (`analysis.current_excitation_at_intrinsic`).
+    fn excitation_frequency(&self, omega: f64, sigma: f64) -> Option<f64> {
+        (self.bridge.model().analysis.current_excitation_at_intrinsic && sigma != omega).then_some(sigma)
+    }
+
     /// Prepares the excitation at one frequency.
     fn at_omega(&'a self, omega: f64) -> Result<ExcitationAtOmega<'a>> {
         Ok(ExcitationAtOmega { exc: self, omega, table: self.hydro.excitation_at(omega)? })
     }
+}
+
+/// The still-water excitation (6P) at the intrinsic frequency σ of a wave component of earth-fixed
+/// frequency ω, direction θ and wave number k; a σ outside the hydrodynamic data says which
+/// component and setting asked for it.
+fn excitation_at_intrinsic(hydro: &PontoonHydro, omega: f64, sigma: f64, theta: f64, k: f64) -> Result<DVector<C64>> {
+    hydro.excitation(sigma, theta, k).map_err(|e| match e {
+        Error::OutOfRange { file, message } => Error::OutOfRange {
+            file,
+            message: format!(
+                "{message}: the intrinsic frequency σ = {sigma:.4} rad/s of the wave component ω = {omega:.4} rad/s in the current (analysis.current_excitation_at_intrinsic); start analysis.omega_range where σ is inside the data"
+            ),
+        },
+        other => other,
+    })
 }
 
 /// [`Excitation`] at one frequency.
@@ -153,7 +177,10 @@ impl ExcitationAtOmega<'_> {
     /// Returns (force 6P, water velocity 3P in pontoon axes at the drag points) for direction θ.
     fn at(&self, theta: f64) -> Result<(DVector<C64>, Vec<[C64; 3]>)> {
         let (k, sigma) = wave_k(self.exc.bridge, self.exc.sea, self.omega, theta)?;
-        let mut f = self.table.eval(theta, k)?;
+        let mut f = match self.exc.excitation_frequency(self.omega, sigma) {
+            Some(w) => excitation_at_intrinsic(self.exc.hydro, self.omega, w, theta, k)?,
+            None => self.table.eval(theta, k)?,
+        };
         let vel = self.add_drag(theta, k, sigma, f.as_mut_slice());
         Ok((f, vel))
     }
@@ -205,6 +232,11 @@ impl DirectionalExcitation for SeaExcitation<'_> {
             dirs.iter().map(|&th| wave_k(e.bridge, e.sea, omega, th)).collect::<Result<_>>()?;
         let ks: Vec<f64> = waves.iter().map(|w| w.0).collect();
         at.table.fill(&self.plan, &ks, out);
+        for (j, (&th, &(k, sigma))) in dirs.iter().zip(&waves).enumerate() {
+            if let Some(w) = e.excitation_frequency(omega, sigma) {
+                out.set_column(j, &excitation_at_intrinsic(e.hydro, omega, w, th, k)?);
+            }
+        }
         let rows = out.nrows();
         let has_drag = e.damping.iter().any(|c| c.iter().any(|&v| v != 0.0));
         if has_drag {

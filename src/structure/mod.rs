@@ -269,7 +269,10 @@ impl Bridge {
                     None => self.fixed.push(6 * node + k),
                 }
             }
-            self.fixed.push(6 * node + 3);
+            match m.ends.torsion_spring() {
+                Some(spring) => self.matrices.elastic.diag[node][(3, 3)] += spring,
+                None => self.fixed.push(6 * node + 3),
+            }
         }
     }
 

@@ -15,11 +15,13 @@
 //! # What is not modelled
 //! * Radiation (added mass, potential damping) and the first-order excitation transfer functions
 //!   are those computed without current. The forward-speed diffraction solution that Wadam used for
-//!   the paper's tests 533/534 is not reproduced. An optional first-order correction the caller may
-//!   apply: evaluate the no-current excitation transfer function at the intrinsic frequency σ (the
-//!   frequency whose still-water wave number equals the current wave number k), keeping ω as the
-//!   time frequency; this captures the change of wave length along the pontoon but not the
-//!   forward-speed terms of the body boundary condition.
+//!   the paper's tests 533/534 is not reproduced. By default
+//!   (`analysis.current_excitation_at_intrinsic`) the no-current excitation transfer function is
+//!   evaluated at the intrinsic frequency σ (the frequency whose still-water wave number equals the
+//!   current wave number k), keeping ω as the time frequency, the zero-speed seakeeping practice:
+//!   the incident wave's pressure depends on k alone, so the Froude–Krylov force is exact, and the
+//!   diffraction sees the right wave length along the pontoon; the forward-speed terms of the body
+//!   boundary condition are left out. With the option off the excitation is taken at ω.
 //! * No wave–current refraction, no change of the spectrum by wave action conservation (Tp, Hs are
 //!   measured in the current), no second-order (drift) effects.
 //!

@@ -2,10 +2,12 @@
 
 mod cli;
 mod conflicts;
+mod current;
 mod curvature;
 mod damping;
 mod direction;
 mod drag;
+mod end_torsion;
 mod fit_grid;
 mod gauges;
 mod layout;

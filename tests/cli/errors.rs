@@ -29,6 +29,7 @@ fn bad_model_files_are_named_errors_with_exit_code_2() {
         (model_with("hydro = \"hydro/pontoon/pontoon\"", "hydro = \"hydro/pontoon/missing\""), "missing"),
         (model_with("rho = 1.025", "rho = nan"), "environment.rho"),
         (model_with("f_bc = 1.0 ", "f_bc = 1.0\nsupport_stiffness = [inf, inf, 0.0] "), "ends.support_stiffness.2"),
+        (model_with("f_bc = 1.0 ", "f_bc = 1.0\nspring_x = -5.0 "), "ends.spring_x"),
     ];
     for (path, field) in &cases {
         let (code, err) =

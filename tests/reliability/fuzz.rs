@@ -141,6 +141,7 @@ const KEYS: &[&str] = &[
     "ends.spring_y",
     "ends.support_stiffness",
     "ends.support_stiffness.2",
+    "ends.spring_x",
     "pontoon_type.drag.cells",
     "pontoon_type.drag.plan.0",
     "pontoon_type.drag.distribution",

@@ -1,5 +1,6 @@
 //! Integration tests of the `statistics` stage.
 
+mod current_excitation;
 mod drag;
 mod drag_strips;
 mod irregular_bridge;

@@ -2,5 +2,6 @@
 
 mod analytic;
 mod end_support;
+mod end_torsion;
 mod hydrostatics_free_pontoon;
 mod statics;
