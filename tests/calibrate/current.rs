@@ -24,16 +24,9 @@ fn excitation_at_the_earth_fixed_frequency_is_identified() {
     assert_eq!(names(&r), ["current_excitation_frequency"]);
     let e = &r.effects[0];
     assert_eq!(e.parameters["enabled"].as_bool(), Some(false), "{:?}", e.parameters);
-    // After: χ² at the noise's level (the data carry noise at their stated accuracy), and the
-    // held-out test predicted down to that noise (rms ≈ 0.06).
-    assert!(r.error_after.chi2 < 2.0 * r.error_after.n as f64 && r.error_after.chi2 < 0.3 * r.error_before.chi2);
-    assert!(
-        r.holdout_after.rms_log < 0.7 * r.holdout_before.rms_log,
-        "held out {:?} -> {:?}",
-        r.holdout_before,
-        r.holdout_after
-    );
-    assert!(!r.residual_remains, "{}", r.verdict);
+    // The data carry noise at their stated accuracy, so the held-out test is predicted down to
+    // that noise (rms ≈ 0.06), not to zero.
+    assert_explained(&r, 0.3, 0.7);
 }
 
 #[test]

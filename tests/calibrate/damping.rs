@@ -23,12 +23,5 @@ fn extra_structural_damping_is_identified_and_recovered() {
     assert_eq!(names(&r), ["structural_damping"]);
     assert!(u > 0.0 && (v - 10.0).abs() < 2.0 * u, "factor {v} ± {u}, true 10");
     assert!(u < 5.0);
-    assert!(r.error_after.chi2 < 2.0 * r.error_after.n as f64 && r.error_after.chi2 < 0.5 * r.error_before.chi2);
-    assert!(
-        r.holdout_after.rms_log < r.holdout_before.rms_log,
-        "held out {:?} -> {:?}",
-        r.holdout_before,
-        r.holdout_after
-    );
-    assert!(!r.residual_remains, "{}", r.verdict);
+    assert_explained(&r, 0.5, 1.0);
 }

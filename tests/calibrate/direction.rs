@@ -37,14 +37,7 @@ fn direction_offset_is_identified_recovered_and_predicts_another_test() {
         r.error_before,
         r.error_after
     );
-    assert!(r.error_after.chi2 < 2.0 * r.error_after.n as f64);
-    assert!(
-        r.holdout_after.rms_log < r.holdout_before.rms_log,
-        "held out {:?} -> {:?}",
-        r.holdout_before,
-        r.holdout_after
-    );
-    assert!(!r.residual_remains, "{}", r.verdict);
+    assert_explained(&r, 0.25, 1.0);
     // The symmetric pair Pos1/Pos5 carries the sign of the offset: the wrong sign must not fit.
     assert!(v > 0.0);
 }

@@ -28,14 +28,7 @@ fn a_compliant_end_torsion_support_is_identified() {
     assert_eq!(names(&r), ["end_torsion_stiffness"]);
     assert!(u > 0.0 && (v - 0.1).abs() < 2.0 * u, "compliance {v} ± {u}, true 0.1");
     assert!(u < 0.05, "σ {u}");
-    assert!(r.error_after.chi2 < 2.0 * r.error_after.n as f64 && r.error_after.chi2 < 0.5 * r.error_before.chi2);
-    assert!(
-        r.holdout_after.rms_log < r.holdout_before.rms_log,
-        "held out {:?} -> {:?}",
-        r.holdout_before,
-        r.holdout_after
-    );
-    assert!(!r.residual_remains, "{}", r.verdict);
+    assert_explained(&r, 0.5, 1.0);
 }
 
 #[test]

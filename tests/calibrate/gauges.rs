@@ -39,12 +39,5 @@ fn stiffer_gauges_are_told_apart_from_global_bending_stiffness() {
     assert_eq!(names(&r), ["gauge_stiffness"]);
     assert!(u > 0.0 && (v - 3.0).abs() < 2.0 * u, "factor {v} ± {u}, true 3");
     assert!(u < 1.0);
-    assert!(r.error_after.chi2 < 2.0 * r.error_after.n as f64 && r.error_after.chi2 < 0.2 * r.error_before.chi2);
-    assert!(
-        r.holdout_after.rms_log < 0.5 * r.holdout_before.rms_log,
-        "held out {:?} -> {:?}",
-        r.holdout_before,
-        r.holdout_after
-    );
-    assert!(!r.residual_remains, "{}", r.verdict);
+    assert_explained(&r, 0.2, 0.5);
 }

@@ -123,6 +123,22 @@ pub fn summary(r: &Report) -> String {
     )
 }
 
+/// The found effects explain the data: the calibration χ² falls to the noise's level (below 2n)
+/// and below `chi2_fraction` of its nominal value, the held-out rms log error below
+/// `holdout_fraction` of its nominal value, and no residual remains.
+pub fn assert_explained(r: &Report, chi2_fraction: f64, holdout_fraction: f64) {
+    let (before, after) = (&r.error_before, &r.error_after);
+    assert!(after.chi2 < 2.0 * after.n as f64, "χ² {} for n = {}", after.chi2, after.n);
+    assert!(after.chi2 < chi2_fraction * before.chi2, "χ² {} -> {}", before.chi2, after.chi2);
+    assert!(
+        r.holdout_after.rms_log < holdout_fraction * r.holdout_before.rms_log,
+        "held out {:?} -> {:?}",
+        r.holdout_before,
+        r.holdout_after
+    );
+    assert!(!r.residual_remains, "{}", r.verdict);
+}
+
 pub fn names(report: &Report) -> Vec<String> {
     report.effects.iter().map(|e| e.name.clone()).collect()
 }
