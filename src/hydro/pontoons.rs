@@ -374,6 +374,21 @@ impl PontoonHydro {
         self.excitation_at(omega)?.eval(theta, k)
     }
 
+    /// [`Self::excitation_at`] at the frequency `w` chosen for a wave component of earth-fixed
+    /// frequency ω ([`crate::model::Analysis::excitation_frequency`]: the intrinsic frequency σ
+    /// in a current). A `w` ≠ ω outside the data says which component asked for it.
+    pub fn excitation_for_component(&self, omega: f64, w: f64) -> Result<PontoonExcitation<'_>> {
+        self.excitation_at(w).map_err(|e| match e {
+            Error::OutOfRange { file, message } if w != omega => Error::OutOfRange {
+                file,
+                message: format!(
+                    "{message}: the intrinsic frequency σ = {w:.4} rad/s of the wave component ω = {omega:.4} rad/s in the current (analysis.current_excitation_at_intrinsic); start analysis.omega_range where σ is inside the data"
+                ),
+            },
+            other => other,
+        })
+    }
+
     /// The excitation of every pontoon at ω on its database's heading knots, moved to the node
     /// DOFs (each distinct database interpolated in ω once), for evaluation at many directions.
     pub fn excitation_at(&self, omega: f64) -> Result<PontoonExcitation<'_>> {

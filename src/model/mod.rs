@@ -161,6 +161,11 @@ pub struct Ends {
 /// rigid support.
 pub const MAX_SUPPORT_STIFFNESS: f64 = 1e12;
 
+/// A support spring value is `inf` (rigid) or a stiffness in 0 < k ≤ [`MAX_SUPPORT_STIFFNESS`].
+fn is_support_spring(k: f64) -> bool {
+    k == f64::INFINITY || (k.is_finite() && k > 0.0 && k <= MAX_SUPPORT_STIFFNESS)
+}
+
 impl Ends {
     /// Translational support stiffness of component `k` (0 X_G, 1 Y_G, 2 Z_G) \[kN/m\], `None`
     /// when that translation is rigid (constrained).
@@ -484,6 +489,15 @@ pub struct Analysis {
     pub current_excitation_at_intrinsic: bool,
 }
 
+impl Analysis {
+    /// The frequency \[rad/s\] at which the pontoons' still-water excitation of a wave component
+    /// of earth-fixed frequency ω and intrinsic frequency σ is evaluated: σ with
+    /// `current_excitation_at_intrinsic`, else ω (they are equal without current).
+    pub fn excitation_frequency(&self, omega: f64, sigma: f64) -> f64 {
+        if self.current_excitation_at_intrinsic { sigma } else { omega }
+    }
+}
+
 impl Default for Analysis {
     fn default() -> Self {
         Analysis {
@@ -628,7 +642,7 @@ impl BridgeModel {
         if let Some(ks) = ends.support_stiffness {
             for (i, k) in ks.iter().enumerate() {
                 check(
-                    *k == f64::INFINITY || (k.is_finite() && *k > 0.0 && *k <= MAX_SUPPORT_STIFFNESS),
+                    is_support_spring(*k),
                     file,
                     format!("ends.support_stiffness.{i}"),
                     &format!(
@@ -639,7 +653,7 @@ impl BridgeModel {
         }
         if let Some(k) = ends.spring_x {
             check(
-                k == f64::INFINITY || (k.is_finite() && k > 0.0 && k <= MAX_SUPPORT_STIFFNESS),
+                is_support_spring(k),
                 file,
                 "ends.spring_x",
                 &format!(

@@ -138,72 +138,62 @@ struct Excitation<'a> {
 }
 
 impl<'a> Excitation<'a> {
-    /// The frequency at which to evaluate the still-water excitation of a wave of earth-fixed
-    /// frequency ω and intrinsic frequency σ, when it is not ω: σ if the model asks for the
-    /// excitation at the intrinsic frequency (`analysis.current_excitation_at_intrinsic`).
-    fn excitation_frequency(&self, omega: f64, sigma: f64) -> Option<f64> {
-        (self.bridge.model().analysis.current_excitation_at_intrinsic && sigma != omega).then_some(sigma)
-    }
-
-    /// Prepares the excitation at one frequency.
-    fn at_omega(&'a self, omega: f64) -> Result<ExcitationAtOmega<'a>> {
-        Ok(ExcitationAtOmega { exc: self, omega, table: self.hydro.excitation_at(omega)? })
-    }
-}
-
-/// The still-water excitation (6P) at the intrinsic frequency σ of a wave component of earth-fixed
-/// frequency ω, direction θ and wave number k; a σ outside the hydrodynamic data says which
-/// component and setting asked for it.
-fn excitation_at_intrinsic(hydro: &PontoonHydro, omega: f64, sigma: f64, theta: f64, k: f64) -> Result<DVector<C64>> {
-    hydro.excitation(sigma, theta, k).map_err(|e| match e {
-        Error::OutOfRange { file, message } => Error::OutOfRange {
-            file,
-            message: format!(
-                "{message}: the intrinsic frequency σ = {sigma:.4} rad/s of the wave component ω = {omega:.4} rad/s in the current (analysis.current_excitation_at_intrinsic); start analysis.omega_range where σ is inside the data"
-            ),
-        },
-        other => other,
-    })
-}
-
-/// [`Excitation`] at one frequency.
-struct ExcitationAtOmega<'a> {
-    exc: &'a Excitation<'a>,
-    omega: f64,
-    table: crate::hydro::PontoonExcitation<'a>,
-}
-
-impl ExcitationAtOmega<'_> {
-    /// Returns (force 6P, water velocity 3P in pontoon axes at the drag points) for direction θ.
-    fn at(&self, theta: f64) -> Result<(DVector<C64>, Vec<[C64; 3]>)> {
-        let (k, sigma) = wave_k(self.exc.bridge, self.exc.sea, self.omega, theta)?;
-        let mut f = match self.exc.excitation_frequency(self.omega, sigma) {
-            Some(w) => excitation_at_intrinsic(self.exc.hydro, self.omega, w, theta, k)?,
-            None => self.table.eval(theta, k)?,
-        };
-        let vel = self.add_drag(theta, k, sigma, f.as_mut_slice());
-        Ok((f, vel))
+    /// Prepares the excitation at one frequency (the still-water table at ω is built only if a
+    /// direction needs it: in a current, [`crate::model::Analysis::excitation_frequency`] may ask
+    /// for σ instead).
+    fn at_omega(&'a self, omega: f64) -> ExcitationAtOmega<'a> {
+        ExcitationAtOmega { exc: self, omega, table: std::cell::OnceCell::new() }
     }
 
     /// Adds the linearised drag's share of the water particle velocity (direction θ, wave number
     /// k, intrinsic frequency σ) to the pontoon forces `f` (6P); returns the velocities (pontoon
     /// axes at the drag points).
     fn add_drag(&self, theta: f64, k: f64, sigma: f64, f: &mut [C64]) -> Vec<[C64; 3]> {
-        let e = self.exc;
-        let depth = e.bridge.model().environment.depth;
-        let mut vel = Vec::with_capacity(e.drag.len());
-        for (i, d) in e.drag.iter().enumerate() {
+        let depth = self.bridge.model().environment.depth;
+        let mut vel = Vec::with_capacity(self.drag.len());
+        for (i, d) in self.drag.iter().enumerate() {
             let v = particle_velocity(sigma, k, theta, d.point.x, d.point.y, d.point.z, depth);
             let vg = nalgebra::Vector3::new(v[0], v[1], v[2]);
             let vl = d.frame.transpose().map(C64::from) * vg;
             let vl = [vl[0], vl[1], vl[2]];
             for r in 0..6 {
-                let add: C64 = (0..3).map(|j| d.link[(j, r)] * e.damping[i][j] * vl[j]).sum();
+                let add: C64 = (0..3).map(|j| d.link[(j, r)] * self.damping[i][j] * vl[j]).sum();
                 f[6 * d.pontoon + r] += add;
             }
             vel.push(vl);
         }
         vel
+    }
+}
+
+/// [`Excitation`] at one frequency.
+struct ExcitationAtOmega<'a> {
+    exc: &'a Excitation<'a>,
+    omega: f64,
+    /// The still-water table at ω, built on first use.
+    table: std::cell::OnceCell<crate::hydro::PontoonExcitation<'a>>,
+}
+
+impl ExcitationAtOmega<'_> {
+    /// Returns (force 6P, water velocity 3P in pontoon axes at the drag points) for direction θ.
+    fn at(&self, theta: f64) -> Result<(DVector<C64>, Vec<[C64; 3]>)> {
+        let e = self.exc;
+        let (k, sigma) = wave_k(e.bridge, e.sea, self.omega, theta)?;
+        let w = e.bridge.model().analysis.excitation_frequency(self.omega, sigma);
+        let mut f = if w == self.omega {
+            let table = match self.table.get() {
+                Some(t) => t,
+                None => {
+                    let t = e.hydro.excitation_at(self.omega)?;
+                    self.table.get_or_init(|| t)
+                }
+            };
+            table.eval(theta, k)?
+        } else {
+            e.hydro.excitation_for_component(self.omega, w)?.eval(theta, k)?
+        };
+        let vel = e.add_drag(theta, k, sigma, f.as_mut_slice());
+        Ok((f, vel))
     }
 }
 
@@ -226,22 +216,28 @@ impl DirectionalExcitation for SeaExcitation<'_> {
 
     fn fill(&self, omega: f64, out: &mut DMatrix<C64>) -> Result<()> {
         let e = self.exc;
-        let at = e.at_omega(omega)?;
         let dirs = self.plan.directions();
         let waves: Vec<(f64, f64)> =
             dirs.iter().map(|&th| wave_k(e.bridge, e.sea, omega, th)).collect::<Result<_>>()?;
         let ks: Vec<f64> = waves.iter().map(|w| w.0).collect();
-        at.table.fill(&self.plan, &ks, out);
-        for (j, (&th, &(k, sigma))) in dirs.iter().zip(&waves).enumerate() {
-            if let Some(w) = e.excitation_frequency(omega, sigma) {
-                out.set_column(j, &excitation_at_intrinsic(e.hydro, omega, w, th, k)?);
+        let analysis = &e.bridge.model().analysis;
+        let freqs: Vec<f64> = waves.iter().map(|&(_, sigma)| analysis.excitation_frequency(omega, sigma)).collect();
+        match freqs.first() {
+            // One table for every direction (no current, or a long-crested sea): at ω or σ.
+            Some(&w) if freqs.iter().all(|&x| x == w) => {
+                e.hydro.excitation_for_component(omega, w)?.fill(&self.plan, &ks, out)
+            }
+            _ => {
+                for (j, ((&th, &k), &w)) in dirs.iter().zip(&ks).zip(&freqs).enumerate() {
+                    out.set_column(j, &e.hydro.excitation_for_component(omega, w)?.eval(th, k)?);
+                }
             }
         }
         let rows = out.nrows();
         let has_drag = e.damping.iter().any(|c| c.iter().any(|&v| v != 0.0));
         if has_drag {
             for ((col, &th), &(k, sigma)) in out.as_mut_slice().chunks_exact_mut(rows).zip(dirs).zip(&waves) {
-                at.add_drag(th, k, sigma, col);
+                e.add_drag(th, k, sigma, col);
             }
         }
         Ok(())
@@ -293,7 +289,7 @@ fn relative_velocity_std(
     let mut var = vec![[0.0f64; 3]; np];
     for (i, fs) in tf.frequencies.iter().enumerate() {
         let w = fs.omega;
-        let at = exc.at_omega(w)?;
+        let at = exc.at_omega(w);
         for d in dirs {
             let (f, vw) = at.at(d.theta)?;
             let up = &fs.pontoon * &f;

@@ -14,7 +14,7 @@ use floatbridge::frequency::solve::DirectionalExcitation;
 use floatbridge::hydro::PontoonHydro;
 use floatbridge::statistics::sea_response::{self, DragOptions, SeaResponse};
 use floatbridge::structure::Bridge;
-use floatbridge::waves::{SeaState, SeaStates, intrinsic_frequency, wave_number_in_current};
+use floatbridge::waves::{SeaState, SeaStates, SpreadingSpec, intrinsic_frequency, wave_number_in_current};
 use nalgebra::DMatrix;
 
 fn sea(case: &str) -> SeaState {
@@ -31,11 +31,11 @@ fn analyse(b: &Bridge, h: &PontoonHydro, sea: &SeaState, drag: bool) -> SeaRespo
     sea_response::analyse(b, h, &response::standard_set(b), sea, &omegas(), 0.0, &opts).unwrap()
 }
 
-/// The excitation of one long-crested direction in a current, X(ω_x, θ, k) with ω_x = σ or ω.
+/// The excitation of the sea's directions in a current, X(ω_x, θ, k) with ω_x = σ(θ) or ω.
 struct InCurrent<'a> {
     hydro: &'a PontoonHydro,
     sea: &'a SeaState,
-    theta: [f64; 1],
+    theta: Vec<f64>,
     at_intrinsic: bool,
     env: floatbridge::model::Environment,
 }
@@ -46,20 +46,25 @@ impl DirectionalExcitation for InCurrent<'_> {
     }
 
     fn fill(&self, omega: f64, out: &mut DMatrix<C64>) -> Result<()> {
-        let ua = self.sea.current.unwrap().along(self.theta[0]);
-        let k = wave_number_in_current(omega, ua, self.env.depth, self.env.g)?;
-        let w = if self.at_intrinsic { intrinsic_frequency(omega, k, ua) } else { omega };
-        out.set_column(0, &self.hydro.excitation(w, self.theta[0], k)?);
+        for (j, &th) in self.theta.iter().enumerate() {
+            let ua = self.sea.current.unwrap().along(th);
+            let k = wave_number_in_current(omega, ua, self.env.depth, self.env.g)?;
+            let w = if self.at_intrinsic { intrinsic_frequency(omega, k, ua) } else { omega };
+            out.set_column(j, &self.hydro.excitation(w, th, k)?);
+        }
         Ok(())
     }
 }
 
 fn rebuilt(b: &Bridge, r: &SeaResponse, h: &PontoonHydro, sea: &SeaState, at_intrinsic: bool) -> Vec<Vec<f64>> {
-    let theta = [r.directions[0].theta];
+    let theta = r.directions.iter().map(|d| d.theta).collect();
     let env = b.model().environment.clone();
     let tf = r.transfer.for_directions(&InCurrent { hydro: h, sea, theta, at_intrinsic, env }).unwrap();
+    let weight = |v: &DMatrix<C64>, j: usize| -> f64 {
+        r.directions.iter().enumerate().map(|(d, dw)| dw.weight * v[(j, d)].norm_sqr()).sum()
+    };
     (0..r.responses.len())
-        .map(|j| tf.values.iter().zip(&r.wave_spectrum).map(|(v, s)| v[(j, 0)].norm_sqr() * s).collect())
+        .map(|j| tf.values.iter().zip(&r.wave_spectrum).map(|(v, s)| weight(v, j) * s).collect())
         .collect()
 }
 
@@ -90,6 +95,21 @@ fn in_a_current_the_excitation_is_the_still_water_one_of_the_same_wave_number() 
         // The choice matters: a 0.92 m/s current changes k by up to ~25 % in the wave band.
         assert!(d_other > 0.05, "the other choice differs by only {d_other}");
     }
+}
+
+/// In a short-crested sea each direction meets the current at its own angle, so each has its own σ.
+#[test]
+fn in_a_short_crested_sea_each_direction_takes_its_own_intrinsic_frequency() {
+    let mut sea = sea("533");
+    sea.spreading = Some(SpreadingSpec { s: 2.0, n_directions: 11 });
+    let b = common::default_bridge(&[]);
+    let h = PontoonHydro::load(&b).unwrap();
+    let r = analyse(&b, &h, &sea, false);
+    assert_eq!(r.directions.len(), 11);
+    let d = max_rel(&r.spectra, &rebuilt(&b, &r, &h, &sea, true));
+    assert!(d < 1e-9, "spectra differ from Σ w |Z X(σ(θ))|² S by {d:.2e} of their peak");
+    let other = max_rel(&r.spectra, &rebuilt(&b, &r, &h, &sea, false));
+    assert!(other > 0.05, "the excitation at ω differs by only {other}");
 }
 
 #[test]

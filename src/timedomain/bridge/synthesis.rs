@@ -147,8 +147,8 @@ fn unit_component(
 ) -> Result<Vec<C64>> {
     let (k, sigma) = wave_k(bridge, current, omega, theta)?;
     let depth = bridge.model().environment.depth;
-    let at_intrinsic = bridge.model().analysis.current_excitation_at_intrinsic;
-    let mut ch = model.body_forces(&hydro.excitation(if at_intrinsic { sigma } else { omega }, theta, k)?);
+    let w = bridge.model().analysis.excitation_frequency(omega, sigma);
+    let mut ch = model.body_forces(&hydro.excitation_for_component(omega, w)?.eval(theta, k)?);
     for d in &model.drag {
         let v = particle_velocity(sigma, k, theta, d.point.x, d.point.y, d.point.z, depth);
         let vl = d.frame.transpose().map(C64::from) * Vector3::new(v[0], v[1], v[2]);
