@@ -1,4 +1,4 @@
-//! Tracing and greedy forward selection of effects.
+//! Tracing and forward selection of effects, with a pair stage and a backward step.
 //!
 //! 1. Sensitivity: at the nominal model, the change of every calibration residual for every
 //!    effect (one-sided finite difference per parameter, scaled to one prior σ; a switch: its
@@ -8,9 +8,18 @@
 //!    (at the linearised optimum; at the scan values of effects whose first derivative vanishes at
 //!    the nominal value by symmetry, such as a direction offset from beam sea; a switch toggled).
 //!    The best two are fitted jointly with the effects already chosen (bounded Levenberg–Marquardt,
-//!    [`super::fit`]); the better fit is accepted if the criterion improves, else the search stops. Rejected candidates keep the improvement they
-//!    offered on top of the final model.
-//! 3. Criterion: the extended BIC (Chen & Chen 2008, γ = 1),
+//!    [`super::fit`]); the better fit is accepted if the criterion improves and it passes the
+//!    guards (4.).
+//! 3. Pair stage, when no single candidate passes: greedy selection cannot add two effects that
+//!    mask each other, each failing alone because the other is missing (a stiffer girder on
+//!    heavier pontoons keeps the periods that either alone would move). Pairs whose linearised
+//!    Δχ² exceeds the sum of their members' single Δχ² are evaluated (at the linearised optimum
+//!    and at half and a quarter of that step), the best [`SelectOptions::pair_fits`] fitted
+//!    jointly; a fitted pair must still gain more than its members apart (by
+//!    [`PAIR_MIN_SYNERGY`]) — two effects that merely each fall short are not a pair — and then
+//!    pass the criterion with two effects' penalty and the same guards. Otherwise the search stops.
+//!    Rejected candidates keep the improvement they offered on top of the final model.
+//! 4. Criterion: the extended BIC (Chen & Chen 2008, γ = 1),
 //!    EBIC = χ² + K ln n + 2 ln C(p, m), with χ² the weighted residual sum of squares of the n
 //!    calibration observations, K the fitted parameters (a switch counts 1), m the number of chosen
 //!    effects and p the number of candidates: BIC plus a penalty for having searched p
@@ -18,7 +27,7 @@
 //!    by the overdispersion ĉ = max(1, χ²/(n − K)) of the larger model (quasi-likelihood, as in
 //!    QAIC): if the data scatter beyond their stated uncertainties, an effect must explain more than
 //!    that scatter to be added ([`criterion_change`]).
-//! 4. Guards on the winner of a round (the next fitted candidate is tried if it fails):
+//!    Guards on the winner of a round (the next fitted candidate is tried if it fails):
 //!    cross-validation — with each group of calibration observations (each test's stds, the
 //!    periods) left out in turn and predicted from the others, the larger model must predict
 //!    the left-out groups better than the current one, by at least [`CV_MIN_GAIN`] ([`cv_chi2`],
@@ -26,16 +35,23 @@
 //!    evaluated on the reporting model, it must lower the criterion there too
 //!    ([`select_confirmed`]). An effect that one group wants and another refuses thus does not
 //!    enter, and a fit grid's bias cannot.
+//! 5. Backward step after every acceptance: each earlier effect is refitted out of the model and
+//!    removed if keeping it no longer lowers the criterion, so a stand-in that a greedy round took
+//!    before the pair it stood in for leaves again.
 
 use super::effects::Effect;
 
 /// Least decrease of the cross-validated χ² (divided by the overdispersion) for a winner to pass
 /// the cross-validation guard: one observation's variance.
 pub const CV_MIN_GAIN: f64 = 1.0;
+
+/// Least gain of a fitted pair beyond the sum of its members' single gains (divided by the
+/// overdispersion) for the pair stage to try it: one observation's variance.
+pub const PAIR_MIN_SYNERGY: f64 = 1.0;
 use super::evaluate::State;
 use super::fit::{Evaluation, FitResult, Free, Problem, covariance_with_prior, linear_prediction};
 use crate::error::Result;
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 use rayon::prelude::*;
 
 /// Selection settings.
@@ -54,6 +70,12 @@ pub struct SelectOptions {
     /// Accept an effect only if it also predicts each left-out group of calibration observations
     /// (each test's stds, the periods) better, from the others ([`cv_chi2`]).
     pub cross_validate: bool,
+    /// Pairs fitted when no single candidate of a round passes (0: no pair stage). Greedy
+    /// forward selection misses two effects that each fail alone but pass together (one masks
+    /// the other); the pair stage looks one step further, under the same criterion and guards.
+    pub pair_fits: usize,
+    /// After every acceptance, remove earlier effects that no longer lower the criterion.
+    pub backward: bool,
 }
 
 impl Default for SelectOptions {
@@ -65,6 +87,8 @@ impl Default for SelectOptions {
             progress: false,
             overdispersion: true,
             cross_validate: true,
+            pair_fits: 2,
+            backward: true,
         }
     }
 }
@@ -93,6 +117,8 @@ pub struct Chosen {
     pub delta_ebic: f64,
     /// EBIC change on the confirming (reporting) model, if there was one.
     pub confirmed_delta_ebic: Option<f64>,
+    /// The other member, when it was added as a pair (then Δχ² and ΔEBIC are the pair's).
+    pub with: Vec<usize>,
 }
 
 /// A candidate that was not accepted, with the best improvement it offered in the last round.
@@ -133,6 +159,10 @@ impl RoundEntry {
     }
 }
 
+/// A round's winner: its effect (the first member of a pair), EBIC change and whether it was
+/// accepted.
+pub type Winner = (usize, f64, bool);
+
 /// Log of one selection round.
 #[derive(Debug, Clone)]
 pub struct Round {
@@ -141,7 +171,11 @@ pub struct Round {
     /// Standing of every candidate examined in the round.
     pub entries: Vec<RoundEntry>,
     /// Winner, its EBIC change and whether it was accepted.
-    pub winner: Option<(usize, f64, bool)>,
+    pub winner: Option<Winner>,
+    /// Pairs examined when no single candidate passed (empty otherwise).
+    pub pairs: Vec<PairEntry>,
+    /// Earlier effects removed by the backward step after this round's acceptance, each with why.
+    pub removed: Vec<String>,
 }
 
 /// Outcome of tracing and selection.
@@ -202,9 +236,23 @@ pub fn criterion_change(
     p: usize,
     overdispersion: bool,
 ) -> f64 {
+    criterion_change_by(cur, new, m_cur, 1, n, p, overdispersion)
+}
+
+/// [`criterion_change`] for a model that grows by `added` effects at once (a pair: the penalty of
+/// its parameters and of having searched C(p, m + 2) instead of C(p, m + 1) models).
+pub fn criterion_change_by(
+    cur: (f64, usize),
+    new: (f64, usize),
+    m_cur: usize,
+    added: usize,
+    n: usize,
+    p: usize,
+    overdispersion: bool,
+) -> f64 {
     let ((chi2_cur, k_cur), (chi2_new, k_new)) = (cur, new);
     let c_hat = if overdispersion && n > k_new { (chi2_new / (n - k_new) as f64).max(1.0) } else { 1.0 };
-    let penalty = ebic(0.0, k_new, n, m_cur + 1, p) - ebic(0.0, k_cur, n, m_cur, p);
+    let penalty = ebic(0.0, k_new, n, m_cur + added, p) - ebic(0.0, k_cur, n, m_cur, p);
     (chi2_new - chi2_cur) / c_hat + penalty
 }
 
@@ -391,9 +439,386 @@ fn k_of(effects: &[Effect], chosen: &[usize]) -> usize {
 /// χ² of the calibration observations of a state on the reporting model (for confirmation).
 pub type Confirm<'c> = dyn Fn(&State) -> Result<f64> + Sync + 'c;
 
+/// The model a round starts from.
+struct Current {
+    state: State,
+    eval: Evaluation,
+    free: Vec<Free>,
+    jac: Option<DMatrix<f64>>,
+    ids: Vec<usize>,
+    /// Its χ² on the reporting model, when there is one.
+    confirmed_chi2: Option<f64>,
+}
+
+/// A fitted proposal: the effects it adds (one, or a pair), its criterion change, its model.
+struct Proposal {
+    added: Vec<usize>,
+    d_ebic: f64,
+    trial: Trial,
+}
+
+/// What the guards say of a proposal that lowers the criterion on the fit model.
+enum Admission {
+    /// Passes: the reporting model's criterion change and χ², if it was confirmed there.
+    Accepted(Option<(f64, f64)>),
+    /// Fails a guard: the reason shown in the report and the criterion change it failed with.
+    Refused(String, f64),
+}
+
+impl Ctx<'_, '_> {
+    /// Number of writable candidates (the p of the criterion's search penalty).
+    fn p(&self) -> usize {
+        self.effects.iter().filter(|e| e.writable).count()
+    }
+
+    fn names(&self, added: &[usize]) -> String {
+        added.iter().map(|&e| self.effects[e].name.as_str()).collect::<Vec<_>>().join(" + ")
+    }
+
+    /// Criterion change of growing `cur` by the proposal's effects to χ² `chi2_new`.
+    fn change(&self, cur: (f64, &[usize]), added: &[usize], chi2_new: f64) -> f64 {
+        let mut ids = cur.1.to_vec();
+        ids.extend_from_slice(added);
+        let (k_cur, k_new) = (k_of(self.effects, cur.1), k_of(self.effects, &ids));
+        let (n, p) = (self.prob.n_cal(), self.p());
+        criterion_change_by((cur.0, k_cur), (chi2_new, k_new), cur.1.len(), added.len(), n, p, self.opts.overdispersion)
+    }
+
+    /// Fits `added` jointly with the effects already chosen, from `trial` (in parallel over the
+    /// proposals); a failed fit is a note.
+    fn fit_proposals(&self, cur: &Current, props: Vec<(Vec<usize>, State)>, notes: &mut Vec<String>) -> Vec<Proposal> {
+        let fits: Vec<(Vec<usize>, Result<Trial>)> = props
+            .into_par_iter()
+            .map(|(added, trial)| {
+                let mut tids = cur.ids.clone();
+                tids.extend_from_slice(&added);
+                let r = if tids.iter().any(|&e| !self.effects[e].is_switch()) {
+                    self.joint(&trial, &tids).map(|(f, r)| {
+                        let j = r.stacked_jacobian();
+                        (f, r.state, r.eval, Some(j))
+                    })
+                } else {
+                    self.prob.evaluate(&trial).map(|ev| (Vec::new(), trial.clone(), ev, None))
+                };
+                (added, r)
+            })
+            .collect();
+        let mut out = Vec::new();
+        for (added, r) in fits {
+            match r {
+                Ok(t) => {
+                    self.say(&format!("{} fitted: χ² {:.1} → {:.1}", self.names(&added), cur.eval.chi2(), t.2.chi2()));
+                    let d_ebic = self.change((cur.eval.chi2(), &cur.ids), &added, t.2.chi2());
+                    out.push(Proposal { added, d_ebic, trial: t });
+                }
+                Err(e) => notes.push(format!("fit with {} failed: {e}", self.names(&added))),
+            }
+        }
+        // In order of the criterion, not of χ²: candidates differ in their number of parameters
+        // (a switch 1, `pontoon_layout` 4, a pair two effects), so the best χ² need not be the
+        // best criterion.
+        out.sort_by(|a, b| a.d_ebic.total_cmp(&b.d_ebic));
+        out
+    }
+
+    /// The guards on a proposal that lowers the criterion on the fit model: cross-validation over
+    /// the groups of calibration observations, then confirmation on the reporting model.
+    fn admit(&self, cur: &Current, prop: &Proposal, confirm: Option<&Confirm>) -> Result<Admission> {
+        let (tfree, tstate, teval, tjac) = &prop.trial;
+        let (folds, fold_names) = self.prob.folds();
+        let name = self.names(&prop.added);
+        let n = self.prob.n_cal();
+        let k_new = k_of(self.effects, &cur.ids) + prop.added.iter().map(|&e| self.effects[e].dof()).sum::<usize>();
+        if self.opts.cross_validate && folds.iter().max().is_some_and(|m| *m > 0) {
+            let cv_cur = cv_chi2(&cur.eval.r, cur.jac.as_ref(), self.effects, &cur.free, &folds);
+            let cv_new = cv_chi2(&teval.r, tjac.as_ref(), self.effects, tfree, &folds);
+            // Less than one unit of (overdispersion-scaled) χ² on the left-out groups is no
+            // evidence: an effect that only the group it was fitted to informs predicts the
+            // others as the current model does, and must not enter on round-off.
+            let c_hat = if self.opts.overdispersion {
+                (teval.chi2() / (n as f64 - k_new as f64).max(1.0)).max(1.0)
+            } else {
+                1.0
+            };
+            if (cv_cur - cv_new) / c_hat < CV_MIN_GAIN {
+                self.say(&format!(
+                    "{name} does not predict the left-out groups better (cross-validated χ² {cv_cur:.1} → {cv_new:.1}, ĉ {c_hat:.2}): rejected"
+                ));
+                let why = format!(
+                    "fails cross-validation: ΔEBIC {:+.1}, but with each group ({}) left out in turn and predicted from the others the χ² of the left-out groups goes {cv_cur:.1} → {cv_new:.1} (a gain of less than {CV_MIN_GAIN} × ĉ = {c_hat:.2} is none)",
+                    prop.d_ebic,
+                    fold_names.join(", ")
+                );
+                return Ok(Admission::Refused(why, prop.d_ebic));
+            }
+        }
+        let (Some(conf), Some(cur_c)) = (confirm, cur.confirmed_chi2) else { return Ok(Admission::Accepted(None)) };
+        let new = conf(tstate)?;
+        let d = self.change((cur_c, &cur.ids), &prop.added, new);
+        if d < 0.0 {
+            return Ok(Admission::Accepted(Some((d, new))));
+        }
+        self.say(&format!(
+            "{name} lowers EBIC by {:.1} on the fit model but not on the reporting model (χ² {cur_c:.1} → {new:.1}, ΔEBIC {d:+.1}): rejected",
+            -prop.d_ebic
+        ));
+        let why = format!(
+            "not confirmed on the reporting model: ΔEBIC {:+.1} on the fit grid, but χ² {cur_c:.1} → {new:.1} (ΔEBIC {d:+.1}) on the reporting grid",
+            prop.d_ebic
+        );
+        Ok(Admission::Refused(why, d))
+    }
+
+    /// Linearised Δχ² of adding the pair (`a`, `b`) to the current residuals `r`: the switches
+    /// toggled, the continuous parameters of both at their joint linearised optimum (from the
+    /// nominal sensitivities, as [`Ctx::predict`]). Also returns each member's parameters at
+    /// the fraction `f` of that step (internal variables), for every `f` in `fractions`.
+    fn predict_pair(
+        &self,
+        sens: &[Sensitivity],
+        pair: [usize; 2],
+        r: &[f64],
+        fractions: &[f64],
+    ) -> (f64, Vec<[Vec<f64>; 2]>) {
+        let mut r0 = r.to_vec();
+        let mut cols: Vec<&Sensitivity> = Vec::new();
+        for e in pair {
+            for s in sens.iter().filter(|s| s.effect == e) {
+                if self.effects[e].is_switch() {
+                    r0.iter_mut().zip(&s.column).for_each(|(x, d)| *x += d);
+                } else {
+                    cols.push(s);
+                }
+            }
+        }
+        let chi2: f64 = r.iter().map(|x| x * x).sum();
+        let param = |s: &Sensitivity| &self.effects[s.effect].params[s.param.unwrap_or(0)];
+        let j = DMatrix::from_fn(r0.len(), cols.len(), |i, c| cols[c].column[i]);
+        let sig: Vec<f64> = cols.iter().map(|s| param(s).prior_sigma).collect();
+        let x: Vec<f64> = cols.iter().map(|s| param(s).internal_nominal()).collect();
+        let bounds: Vec<(f64, f64)> = cols.iter().map(|s| param(s).internal_bounds()).collect();
+        let mut after = DVector::from_column_slice(&r0);
+        let mut step = Vec::new();
+        if !cols.is_empty() {
+            step = linear_prediction(&r0, &j, &sig, &x, &bounds).1;
+            after += &j * DVector::from_column_slice(&step);
+        }
+        let at = |f: f64| {
+            [0, 1].map(|m| {
+                cols.iter()
+                    .zip(x.iter().zip(&step))
+                    .filter(|(s, _)| s.effect == pair[m])
+                    .map(|(s, (x, d))| param(s).transform.to_physical(x + f * d))
+                    .collect()
+            })
+        };
+        (chi2 - after.norm_squared(), fractions.iter().map(|&f| at(f)).collect())
+    }
+
+    /// Pairs of remaining candidates worth fitting when no single one passes: every pair whose
+    /// linearised Δχ² exceeds the sum of its members' best single Δχ² (each masks the other:
+    /// together they explain more than apart), the 3 × [`SelectOptions::pair_fits`] best of them checked by real
+    /// evaluations at the linearised optimum and at half and a quarter of that step (the pair's
+    /// response is rarely linear that far), sorted by the best evaluation.
+    fn pair_candidates(&self, cur: &Current, entries: &[RoundEntry], sens: &[Sensitivity]) -> Vec<PairEntry> {
+        const FRACTIONS: [f64; 3] = [1.0, 0.5, 0.25];
+        let pool: Vec<&RoundEntry> = entries.iter().filter(|e| self.effects[e.effect].writable).collect();
+        let mut pairs: Vec<(PairEntry, Vec<[Vec<f64>; 2]>)> = Vec::new();
+        for (i, ea) in pool.iter().enumerate() {
+            for eb in &pool[i + 1..] {
+                let effects = [ea.effect, eb.effect];
+                let (d, points) = self.predict_pair(sens, effects, &cur.eval.r, &FRACTIONS);
+                let singles = [ea.best().max(0.0), eb.best().max(0.0)];
+                if d > singles[0] + singles[1] + 1e-9 {
+                    let pe = PairEntry {
+                        effects,
+                        singles,
+                        predicted: d,
+                        evaluated: None,
+                        fitted: None,
+                        params: points[0].clone(),
+                        d_ebic: None,
+                        accepted: false,
+                    };
+                    pairs.push((pe, points));
+                }
+            }
+        }
+        pairs.sort_by(|x, y| y.0.predicted.total_cmp(&x.0.predicted));
+        pairs.truncate(3 * self.opts.pair_fits);
+        let chi2 = cur.eval.chi2();
+        let jobs: Vec<(usize, [Vec<f64>; 2])> =
+            pairs.iter().enumerate().flat_map(|(i, (_, pts))| pts.iter().map(move |p| (i, p.clone()))).collect();
+        let results: Vec<(usize, [Vec<f64>; 2], Option<f64>)> = jobs
+            .into_par_iter()
+            .map(|(i, pts)| {
+                let mut s = cur.state.clone();
+                for (m, &e) in pairs[i].0.effects.iter().enumerate() {
+                    s[e] = Some(pts[m].clone());
+                }
+                let d = self.prob.evaluate(&s).ok().map(|ev| chi2 - ev.chi2());
+                (i, pts, d)
+            })
+            .collect();
+        for (i, pts, d) in results {
+            let pe = &mut pairs[i].0;
+            if let Some(d) = d.filter(|d| pe.evaluated.is_none_or(|b| *d > b)) {
+                pe.evaluated = Some(d);
+                pe.params = pts;
+            }
+        }
+        let mut out: Vec<PairEntry> = pairs.into_iter().map(|(pe, _)| pe).collect();
+        out.sort_by(|x, y| {
+            y.evaluated.unwrap_or(f64::NEG_INFINITY).total_cmp(&x.evaluated.unwrap_or(f64::NEG_INFINITY))
+        });
+        out
+    }
+}
+
+/// A pair of candidates examined jointly in a round where no single candidate passed.
+#[derive(Debug, Clone)]
+pub struct PairEntry {
+    /// Indices into the effect list.
+    pub effects: [usize; 2],
+    /// Best single Δχ² of each member in the round (0 where it explains nothing alone).
+    pub singles: [f64; 2],
+    /// Linearised Δχ² of the pair, from the nominal sensitivities.
+    pub predicted: f64,
+    /// Δχ² evaluated at the linearised optimum.
+    pub evaluated: Option<f64>,
+    /// Δχ² of the joint fit with the effects already chosen.
+    pub fitted: Option<f64>,
+    /// Physical parameters of each member at the best known point.
+    pub params: [Vec<f64>; 2],
+    /// Criterion change of the fitted pair.
+    pub d_ebic: Option<f64>,
+    /// Whether the pair was accepted.
+    pub accepted: bool,
+}
+
 /// Traces the residuals to effects and selects them (see the module doc), without confirmation.
 pub fn select(prob: &Problem, effects: &[Effect], opts: &SelectOptions) -> Result<Selection> {
     select_confirmed(prob, effects, opts, None)
+}
+
+/// Bookkeeping of a selection while it runs.
+struct Progress {
+    cur: Current,
+    chosen: Vec<Chosen>,
+    unconfirmed: Vec<(usize, String)>,
+    notes: Vec<String>,
+}
+
+impl Progress {
+    /// Takes an admitted proposal as the new current model.
+    fn accept(&mut self, prop: Proposal, confirmed: Option<(f64, f64)>) {
+        let delta = self.cur.eval.chi2() - prop.trial.2.chi2();
+        for &e in &prop.added {
+            let with = prop.added.iter().copied().filter(|&o| o != e).collect();
+            self.chosen.push(Chosen {
+                effect: e,
+                delta_chi2: delta,
+                delta_ebic: prop.d_ebic,
+                confirmed_delta_ebic: confirmed.map(|x| x.0),
+                with,
+            });
+        }
+        if let Some((_, new)) = confirmed {
+            self.cur.confirmed_chi2 = Some(new);
+        }
+        let (free, state, eval, jac) = prop.trial;
+        self.cur.ids.extend_from_slice(&prop.added);
+        (self.cur.free, self.cur.state, self.cur.eval, self.cur.jac) = (free, state, eval, jac);
+    }
+
+    /// The backward step after an acceptance: every earlier effect (not among `added`) is refitted
+    /// out of the model; if the model without it is as good by the criterion (adding it back
+    /// would not lower EBIC), it is removed. An effect a greedy round took as a stand-in for a
+    /// pair found later thus leaves again. Returns what was removed, for the report.
+    fn prune(&mut self, ctx: &Ctx, added: &[usize], confirm: Option<&Confirm>) -> Result<Vec<String>> {
+        let mut removed = Vec::new();
+        loop {
+            let old: Vec<usize> = self.cur.ids.iter().copied().filter(|e| !added.contains(e)).collect();
+            let mut best: Option<(f64, usize, Trial)> = None;
+            for &e in &old {
+                let ids: Vec<usize> = self.cur.ids.iter().copied().filter(|&o| o != e).collect();
+                let mut state = self.cur.state.clone();
+                state[e] = None;
+                let trial = if ids.iter().any(|&o| !ctx.effects[o].is_switch()) {
+                    let (f, r) = ctx.joint(&state, &ids)?;
+                    let j = r.stacked_jacobian();
+                    (f, r.state, r.eval, Some(j))
+                } else {
+                    (Vec::new(), state.clone(), ctx.prob.evaluate(&state)?, None)
+                };
+                let d = ctx.change((trial.2.chi2(), &ids), &[e], self.cur.eval.chi2());
+                if d >= 0.0 && best.as_ref().is_none_or(|b| d > b.0) {
+                    best = Some((d, e, trial));
+                }
+            }
+            let Some((d, e, (free, state, eval, jac))) = best else { return Ok(removed) };
+            let msg = format!(
+                "{} removed: without it χ² {:.1} → {:.1}, and keeping it would change EBIC by {d:+.1}",
+                ctx.effects[e].name,
+                self.cur.eval.chi2(),
+                eval.chi2()
+            );
+            ctx.say(&msg);
+            removed.push(msg);
+            if let Some(conf) = confirm.filter(|_| self.cur.confirmed_chi2.is_some()) {
+                self.cur.confirmed_chi2 = Some(conf(&state)?);
+            }
+            self.cur.ids.retain(|&o| o != e);
+            self.chosen.retain(|c| c.effect != e);
+            for c in &mut self.chosen {
+                c.with.retain(|&o| o != e);
+            }
+            (self.cur.free, self.cur.state, self.cur.eval, self.cur.jac) = (free, state, eval, jac);
+        }
+    }
+
+    /// Tries the proposals in order of the criterion; accepts the first that lowers it and passes
+    /// the guards. Returns whether one was accepted, and the (first effect, ΔEBIC, accepted) of
+    /// the round's winner.
+    fn try_in_order(
+        &mut self,
+        ctx: &Ctx,
+        props: Vec<Proposal>,
+        confirm: Option<&Confirm>,
+    ) -> Result<(bool, Option<Winner>)> {
+        let mut winner = None;
+        for prop in props {
+            let name = ctx.names(&prop.added);
+            if prop.d_ebic >= 0.0 {
+                ctx.say(&format!(
+                    "best {name}, ΔEBIC {:+.1}: rejected ({} analyses so far)",
+                    prop.d_ebic,
+                    ctx.prob.eval.runs()
+                ));
+                winner = winner.or(Some((prop.added[0], prop.d_ebic, false)));
+                return Ok((false, winner));
+            }
+            match ctx.admit(&self.cur, &prop, confirm)? {
+                Admission::Refused(why, d) => {
+                    let why = if prop.added.len() > 1 { format!("as the pair {name}: {why}") } else { why };
+                    self.unconfirmed.extend(prop.added.iter().map(|&e| (e, why.clone())));
+                    winner = winner.or(Some((prop.added[0], d, false)));
+                }
+                Admission::Accepted(confirmed) => {
+                    ctx.say(&format!(
+                        "best {name}, ΔEBIC {:+.1}{}: accepted ({} analyses so far)",
+                        prop.d_ebic,
+                        confirmed.map_or(String::new(), |(d, _)| format!(" (reporting model {d:+.1})")),
+                        ctx.prob.eval.runs()
+                    ));
+                    let w = (prop.added[0], prop.d_ebic, true);
+                    self.accept(prop, confirmed);
+                    return Ok((true, Some(w)));
+                }
+            }
+        }
+        Ok((false, winner))
+    }
 }
 
 /// [`select`] with every accepted effect confirmed on a second (reporting) model: the effect must
@@ -407,211 +832,166 @@ pub fn select_confirmed(
 ) -> Result<Selection> {
     let ctx = Ctx { prob, effects, opts: opts.clone() };
     let n = prob.n_cal();
-    let p = effects.iter().filter(|e| e.writable).count();
     let off: State = vec![None; effects.len()];
     let nominal = prob.evaluate(&off)?;
-    let (sensitivity, mut notes) = ctx.sensitivities(&nominal);
+    let (sensitivity, notes) = ctx.sensitivities(&nominal);
     ctx.say(&format!(
         "nominal χ² = {:.1} over {n} calibration observations; sensitivities of {} candidates done ({} analyses)",
         nominal.chi2(),
         effects.len(),
         prob.eval.runs()
     ));
-    let mut state = off.clone();
-    let mut eval = nominal.clone();
-    let mut chosen: Vec<Chosen> = Vec::new();
-    let mut rounds: Vec<Round> = Vec::new();
-    let mut free: Vec<Free> = Vec::new();
-    let mut last_is_final = false;
-    let mut unconfirmed: Vec<(usize, String)> = Vec::new();
-    let mut cur_jac: Option<DMatrix<f64>> = None;
-    let (folds, fold_names) = prob.folds();
-    let mut confirmed_chi2 = match confirm {
+    let confirmed_nominal = match confirm {
         Some(c) => Some(c(&off)?),
         None => None,
     };
-    let confirmed_nominal = confirmed_chi2;
-    while chosen.len() < ctx.opts.max_effects {
-        let ids: Vec<usize> = chosen.iter().map(|c| c.effect).collect();
-        let mut entries = ctx.rank(&state, &eval, &sensitivity, &ids);
-        let mut round = Round { chi2_before: eval.chi2(), entries: Vec::new(), winner: None };
-        let mut accepted = false;
-        let order: Vec<usize> = (0..entries.len())
-            .filter(|&i| effects[entries[i].effect].writable && entries[i].best() > 1e-9)
+    let cur = Current {
+        state: off.clone(),
+        eval: nominal.clone(),
+        free: Vec::new(),
+        jac: None,
+        ids: Vec::new(),
+        confirmed_chi2: confirmed_nominal,
+    };
+    let mut run = Progress { cur, chosen: Vec::new(), unconfirmed: Vec::new(), notes };
+    let mut rounds: Vec<Round> = Vec::new();
+    let mut last_is_final = false;
+    // Rounds are bounded as well: the backward step can remove what a round added.
+    while run.chosen.len() < ctx.opts.max_effects && rounds.len() < 2 * ctx.opts.max_effects + 2 {
+        let entries = ctx.rank(&run.cur.state, &run.cur.eval, &sensitivity, &run.cur.ids);
+        let round_start_ids = run.cur.ids.len();
+        let mut round =
+            Round { chi2_before: run.cur.eval.chi2(), entries, winner: None, pairs: Vec::new(), removed: Vec::new() };
+        ctx.say(&format!("round {}", rounds.len() + 1));
+        let props: Vec<(Vec<usize>, State)> = (0..round.entries.len())
+            .filter(|&i| effects[round.entries[i].effect].writable && round.entries[i].best() > 1e-9)
             .take(ctx.opts.fits_per_round)
-            .collect();
-        // Fit the best few jointly with the effects already chosen (in parallel), keep the best.
-        let fits: Vec<(usize, Result<Trial>)> = order
-            .par_iter()
-            .map(|&i| {
-                let b = entries[i].effect;
-                let mut trial = state.clone();
-                trial[b] = Some(entries[i].params.clone());
-                let mut tids = ids.clone();
-                tids.push(b);
-                let r = if tids.iter().any(|&e| !effects[e].is_switch()) {
-                    ctx.joint(&trial, &tids).map(|(f, r)| {
-                        let j = r.stacked_jacobian();
-                        (f, r.state, r.eval, Some(j))
-                    })
-                } else {
-                    prob.evaluate(&trial).map(|ev| (Vec::new(), trial.clone(), ev, None))
-                };
-                (i, r)
+            .map(|i| {
+                let (b, mut trial) = (round.entries[i].effect, run.cur.state.clone());
+                trial[b] = Some(round.entries[i].params.clone());
+                (vec![b], trial)
             })
             .collect();
-        let mut fitted: Vec<(usize, Trial)> = Vec::new();
-        for (i, r) in fits {
-            let b = entries[i].effect;
-            match r {
-                Ok((f, s, ev, jac)) => {
-                    entries[i].fitted = Some(eval.chi2() - ev.chi2());
-                    entries[i].params = s[b].clone().unwrap_or_default();
-                    ctx.say(&format!(
-                        "round {}: {} fitted: χ² {:.1} → {:.1}",
-                        rounds.len() + 1,
-                        effects[b].name,
-                        eval.chi2(),
-                        ev.chi2()
-                    ));
-                    fitted.push((i, (f, s, ev, jac)));
-                }
-                Err(e) => notes.push(format!("fit with {} failed: {e}", effects[b].name)),
+        let fitted = ctx.fit_proposals(&run.cur, props, &mut run.notes);
+        let chi2 = run.cur.eval.chi2();
+        for p in &fitted {
+            if let Some(en) = round.entries.iter_mut().find(|en| en.effect == p.added[0]) {
+                en.fitted = Some(chi2 - p.trial.2.chi2());
+                en.params = p.trial.1[p.added[0]].clone().unwrap_or_default();
             }
         }
-        // In order of the criterion, not of χ²: candidates differ in their number of parameters
-        // (a switch 1, `pontoon_layout` 4), so the best χ² need not be the best criterion.
-        let k_cur = k_of(effects, &ids);
-        let mut ranked: Vec<(f64, usize, Trial)> = fitted
-            .into_iter()
-            .map(|(i, t)| {
-                let k_new = k_cur + effects[entries[i].effect].dof();
-                let d = criterion_change(
-                    (eval.chi2(), k_cur),
-                    (t.2.chi2(), k_new),
-                    ids.len(),
-                    n,
-                    p,
-                    ctx.opts.overdispersion,
-                );
-                (d, i, t)
-            })
-            .collect();
-        ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
-        // The best fit that lowers the criterion on the fit model and, with a confirming
-        // (reporting) model, there too; a winner that is not confirmed gives way to the next.
-        for (d_ebic, i, (tfree, tstate, teval, tjac)) in ranked {
-            let b = entries[i].effect;
-            let mut tids = ids.clone();
-            tids.push(b);
-            let k_new = k_of(effects, &tids);
-            if d_ebic >= 0.0 {
-                ctx.say(&format!(
-                    "round {}: best {}, ΔEBIC {:+.1}: rejected ({} analyses so far)",
-                    rounds.len() + 1,
-                    effects[b].name,
-                    d_ebic,
-                    prob.eval.runs()
-                ));
-                if round.winner.is_none() {
-                    round.winner = Some((b, d_ebic, false));
-                }
-                break;
-            }
-            if ctx.opts.cross_validate && folds.iter().max().is_some_and(|m| *m > 0) {
-                let cv_cur = cv_chi2(&eval.r, cur_jac.as_ref(), effects, &free, &folds);
-                let cv_new = cv_chi2(&teval.r, tjac.as_ref(), effects, &tfree, &folds);
-                // Less than one unit of (overdispersion-scaled) χ² on the left-out groups is no
-                // evidence: an effect that only the group it was fitted to informs predicts the
-                // others as the current model does, and must not enter on round-off.
-                let c_hat = if ctx.opts.overdispersion {
-                    (teval.chi2() / (n as f64 - k_new as f64).max(1.0)).max(1.0)
-                } else {
-                    1.0
-                };
-                if (cv_cur - cv_new) / c_hat < CV_MIN_GAIN {
-                    ctx.say(&format!(
-                        "round {}: {} does not predict the left-out groups better (cross-validated χ² {cv_cur:.1} → {cv_new:.1}, ĉ {c_hat:.2}): rejected",
-                        rounds.len() + 1,
-                        effects[b].name
-                    ));
-                    unconfirmed.push((
-                        b,
-                        format!(
-                            "fails cross-validation: ΔEBIC {d_ebic:+.1}, but with each group ({}) left out in turn and predicted from the others the χ² of the left-out groups goes {cv_cur:.1} → {cv_new:.1} (a gain of less than {CV_MIN_GAIN} × ĉ = {c_hat:.2} is none)",
-                            fold_names.join(", ")
-                        ),
-                    ));
-                    if round.winner.is_none() {
-                        round.winner = Some((b, d_ebic, false));
-                    }
-                    continue;
-                }
-            }
-            let mut d_confirm = None;
-            if let (Some(conf), Some(cur)) = (confirm, confirmed_chi2) {
-                let new = conf(&tstate)?;
-                let d = criterion_change((cur, k_cur), (new, k_new), ids.len(), n, p, ctx.opts.overdispersion);
-                d_confirm = Some((d, cur, new));
-            }
-            if let Some((d, cur, new)) = d_confirm.filter(|x| x.0 >= 0.0) {
-                ctx.say(&format!(
-                    "round {}: {} lowers EBIC by {:.1} on the fit model but not on the reporting model (χ² {cur:.1} → {new:.1}, ΔEBIC {d:+.1}): rejected",
-                    rounds.len() + 1,
-                    effects[b].name,
-                    -d_ebic
-                ));
-                unconfirmed.push((
-                    b,
-                    format!(
-                        "not confirmed on the reporting model: ΔEBIC {d_ebic:+.1} on the fit grid, but χ² {cur:.1} → {new:.1} (ΔEBIC {d:+.1}) on the reporting grid"
-                    ),
-                ));
-                if round.winner.is_none() {
-                    round.winner = Some((b, d, false));
-                }
-                continue;
-            }
-            ctx.say(&format!(
-                "round {}: best {}, ΔEBIC {:+.1}{}: accepted ({} analyses so far)",
-                rounds.len() + 1,
-                effects[b].name,
-                d_ebic,
-                d_confirm.map_or(String::new(), |(d, _, _)| format!(" (reporting model {d:+.1})")),
-                prob.eval.runs()
-            ));
-            round.winner = Some((b, d_ebic, true));
-            chosen.push(Chosen {
-                effect: b,
-                delta_chi2: eval.chi2() - teval.chi2(),
-                delta_ebic: d_ebic,
-                confirmed_delta_ebic: d_confirm.map(|x| x.0),
-            });
-            if let Some((_, _, new)) = d_confirm {
-                confirmed_chi2 = Some(new);
-            }
-            state = tstate;
-            eval = teval;
-            free = tfree;
-            cur_jac = tjac;
-            accepted = true;
-            break;
+        let (mut accepted, winner) = run.try_in_order(&ctx, fitted, confirm)?;
+        round.winner = winner;
+        if !accepted && ctx.opts.pair_fits > 0 && run.chosen.len() + 2 <= ctx.opts.max_effects {
+            let (ok, pairs) = pair_stage(&ctx, &mut run, &round.entries, &sensitivity, confirm)?;
+            accepted = ok;
+            round.pairs = pairs;
         }
-        round.entries = entries;
+        if accepted && ctx.opts.backward {
+            let added: Vec<usize> = run.cur.ids.iter().copied().skip(round_start_ids).collect();
+            round.removed = run.prune(&ctx, &added, confirm)?;
+        }
         rounds.push(round);
         if !accepted {
             last_is_final = true;
             break;
         }
     }
-    let chosen_ids: Vec<usize> = chosen.iter().map(|c| c.effect).collect();
+    finish(&ctx, run, rounds, last_is_final, nominal, sensitivity, confirmed_nominal)
+}
+
+/// The pair stage of a round in which no single candidate passed: the best pairs
+/// ([`Ctx::pair_candidates`]) fitted jointly with the effects already chosen and tried in order of
+/// the criterion (two effects' penalty), under the same guards. Returns whether a pair was
+/// accepted, and the pairs examined.
+fn pair_stage(
+    ctx: &Ctx,
+    run: &mut Progress,
+    entries: &[RoundEntry],
+    sens: &[Sensitivity],
+    confirm: Option<&Confirm>,
+) -> Result<(bool, Vec<PairEntry>)> {
+    let mut pairs = ctx.pair_candidates(&run.cur, entries, sens);
+    ctx.say(&format!("no single candidate passes; {} pairs explain more than either member alone", pairs.len()));
+    let props: Vec<(Vec<usize>, State)> = pairs
+        .iter()
+        .filter(|pe| pe.evaluated.is_some_and(|d| d > 1e-9))
+        .take(ctx.opts.pair_fits)
+        .map(|pe| {
+            let mut trial = run.cur.state.clone();
+            for (m, &e) in pe.effects.iter().enumerate() {
+                trial[e] = Some(pe.params[m].clone());
+            }
+            (pe.effects.to_vec(), trial)
+        })
+        .collect();
+    let fitted = ctx.fit_proposals(&run.cur, props, &mut run.notes);
+    let chi2 = run.cur.eval.chi2();
+    let mut masking = Vec::new();
+    for p in fitted {
+        let Some(pe) = pairs.iter_mut().find(|pe| pe.effects[..] == p.added[..]) else { continue };
+        let gain = chi2 - p.trial.2.chi2();
+        (pe.fitted, pe.d_ebic) = (Some(gain), Some(p.d_ebic));
+        pe.params = [0, 1].map(|m| p.trial.1[pe.effects[m]].clone().unwrap_or_default());
+        // A pair whose fitted gain is the sum of its members' single gains is two effects that
+        // each failed alone, not one masking the other: the greedy verdict on each stands.
+        let k_new = k_of(ctx.effects, &run.cur.ids) + p.added.iter().map(|&e| ctx.effects[e].dof()).sum::<usize>();
+        let c_hat = if ctx.opts.overdispersion {
+            (p.trial.2.chi2() / (ctx.prob.n_cal() as f64 - k_new as f64).max(1.0)).max(1.0)
+        } else {
+            1.0
+        };
+        let synergy = gain - pe.singles[0] - pe.singles[1];
+        if synergy / c_hat < PAIR_MIN_SYNERGY {
+            let why = format!(
+                "fitted as the pair {}: Δχ² {gain:.1}, no more than the members' {:.1} + {:.1} apart (ĉ {c_hat:.2}), so each failed alone and the pair is no joint effect",
+                ctx.names(&p.added),
+                pe.singles[0],
+                pe.singles[1]
+            );
+            ctx.say(&format!("{}: additive, {why}", ctx.names(&p.added)));
+            run.unconfirmed.extend(p.added.iter().map(|&e| (e, why.clone())));
+            continue;
+        }
+        masking.push(p);
+    }
+    let (ok, winner) = run.try_in_order(ctx, masking, confirm)?;
+    if let (true, Some((first, _, _))) = (ok, winner)
+        && let Some(pe) = pairs.iter_mut().find(|pe| pe.effects[0] == first && pe.fitted.is_some())
+    {
+        pe.accepted = true;
+    }
+    Ok((ok, pairs))
+}
+
+/// The final model's rejections, uncertainty and aliases.
+fn finish(
+    ctx: &Ctx,
+    run: Progress,
+    rounds: Vec<Round>,
+    last_is_final: bool,
+    nominal: Evaluation,
+    sensitivity: Vec<Sensitivity>,
+    confirmed_nominal: Option<f64>,
+) -> Result<Selection> {
+    let (prob, effects, opts) = (ctx.prob, ctx.effects, &ctx.opts);
+    let (n, p) = (prob.n_cal(), ctx.p());
+    let Progress { cur, chosen, unconfirmed, notes } = run;
+    let chosen_ids = cur.ids.clone();
     let last = match rounds.last() {
         Some(r) if last_is_final => r.entries.clone(),
-        _ => ctx.rank(&state, &eval, &sensitivity, &chosen_ids),
+        _ => ctx.rank(&cur.state, &cur.eval, &sensitivity, &chosen_ids),
     };
     let k = k_of(effects, &chosen_ids);
     let crit = |delta: f64, dof: usize| {
-        criterion_change((eval.chi2(), k), (eval.chi2() - delta, k + dof), chosen_ids.len(), n, p, opts.overdispersion)
+        criterion_change(
+            (cur.eval.chi2(), k),
+            (cur.eval.chi2() - delta, k + dof),
+            chosen_ids.len(),
+            n,
+            p,
+            opts.overdispersion,
+        )
     };
     let mut rejected = rejections(effects, &last, &sensitivity, &crit);
     for r in &mut rejected {
@@ -619,29 +999,29 @@ pub fn select_confirmed(
             r.reason = why.clone();
         }
     }
-    let birge = if n > k { (eval.chi2() / (n - k) as f64).sqrt().max(1.0) } else { 1.0 };
-    let (covariance, jacobian) = if free.is_empty() {
+    let birge = if n > k { (cur.eval.chi2() / (n - k) as f64).sqrt().max(1.0) } else { 1.0 };
+    let (covariance, jacobian) = if cur.free.is_empty() {
         (None, None)
     } else {
-        let x = prob.internal(&state, &free);
-        let (j, jp) = prob.jacobian_parts(&state, &free, &x, &eval)?;
-        (covariance_with_prior(&j, Some(&jp), effects, &free).map(|c| c * (birge * birge)), Some(j))
+        let x = prob.internal(&cur.state, &cur.free);
+        let (j, jp) = prob.jacobian_parts(&cur.state, &cur.free, &x, &cur.eval)?;
+        (covariance_with_prior(&j, Some(&jp), effects, &cur.free).map(|c| c * (birge * birge)), Some(j))
     };
     let aliases = alias_pairs(&sensitivity, opts.alias_threshold);
     Ok(Selection {
-        state,
-        eval,
+        state: cur.state,
+        eval: cur.eval,
         nominal,
         chosen,
         rejected,
         sensitivity,
         rounds,
-        free,
+        free: cur.free,
         covariance,
         birge,
         aliases,
         notes,
-        confirmed_chi2: confirmed_nominal.zip(confirmed_chi2),
+        confirmed_chi2: confirmed_nominal.zip(cur.confirmed_chi2),
         jacobian,
     })
 }
@@ -764,5 +1144,20 @@ mod tests {
         assert!((ebic(0.0, 1, 1, 1, 10) - 2.0 * 10f64.ln()).abs() < 1e-12);
         assert!((ebic(5.0, 2, 100, 2, 10) - (5.0 + 2.0 * 100f64.ln() + 2.0 * 45f64.ln())).abs() < 1e-9);
         assert_eq!(ebic(3.0, 0, 50, 0, 10), 3.0);
+    }
+
+    #[test]
+    fn a_pair_pays_for_both_members_at_once() {
+        // Growing by two effects at once costs what growing by one and then another does.
+        let (n, p) = (40, 12);
+        let pair = criterion_change_by((100.0, 1), (100.0, 3), 1, 2, n, p, false);
+        let steps = criterion_change((100.0, 1), (100.0, 2), 1, n, p, false)
+            + criterion_change((100.0, 2), (100.0, 3), 2, n, p, false);
+        assert!((pair - steps).abs() < 1e-12, "{pair} against {steps}");
+        // With overdispersion the χ² change is divided by the larger model's ĉ.
+        let d = criterion_change_by((200.0, 0), (111.0, 2), 0, 2, n, p, true);
+        let c_hat = 111.0 / 38.0;
+        let penalty = ebic(0.0, 2, n, 2, p);
+        assert!((d - (-89.0 / c_hat + penalty)).abs() < 1e-12);
     }
 }

@@ -50,6 +50,10 @@ pub struct Args {
     /// more, the quasi-likelihood posterior).
     #[arg(long)]
     pub plain_priors: bool,
+    /// Greedy forward selection only: no pair stage when no single candidate passes, and no
+    /// backward step after an acceptance (the behaviour before the twelfth session).
+    #[arg(long)]
+    pub greedy: bool,
     /// Most effects to add.
     #[arg(long, default_value_t = 6)]
     pub max_effects: usize,
@@ -126,6 +130,10 @@ pub fn run(args: &Args) -> Result<()> {
     input.select.max_effects = args.max_effects;
     input.select.overdispersion = !args.plain_ebic;
     input.select.cross_validate = !args.no_cross_validation;
+    if args.greedy {
+        input.select.pair_fits = 0;
+        input.select.backward = false;
+    }
     input.offset_correction = !args.no_confirmation;
     input.confirm = !args.no_confirmation;
     input.peak_identification = !args.stated_peak_uncertainty;

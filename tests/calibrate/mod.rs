@@ -13,6 +13,7 @@ mod gauges;
 mod layout;
 mod measured;
 mod nominal;
+mod pairs;
 mod peaks;
 mod pontoon;
 mod quasi;

@@ -155,3 +155,20 @@ pub fn measured_scaled(
     synthesize(setup, template, &v, seed, &|o: &Observation, x: f64| scale * default_uncertainty(o, x))
         .expect("synthetic data")
 }
+
+/// As [`measured`] with the periods' uncertainty `period_fraction` of their value (the stds keep
+/// the default).
+pub fn measured_period_sigma(
+    setup: &Setup,
+    template: &[Observation],
+    variant: &[&str],
+    seed: u64,
+    period_fraction: f64,
+) -> Vec<Observation> {
+    let v: Vec<String> = variant.iter().map(|s| s.to_string()).collect();
+    let unc = |o: &Observation, x: f64| match o.kind {
+        Kind::Period => period_fraction * x,
+        _ => default_uncertainty(o, x),
+    };
+    synthesize(setup, template, &v, seed, &unc).expect("synthetic data")
+}

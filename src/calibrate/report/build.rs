@@ -38,6 +38,7 @@ pub fn build(c: &Context) -> Result<Report> {
             delta_ebic_reporting: ch.confirmed_delta_ebic,
             overrides: e.overrides(&p),
             at_bound,
+            added_with: ch.with.iter().map(|&o| c.effects[o].name.clone()).collect(),
         });
     }
     let rejected = sel
@@ -154,6 +155,20 @@ pub fn build(c: &Context) -> Result<Report> {
             winner: r.winner.map(|w| c.effects[w.0].name.clone()),
             delta_ebic: r.winner.map(|w| w.1),
             accepted: r.winner.is_some_and(|w| w.2),
+            pairs: r
+                .pairs
+                .iter()
+                .map(|pe| PairReport {
+                    effects: pe.effects.map(|e| c.effects[e].name.clone()),
+                    singles: pe.singles,
+                    predicted_delta_chi2: pe.predicted,
+                    evaluated_delta_chi2: pe.evaluated,
+                    fitted_delta_chi2: pe.fitted,
+                    delta_ebic: pe.d_ebic,
+                    accepted: pe.accepted,
+                })
+                .collect(),
+            removed: r.removed.clone(),
         })
         .collect();
     let comparisons = c

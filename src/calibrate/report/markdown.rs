@@ -101,7 +101,15 @@ impl Report {
             let _ = writeln!(
                 s,
                 "| {} | {} | {:.1} | {:.1} % | {:.1} | {} | `{}` |",
-                e.name,
+                if e.added_with.is_empty() {
+                    e.name.clone()
+                } else {
+                    format!(
+                        "{} (added as a pair with {}; Δχ² and ΔEBIC are the pair's)",
+                        e.name,
+                        e.added_with.join(", ")
+                    )
+                },
                 p.join(", "),
                 e.delta_chi2,
                 100.0 * e.weighted_error_reduction,
@@ -421,6 +429,10 @@ impl Report {
                 );
             }
             s.push('\n');
+            md_pairs(s, &r.pairs);
+            for m in &r.removed {
+                let _ = writeln!(s, "Backward step: {m}.\n");
+            }
         }
     }
 
@@ -536,4 +548,35 @@ fn peaks_markdown_into(peaks: &[crate::calibrate::peaks::PeakReport], s: &mut St
         "\nWithin 2 σ of the nominal model's reading: {}.\n",
         if agree.is_empty() { "none".to_string() } else { agree.join(", ") }
     );
+}
+
+/// The pair stage of a round, when no single candidate passed.
+fn md_pairs(s: &mut String, pairs: &[PairReport]) {
+    if pairs.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        s,
+        "No single candidate passed, so pairs that explain more together than their members apart were examined (fitted jointly, two effects' penalty, the same guards; a fitted pair must gain more than its members' single Δχ² summed):\n"
+    );
+    let _ =
+        writeln!(s, "| pair | single Δχ² of each | linearised Δχ² | evaluated Δχ² | fitted Δχ² | ΔEBIC | accepted |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|");
+    let opt = |v: Option<f64>| v.map_or("–".into(), |f| format!("{f:.2}"));
+    for pe in pairs {
+        let _ = writeln!(
+            s,
+            "| {} + {} | {:.2}, {:.2} | {:.2} | {} | {} | {} | {} |",
+            pe.effects[0],
+            pe.effects[1],
+            pe.singles[0],
+            pe.singles[1],
+            pe.predicted_delta_chi2,
+            opt(pe.evaluated_delta_chi2),
+            opt(pe.fitted_delta_chi2),
+            pe.delta_ebic.map_or("–".into(), |d| format!("{d:+.1}")),
+            if pe.accepted { "yes" } else { "no" }
+        );
+    }
+    s.push('\n');
 }

@@ -60,6 +60,9 @@ pub struct EffectReport {
     pub overrides: Vec<String>,
     /// Parameters that ended on a bound (no uncertainty is given for them).
     pub at_bound: Vec<String>,
+    /// The other member when it was added as a pair (Δχ² and ΔEBIC are then the pair's).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub added_with: Vec<String>,
 }
 
 /// A rejected candidate.
@@ -171,6 +174,31 @@ pub struct RoundReport {
     /// EBIC change of the winner.
     pub delta_ebic: Option<f64>,
     /// Whether the winner was accepted by the criterion.
+    pub accepted: bool,
+    /// Pairs examined because no single candidate passed (empty otherwise).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub pairs: Vec<PairReport>,
+    /// Earlier effects the backward step removed after this round's acceptance, each with why.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub removed: Vec<String>,
+}
+
+/// A pair of candidates examined jointly in a round where no single one passed.
+#[derive(Debug, Clone, Serialize)]
+pub struct PairReport {
+    /// The two effect names.
+    pub effects: [String; 2],
+    /// Best single Δχ² of each member in the round.
+    pub singles: [f64; 2],
+    /// Linearised Δχ² of the pair.
+    pub predicted_delta_chi2: f64,
+    /// Δχ² evaluated at the linearised optimum.
+    pub evaluated_delta_chi2: Option<f64>,
+    /// Δχ² of the joint fit with the effects already chosen.
+    pub fitted_delta_chi2: Option<f64>,
+    /// Criterion change of the fitted pair (two effects' penalty).
+    pub delta_ebic: Option<f64>,
+    /// Whether the pair was accepted.
     pub accepted: bool,
 }
 
