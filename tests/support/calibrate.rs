@@ -84,8 +84,7 @@ pub const TABLE6: [(&str, &str); 17] = [
 
 /// "Measured" data of `template` from the model variant `variant`, noise at the stated accuracy.
 pub fn measured(setup: &Setup, template: &[Observation], variant: &[&str], seed: u64) -> Vec<Observation> {
-    let v: Vec<String> = variant.iter().map(|s| s.to_string()).collect();
-    synthesize(setup, template, &v, seed, &default_uncertainty).expect("synthetic data")
+    measured_with(setup, template, variant, seed, &default_uncertainty)
 }
 
 /// A calibration input on the setup's own grid with the given candidates and holdout.
@@ -143,6 +142,18 @@ pub fn names(report: &Report) -> Vec<String> {
     report.effects.iter().map(|e| e.name.clone()).collect()
 }
 
+/// As [`measured`] with the uncertainty `unc(observation, exact value)`.
+pub fn measured_with(
+    setup: &Setup,
+    template: &[Observation],
+    variant: &[&str],
+    seed: u64,
+    unc: &dyn Fn(&Observation, f64) -> f64,
+) -> Vec<Observation> {
+    let v: Vec<String> = variant.iter().map(|s| s.to_string()).collect();
+    synthesize(setup, template, &v, seed, unc).expect("synthetic data")
+}
+
 /// As [`measured`] with the default uncertainties multiplied by `scale`.
 pub fn measured_scaled(
     setup: &Setup,
@@ -151,9 +162,7 @@ pub fn measured_scaled(
     seed: u64,
     scale: f64,
 ) -> Vec<Observation> {
-    let v: Vec<String> = variant.iter().map(|s| s.to_string()).collect();
-    synthesize(setup, template, &v, seed, &|o: &Observation, x: f64| scale * default_uncertainty(o, x))
-        .expect("synthetic data")
+    measured_with(setup, template, variant, seed, &|o, x| scale * default_uncertainty(o, x))
 }
 
 /// As [`measured`] with the periods' uncertainty `period_fraction` of their value (the stds keep
@@ -165,10 +174,8 @@ pub fn measured_period_sigma(
     seed: u64,
     period_fraction: f64,
 ) -> Vec<Observation> {
-    let v: Vec<String> = variant.iter().map(|s| s.to_string()).collect();
-    let unc = |o: &Observation, x: f64| match o.kind {
+    measured_with(setup, template, variant, seed, &|o, x| match o.kind {
         Kind::Period => period_fraction * x,
         _ => default_uncertainty(o, x),
-    };
-    synthesize(setup, template, &v, seed, &unc).expect("synthetic data")
+    })
 }
