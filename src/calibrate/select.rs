@@ -484,6 +484,29 @@ impl Ctx<'_, '_> {
         criterion_change_by((cur.0, k_cur), (chi2_new, k_new), cur.1.len(), added.len(), n, p, self.opts.overdispersion)
     }
 
+    /// Parameters of the model `ids` grown by `added`.
+    fn k_with(&self, ids: &[usize], added: &[usize]) -> usize {
+        k_of(self.effects, ids) + k_of(self.effects, added)
+    }
+
+    /// Overdispersion ĉ = max(1, χ²/(n − K)) of a model with χ² `chi2` and K = `k` parameters
+    /// (1 without the quasi-likelihood correction), for the guards.
+    fn c_hat(&self, chi2: f64, k: usize) -> f64 {
+        if self.opts.overdispersion { (chi2 / (self.prob.n_cal() as f64 - k as f64).max(1.0)).max(1.0) } else { 1.0 }
+    }
+
+    /// The model `ids` from `state`: every continuous parameter of `ids` fitted jointly, or, when
+    /// all of them are switches, `state` evaluated as it is.
+    fn refit(&self, state: &State, ids: &[usize]) -> Result<Trial> {
+        if ids.iter().any(|&e| !self.effects[e].is_switch()) {
+            let (f, r) = self.joint(state, ids)?;
+            let j = r.stacked_jacobian();
+            Ok((f, r.state, r.eval, Some(j)))
+        } else {
+            Ok((Vec::new(), state.clone(), self.prob.evaluate(state)?, None))
+        }
+    }
+
     /// Fits `added` jointly with the effects already chosen, from `trial` (in parallel over the
     /// proposals); a failed fit is a note.
     fn fit_proposals(&self, cur: &Current, props: Vec<(Vec<usize>, State)>, notes: &mut Vec<String>) -> Vec<Proposal> {
@@ -492,14 +515,7 @@ impl Ctx<'_, '_> {
             .map(|(added, trial)| {
                 let mut tids = cur.ids.clone();
                 tids.extend_from_slice(&added);
-                let r = if tids.iter().any(|&e| !self.effects[e].is_switch()) {
-                    self.joint(&trial, &tids).map(|(f, r)| {
-                        let j = r.stacked_jacobian();
-                        (f, r.state, r.eval, Some(j))
-                    })
-                } else {
-                    self.prob.evaluate(&trial).map(|ev| (Vec::new(), trial.clone(), ev, None))
-                };
+                let r = self.refit(&trial, &tids);
                 (added, r)
             })
             .collect();
@@ -527,19 +543,13 @@ impl Ctx<'_, '_> {
         let (tfree, tstate, teval, tjac) = &prop.trial;
         let (folds, fold_names) = self.prob.folds();
         let name = self.names(&prop.added);
-        let n = self.prob.n_cal();
-        let k_new = k_of(self.effects, &cur.ids) + prop.added.iter().map(|&e| self.effects[e].dof()).sum::<usize>();
         if self.opts.cross_validate && folds.iter().max().is_some_and(|m| *m > 0) {
             let cv_cur = cv_chi2(&cur.eval.r, cur.jac.as_ref(), self.effects, &cur.free, &folds);
             let cv_new = cv_chi2(&teval.r, tjac.as_ref(), self.effects, tfree, &folds);
             // Less than one unit of (overdispersion-scaled) χ² on the left-out groups is no
             // evidence: an effect that only the group it was fitted to informs predicts the
             // others as the current model does, and must not enter on round-off.
-            let c_hat = if self.opts.overdispersion {
-                (teval.chi2() / (n as f64 - k_new as f64).max(1.0)).max(1.0)
-            } else {
-                1.0
-            };
+            let c_hat = self.c_hat(teval.chi2(), self.k_with(&cur.ids, &prop.added));
             if (cv_cur - cv_new) / c_hat < CV_MIN_GAIN {
                 self.say(&format!(
                     "{name} does not predict the left-out groups better (cross-validated χ² {cv_cur:.1} → {cv_new:.1}, ĉ {c_hat:.2}): rejected"
@@ -617,9 +627,9 @@ impl Ctx<'_, '_> {
 
     /// Pairs of remaining candidates worth fitting when no single one passes: every pair whose
     /// linearised Δχ² exceeds the sum of its members' best single Δχ² (each masks the other:
-    /// together they explain more than apart), the 3 × [`SelectOptions::pair_fits`] best of them checked by real
-    /// evaluations at the linearised optimum and at half and a quarter of that step (the pair's
-    /// response is rarely linear that far), sorted by the best evaluation.
+    /// together they explain more than apart), the 3 × [`SelectOptions::pair_fits`] best of them
+    /// checked by real evaluations at the linearised optimum and at half and a quarter of that
+    /// step (the pair's response is rarely linear that far), sorted by the best evaluation.
     fn pair_candidates(&self, cur: &Current, entries: &[RoundEntry], sens: &[Sensitivity]) -> Vec<PairEntry> {
         const FRACTIONS: [f64; 3] = [1.0, 0.5, 0.25];
         let pool: Vec<&RoundEntry> = entries.iter().filter(|e| self.effects[e.effect].writable).collect();
@@ -744,13 +754,7 @@ impl Progress {
                 let ids: Vec<usize> = self.cur.ids.iter().copied().filter(|&o| o != e).collect();
                 let mut state = self.cur.state.clone();
                 state[e] = None;
-                let trial = if ids.iter().any(|&o| !ctx.effects[o].is_switch()) {
-                    let (f, r) = ctx.joint(&state, &ids)?;
-                    let j = r.stacked_jacobian();
-                    (f, r.state, r.eval, Some(j))
-                } else {
-                    (Vec::new(), state.clone(), ctx.prob.evaluate(&state)?, None)
-                };
+                let trial = ctx.refit(&state, &ids)?;
                 let d = ctx.change((trial.2.chi2(), &ids), &[e], self.cur.eval.chi2());
                 if d >= 0.0 && best.as_ref().is_none_or(|b| d > b.0) {
                     best = Some((d, e, trial));
@@ -935,12 +939,7 @@ fn pair_stage(
         pe.params = [0, 1].map(|m| p.trial.1[pe.effects[m]].clone().unwrap_or_default());
         // A pair whose fitted gain is the sum of its members' single gains is two effects that
         // each failed alone, not one masking the other: the greedy verdict on each stands.
-        let k_new = k_of(ctx.effects, &run.cur.ids) + p.added.iter().map(|&e| ctx.effects[e].dof()).sum::<usize>();
-        let c_hat = if ctx.opts.overdispersion {
-            (p.trial.2.chi2() / (ctx.prob.n_cal() as f64 - k_new as f64).max(1.0)).max(1.0)
-        } else {
-            1.0
-        };
+        let c_hat = ctx.c_hat(p.trial.2.chi2(), ctx.k_with(&run.cur.ids, &p.added));
         let synergy = gain - pe.singles[0] - pe.singles[1];
         if synergy / c_hat < PAIR_MIN_SYNERGY {
             let why = format!(
@@ -955,10 +954,8 @@ fn pair_stage(
         }
         masking.push(p);
     }
-    let (ok, winner) = run.try_in_order(ctx, masking, confirm)?;
-    if let (true, Some((first, _, _))) = (ok, winner)
-        && let Some(pe) = pairs.iter_mut().find(|pe| pe.effects[0] == first && pe.fitted.is_some())
-    {
+    let (ok, _) = run.try_in_order(ctx, masking, confirm)?;
+    if ok && let Some(pe) = pairs.iter_mut().find(|pe| pe.effects.iter().all(|e| run.cur.ids.contains(e))) {
         pe.accepted = true;
     }
     Ok((ok, pairs))
