@@ -321,8 +321,12 @@ fn format_sig(v: f64) -> String {
     crate::report::output::fmt_f64(back)
 }
 
+/// The holdout filter's word for "hold out nothing".
+const NONE: &str = "none";
+
 /// A holdout filter: `key=v1|v2` (equal to one of the values) or `key~text` (contains), with
-/// key one of kind, case, response, position, label, unit. Several filters: an observation is held
+/// key one of kind, case, response, position, label, unit, or `none`, which matches nothing (the
+/// final fit on every observation, [`Filter::none`]). Several filters: an observation is held
 /// out when any filter matches.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Filter {
@@ -336,6 +340,9 @@ impl Filter {
     /// unit; values separated by `|`, blanks trimmed); a usage error if `=`/`~` is missing, the
     /// key is unknown or no value is given.
     pub fn parse(spec: &str) -> Result<Filter> {
+        if spec.trim().eq_ignore_ascii_case(NONE) {
+            return Ok(Filter::none());
+        }
         let bad = |m: &str| {
             Error::Usage(format!(
                 "holdout filter `{spec}`: {m} (expected KEY=V1|V2 or KEY~TEXT, KEY in kind, case, response, position, label, unit)"
@@ -357,15 +364,32 @@ impl Filter {
         Ok(Filter { key, values, contains })
     }
 
+    /// The filter that holds out nothing: every observation calibrates the model. The run then
+    /// has no held-out error of its own; the splits that do hold data out estimate it.
+    pub fn none() -> Filter {
+        Filter { key: NONE.into(), values: Vec::new(), contains: false }
+    }
+
+    /// True for [`Filter::none`].
+    pub fn is_none(&self) -> bool {
+        self.key == NONE
+    }
+
     /// True if the observation's field equals one of the values (ASCII case-insensitive) or,
-    /// for `~`, contains the text (case-sensitive).
+    /// for `~`, contains the text (case-sensitive); never for [`Filter::none`].
     pub fn matches(&self, o: &Observation) -> bool {
+        if self.is_none() {
+            return false;
+        }
         let Some(v) = o.field(&self.key) else { return false };
         self.values.iter().any(|x| if self.contains { v.contains(x.as_str()) } else { v.eq_ignore_ascii_case(x) })
     }
 
     /// The filter as written.
     pub fn spec(&self) -> String {
+        if self.is_none() {
+            return NONE.into();
+        }
         format!("{}{}{}", self.key, if self.contains { "~" } else { "=" }, self.values.join("|"))
     }
 }
@@ -449,5 +473,8 @@ mod tests {
         assert!(Filter::parse("colour=red").is_err());
         let (mask, _) = default_holdout(&obs);
         assert_eq!(mask, [false, true, false]);
+        let none = Filter::parse(" None ").unwrap();
+        assert!(none.is_none() && none.spec() == "none" && obs.iter().all(|o| !none.matches(o)));
+        assert!(!Filter::parse("case=none").unwrap().is_none());
     }
 }

@@ -50,7 +50,8 @@ pub struct Input {
     pub sources: Vec<String>,
     /// Effect names (groups allowed); empty: [`effects::DEFAULT_EFFECTS`].
     pub effects: Vec<String>,
-    /// Holdout filters; empty: [`measured::default_holdout`].
+    /// Holdout filters; empty: [`measured::default_holdout`]; `[Filter::none()]`: nothing held
+    /// out (the final fit on every observation).
     pub holdout: Vec<Filter>,
     /// Analysis settings while fitting (e.g. `analysis.n_omega=120`, drag tolerance 2e-2).
     pub fit_grid: Grid,
@@ -159,7 +160,10 @@ pub fn holdout_mask(input: &Input) -> (Vec<bool>, String) {
     if input.holdout.is_empty() {
         return measured::default_holdout(&input.observations);
     }
-    let mask = input.observations.iter().map(|o| input.holdout.iter().any(|f| f.matches(o))).collect();
+    let mask: Vec<bool> = input.observations.iter().map(|o| input.holdout.iter().any(|f| f.matches(o))).collect();
+    if input.holdout.iter().all(Filter::is_none) {
+        return (mask, "none (every observation calibrates the model; the splits that hold data out estimate the error on unseen data)".into());
+    }
     (mask, input.holdout.iter().map(Filter::spec).collect::<Vec<_>>().join(" or "))
 }
 
@@ -178,6 +182,11 @@ pub fn calibrate(input: &Input) -> Result<Report> {
         input
     };
     let effects = candidates(input)?;
+    if input.holdout.len() > 1 && input.holdout.iter().any(Filter::is_none) {
+        return Err(Error::Usage(
+            "holdout filter `none` holds out nothing and cannot be combined with other filters".into(),
+        ));
+    }
     let (held, holdout_text) = holdout_mask(input);
     let cal: Vec<bool> = held.iter().map(|h| !h).collect();
     if !cal.iter().any(|c| *c) {

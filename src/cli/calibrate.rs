@@ -21,7 +21,8 @@ pub struct Args {
     #[arg(long, value_name = "LIST")]
     pub effects: Vec<String>,
     /// Hold out observations matching KEY=V1|V2 or KEY~TEXT (KEY: kind, case, response,
-    /// position, label, unit); repeatable (any match). Default: the last irregular-wave test.
+    /// position, label, unit); repeatable (any match); `none`: hold out nothing, the final fit
+    /// on every observation. Default: the last irregular-wave test.
     #[arg(long, value_name = "FILTER")]
     pub holdout: Vec<String>,
     /// Sea-state file (TOML). Default: inputs/seastates.toml (paper Table 4).

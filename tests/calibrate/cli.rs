@@ -18,9 +18,9 @@ fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_floatbridge"))
 }
 
-#[test]
-fn calibrate_writes_the_report_and_a_runnable_calibrated_model() {
-    let dir = temp_dir("run");
+/// Static deflections ZG at Pos1–Pos5 under a load at Pos1, Pos3 and Pos5 of a girder with
+/// f_EI = 1.2 (15 observations, 2 % noise), written as a measured CSV in `dir`.
+fn stiffer_girder_statics(dir: &std::path::Path) -> std::path::PathBuf {
     let s = setup(&[]);
     let mut t = Vec::new();
     for at in ["Pos1", "Pos3", "Pos5"] {
@@ -32,6 +32,13 @@ fn calibrate_writes_the_report_and_a_runnable_calibrated_model() {
     let data = measured(&s, &statics(&refs), &["girder.f_ei=1.2"], 2);
     let csv = dir.join("static.csv");
     std::fs::write(&csv, measured::to_csv(&data, &["synthetic: f_EI = 1.2".into()])).unwrap();
+    csv
+}
+
+#[test]
+fn calibrate_writes_the_report_and_a_runnable_calibrated_model() {
+    let dir = temp_dir("run");
+    let csv = stiffer_girder_statics(&dir);
     let out = dir.join("out");
     let st = bin()
         .args(["calibrate", "--measured"])
@@ -87,6 +94,41 @@ fn calibrate_writes_the_report_and_a_runnable_calibrated_model() {
     assert!(std::fs::read_to_string(out.join("errors.svg")).unwrap().starts_with("<svg"));
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(md.contains("girder_bending_stiffness") && md.contains("held out"));
+}
+
+/// `--holdout none`: the final fit on every observation. All 15 calibrate, the report has no
+/// held-out error of its own and says so, and the effect is still found; `none` with another
+/// filter is a usage error.
+#[test]
+fn holdout_none_fits_every_observation() {
+    let dir = temp_dir("none");
+    let csv = stiffer_girder_statics(&dir);
+    let run = |holdout: &[&str]| {
+        let mut c = bin();
+        c.args(["calibrate", "--measured"])
+            .arg(&csv)
+            .args(["--effects", "girder_bending_stiffness,end_spring_stiffness"]);
+        for h in holdout {
+            c.args(["--holdout", h]);
+        }
+        c.arg("--out").arg(dir.join("out")).output().unwrap()
+    };
+    let st = run(&["none"]);
+    assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
+    assert!(String::from_utf8_lossy(&st.stdout).contains("held out: none"));
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("out/report.json")).unwrap()).unwrap();
+    assert_eq!(j["error_before"]["n"], 15);
+    assert_eq!(j["holdout_before"]["n"], 0);
+    assert!(j["holdout"].as_str().unwrap().starts_with("none"));
+    let f_ei = j["effects"][0]["parameters"]["f_ei"].as_f64().unwrap();
+    let u = j["effects"][0]["uncertainty"]["f_ei"].as_f64().unwrap();
+    assert!((f_ei - 1.2).abs() < 2.0 * u, "f_ei {f_ei} ± {u}");
+    let md = std::fs::read_to_string(dir.join("out/report.md")).unwrap();
+    assert!(md.contains("Held out: none") && !md.contains("| held out |"), "{md}");
+    let st = run(&["none", "case=Pos5:FZ=-6396"]);
+    assert_eq!(st.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&st.stderr).contains("none"));
 }
 
 #[test]

@@ -10,10 +10,15 @@ impl Report {
     pub fn console_summary(&self) -> String {
         let mut out = String::new();
         let (b, a, hb, ha) = (&self.error_before, &self.error_after, &self.holdout_before, &self.holdout_after);
+        let held = if hb.n == 0 {
+            "none".to_string()
+        } else {
+            format!("{:.3} -> {:.3} (n = {})", hb.rms_log, ha.rms_log, hb.n)
+        };
         let _ = writeln!(
             out,
-            "calibration: rms log error {:.3} -> {:.3} (n = {}), held out: {:.3} -> {:.3} (n = {})",
-            b.rms_log, a.rms_log, b.n, hb.rms_log, ha.rms_log, hb.n
+            "calibration: rms log error {:.3} -> {:.3} (n = {}), held out: {held}",
+            b.rms_log, a.rms_log, b.n
         );
         for e in &self.effects {
             let p: Vec<String> = e

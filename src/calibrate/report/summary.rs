@@ -28,6 +28,10 @@ pub fn summary(runs: &[(String, Value)]) -> String {
     s.push_str("| run | held out | effects found (± 1σ) | calibration rms log error | calibration χ²/n | held-out rms log error | held-out χ²/n | residual remains |\n|---|---|---|---|---|---|---|---|\n");
     let f = |v: &Value| v.as_f64().unwrap_or(f64::NAN);
     let ratio = |e: &Value| f(&e["chi2"]) / f(&e["n"]).max(1.0);
+    // Before → after over the held-out observations; `–` when the run held out nothing.
+    let held = |b: &Value, a: &Value, v: &dyn Fn(&Value) -> f64, digits: usize| {
+        if b["n"].as_u64() == Some(0) { "–".to_string() } else { format!("{:.digits$} → {:.digits$}", v(b), v(a)) }
+    };
     for (name, j) in runs {
         let effects: Vec<String> = j["effects"]
             .as_array()
@@ -53,17 +57,15 @@ pub fn summary(runs: &[(String, Value)]) -> String {
             .unwrap_or_default();
         let _ = writeln!(
             s,
-            "| {name} | {} | {} | {:.3} → {:.3} | {:.1} → {:.1} | {:.3} → {:.3} | {:.1} → {:.1} | {} |",
+            "| {name} | {} | {} | {:.3} → {:.3} | {:.1} → {:.1} | {} | {} | {} |",
             j["holdout"].as_str().unwrap_or(""),
             if effects.is_empty() { "none".into() } else { effects.join("; ") },
             f(&j["error_before"]["rms_log"]),
             f(&j["error_after"]["rms_log"]),
             ratio(&j["error_before"]),
             ratio(&j["error_after"]),
-            f(&j["holdout_before"]["rms_log"]),
-            f(&j["holdout_after"]["rms_log"]),
-            ratio(&j["holdout_before"]),
-            ratio(&j["holdout_after"]),
+            held(&j["holdout_before"], &j["holdout_after"], &|e: &Value| f(&e["rms_log"]), 3),
+            held(&j["holdout_before"], &j["holdout_after"], &ratio, 1),
             j["residual_remains"].as_bool().map_or("?", |b| if b { "yes" } else { "no" }),
         );
     }
