@@ -126,6 +126,8 @@ fn holdout_none_fits_every_observation() {
     assert!((f_ei - 1.2).abs() < 2.0 * u, "f_ei {f_ei} ± {u}");
     let md = std::fs::read_to_string(dir.join("out/report.md")).unwrap();
     assert!(md.contains("Held out: none") && !md.contains("| held out |"), "{md}");
+    let svg = std::fs::read_to_string(dir.join("out/errors.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && !svg.contains("held out ("), "one panel: the calibration observations");
     let st = run(&["none", "case=Pos5:FZ=-6396"]);
     assert_eq!(st.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&st.stderr).contains("none"));
