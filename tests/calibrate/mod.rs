@@ -1,6 +1,7 @@
 //! Integration tests of the `calibrate` stage.
 
 mod cli;
+mod committed;
 mod conflicts;
 mod current;
 mod curvature;
