@@ -169,6 +169,12 @@ pub fn holdout_mask(input: &Input) -> (Vec<bool>, String) {
 
 /// Runs the calibration and assembles the report (nothing is written).
 pub fn calibrate(input: &Input) -> Result<Report> {
+    // A usage error before any analysis (the peak identification below runs the model).
+    if input.holdout.len() > 1 && input.holdout.iter().any(Filter::is_none) {
+        return Err(Error::Usage(
+            "holdout filter `none` holds out nothing and cannot be combined with other filters".into(),
+        ));
+    }
     let t0 = std::time::Instant::now();
     let mut peak_reports = Vec::new();
     let adjusted;
@@ -182,11 +188,6 @@ pub fn calibrate(input: &Input) -> Result<Report> {
         input
     };
     let effects = candidates(input)?;
-    if input.holdout.len() > 1 && input.holdout.iter().any(Filter::is_none) {
-        return Err(Error::Usage(
-            "holdout filter `none` holds out nothing and cannot be combined with other filters".into(),
-        ));
-    }
     let (held, holdout_text) = holdout_mask(input);
     let cal: Vec<bool> = held.iter().map(|h| !h).collect();
     if !cal.iter().any(|c| *c) {

@@ -33,8 +33,7 @@ fn the_committed_calibrated_model_is_run_f_of_the_committed_calibration() {
     let from_run = chosen_overrides(&md, "\n# Run F: the final fit on every observation");
     assert!(!from_run.is_empty(), "run F chose no effect");
     let model = CalibratedModel::load(&root.join("inputs/calibrated.toml")).unwrap().expect("inputs/calibrated.toml");
-    let committed: BTreeSet<String> = model.overrides.iter().map(|o| o.trim().replace(['"', '\''], "")).collect();
-    let from_run: BTreeSet<String> = from_run.iter().map(|o| o.replace(['"', '\''], "")).collect();
+    let committed: BTreeSet<String> = model.overrides.iter().map(|o| o.trim().to_string()).collect();
     assert_eq!(committed, from_run, "inputs/calibrated.toml against run F of validation/calibration.md");
     assert!(model.name.contains("run F"), "{}", model.name);
 }
