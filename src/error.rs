@@ -69,5 +69,12 @@ impl Error {
     }
 }
 
+/// A user's number as a message shows it: as given when it is of ordinary size, in exponent
+/// form when it is huge or tiny (`1e300`, not three hundred digits).
+pub fn shown(v: f64) -> String {
+    let a = v.abs();
+    if v.is_finite() && a != 0.0 && !(1e-4..1e9).contains(&a) { format!("{v:e}") } else { format!("{v}") }
+}
+
 /// Result alias used across the crate.
 pub type Result<T> = std::result::Result<T, Error>;

@@ -194,7 +194,7 @@ impl TimeDomainOptions {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(Error::Usage(format!("`{name}` must be a finite number > 0, got {v}")))
+                Err(Error::Usage(format!("`{name}` must be a finite number > 0, got {}", crate::error::shown(v))))
             }
         };
         let (run, red) = (&self.run, &self.reduction);
@@ -221,14 +221,14 @@ impl TimeDomainOptions {
         if let TimeCheck::Regular(w) = check {
             positive(w.period, "regular.period")?;
             positive(w.amplitude, "regular.amplitude")?;
-            if !w.direction_deg.is_finite() || w.drag == Drag::Linearised {
+            crate::model::args::angle(w.direction_deg, "`regular.direction_deg`")?;
+            if w.drag == Drag::Linearised {
                 return Err(Error::Usage(
-                    "regular waves need a finite `regular.direction_deg` and take `regular.drag` none or nonlinear \
-                     (linearised needs a sea state)"
-                        .into(),
+                    "regular waves take `regular.drag` none or nonlinear (linearised needs a sea state)".into(),
                 ));
             }
         }
+        crate::model::args::angle(self.sea.direction_offset_deg, "`sea.direction_offset_deg`")?;
         let duration = duration.unwrap_or_else(|| check.default_duration());
         let steps = (run.lead_in + duration) / run.dt;
         let samples = duration / run.output_dt;

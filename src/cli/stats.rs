@@ -59,7 +59,7 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<()> {
-    check_args::finite(args.dir_offset, "--dir-offset")?;
+    check_args::angle(args.dir_offset, "--dir-offset")?;
     check_args::output_dir(&args.out)?;
     let analysis = args.sea.analysis()?;
     let opts = args.sea.options(args.dir_offset);

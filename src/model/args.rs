@@ -21,9 +21,27 @@ pub fn parse_range(spec: &str, what: &str, limit: usize) -> Result<Vec<f64>> {
     Ok((0..n).map(|i| a + h * i as f64).collect())
 }
 
-/// A finite number (an angle, an offset).
+/// Largest magnitude of an angle accepted at the interface \[deg\] (a direction, an offset): one
+/// turn either way covers every direction; a larger number is a typo, and reducing it modulo
+/// the circle would lose its digits.
+pub const MAX_ANGLE_DEG: f64 = 360.0;
+
+/// A finite number.
 pub fn finite(v: f64, what: &str) -> Result<f64> {
-    if v.is_finite() { Ok(v) } else { Err(Error::Usage(format!("{what} must be a finite number, got {v}"))) }
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Error::Usage(format!("{what} must be a finite number, got {}", crate::error::shown(v))))
+    }
+}
+
+/// An angle \[deg\] (a wave direction, a direction offset): finite, within ±[`MAX_ANGLE_DEG`].
+pub fn angle(v: f64, what: &str) -> Result<f64> {
+    if v.is_finite() && v.abs() <= MAX_ANGLE_DEG {
+        Ok(v)
+    } else {
+        Err(Error::Usage(format!("{what} must be a finite angle in [-360, 360] deg, got {}", crate::error::shown(v))))
+    }
 }
 
 /// A finite number > 0 (a period, a frequency, a time step).
@@ -31,15 +49,15 @@ pub fn positive(v: f64, what: &str) -> Result<f64> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
-        Err(Error::Usage(format!("{what} must be a finite number > 0, got {v}")))
+        Err(Error::Usage(format!("{what} must be a finite number > 0, got {}", crate::error::shown(v))))
     }
 }
 
-/// Wave directions \[deg\]: each finite, at most [`limits::MAX_DIRECTIONS`] of them.
+/// Wave directions \[deg\]: each an [`angle`], at most [`limits::MAX_DIRECTIONS`] of them.
 pub fn directions(dirs: &[f64], what: &str) -> Result<()> {
     limits::usage_count(dirs.len(), limits::MAX_DIRECTIONS, what)?;
     for &d in dirs {
-        finite(d, what)?;
+        angle(d, what)?;
     }
     Ok(())
 }

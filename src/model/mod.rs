@@ -599,11 +599,21 @@ fn check(ok: bool, file: &str, field: impl Into<String>, msg: &str) -> Result<()
 }
 
 fn positive(v: f64, file: &str, field: &str) -> Result<()> {
-    check(v.is_finite() && v > 0.0, file, field, &format!("must be a finite positive number, got {v}"))
+    check(
+        v.is_finite() && v > 0.0,
+        file,
+        field,
+        &format!("must be a finite positive number, got {}", crate::error::shown(v)),
+    )
 }
 
 fn non_negative(v: f64, file: &str, field: &str) -> Result<()> {
-    check(v.is_finite() && v >= 0.0, file, field, &format!("must be finite and non-negative, got {v}"))
+    check(
+        v.is_finite() && v >= 0.0,
+        file,
+        field,
+        &format!("must be finite and non-negative, got {}", crate::error::shown(v)),
+    )
 }
 
 impl BridgeModel {
@@ -913,7 +923,12 @@ impl BridgeModel {
         check(a.n_omega >= 2, file, "analysis.n_omega", "must be at least 2")?;
         limits::count(a.n_omega, limits::MAX_N_OMEGA, "frequencies of the analysis grid")
             .map_err(|m| Error::input(file, "analysis.n_omega", m))?;
-        check(a.direction_offset.is_finite(), file, "analysis.direction_offset", "must be finite")?;
+        check(
+            a.direction_offset.is_finite() && a.direction_offset.abs() <= args::MAX_ANGLE_DEG,
+            file,
+            "analysis.direction_offset",
+            "must be a finite angle in [-360, 360] deg",
+        )?;
         if let Some(s) = a.residual_spreading {
             positive(s, file, "analysis.residual_spreading")?;
         }

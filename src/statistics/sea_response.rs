@@ -343,7 +343,7 @@ pub fn analyse(
 ) -> Result<SeaResponse> {
     crate::frequency::solve::check_frequencies(hydro, omegas)?;
     let weights = quadrature_weights(omegas)?;
-    let wave = sea.spectrum.discretise(omegas)?;
+    let wave = sea.discretise(omegas)?;
     let dirs = sea_directions(bridge, sea, extra_offset_deg)?;
     let drag = drag_elements(bridge);
     let mu = mean_velocity(sea, &drag);

@@ -26,6 +26,14 @@ use crate::waves::spreading::{DirectionWeight, Spreading};
 pub const DEFAULT_N_DIRECTIONS: usize = 101;
 /// Default duration for expected maxima \[s\] (3 h, the paper's simulation length, §4.4).
 pub const DEFAULT_DURATION_S: f64 = 10800.0;
+/// Largest significant wave height accepted \[m\]: far above any sea (the largest measured Hs
+/// are near 20 m); a larger number is a typo, and its square would overflow the spectrum.
+pub const MAX_HS: f64 = 100.0;
+/// Smallest share of the spectrum's energy that must lie on the analysis frequency grid. The
+/// discretised spectrum is rescaled to the exact Hs (see [`Spectrum::discretise`]), which is a
+/// small correction when the grid misses a tail; below this share it would turn a sea the grid
+/// cannot see (a Tp typed as 0.69 s for 6.9 s) into a different sea, so the analysis is refused.
+pub const MIN_CAPTURED_FRACTION: f64 = 0.5;
 
 /// Short-crestedness of a sea state: paper Eq. 4 exponent and number of discrete directions.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,6 +49,8 @@ pub struct SpreadingSpec {
 pub struct SeaState {
     /// Test number, e.g. "532".
     pub id: String,
+    /// The sea-state file it was read from (for messages).
+    pub source: String,
     /// Wave spectrum in earth-fixed frequency: JONSWAP from hs/tp/gamma or tabulated from CSV.
     pub spectrum: Spectrum,
     /// The CSV the spectrum was read from, if any.
@@ -74,6 +84,31 @@ impl SeaState {
     pub fn directions(&self, offset_deg: f64) -> Vec<DirectionWeight> {
         let n = self.spreading.map_or(1, |s| s.n_directions);
         self.spreading_model().discretise((self.direction_deg + offset_deg).to_radians(), n)
+    }
+
+    /// The wave spectrum discretised on the analysis grid `omegas` \[rad/s\] (strictly ascending),
+    /// rescaled to the exact Hs ([`Spectrum::discretise`]). Refused, as an input error naming
+    /// this sea state's file and field, when less than [`MIN_CAPTURED_FRACTION`] of the
+    /// spectrum's energy lies on the grid.
+    pub fn discretise(&self, omegas: &[f64]) -> Result<Vec<f64>> {
+        let fraction = self.spectrum.captured_fraction(omegas)?;
+        if !(fraction >= MIN_CAPTURED_FRACTION) {
+            let field = if self.spectrum_csv.is_some() { "spectrum_csv" } else { "tp" };
+            let (lo, hi) = (omegas[0], omegas[omegas.len() - 1]);
+            return Err(Error::input(
+                &self.source,
+                format!("case.{}.{field}", self.id),
+                format!(
+                    "only {:.3} % of the spectrum's energy (peak period {} s) lies on the analysis grid \
+                     {lo}..{hi} rad/s (analysis.omega_range of the model); at least {:.0} % must: check \
+                     the peak period, or widen the grid",
+                    100.0 * fraction.max(0.0),
+                    self.spectrum.tp(),
+                    100.0 * MIN_CAPTURED_FRACTION
+                ),
+            ));
+        }
+        self.spectrum.discretise(omegas)
     }
 }
 
@@ -170,7 +205,7 @@ fn validate(file: &str, base: &Path, id: String, raw: RawCase) -> Result<SeaStat
         if value.is_finite() && ok {
             Ok(value)
         } else {
-            Err(Error::input(file, field(name), format!("{value} must be finite and {rule}")))
+            Err(Error::input(file, field(name), format!("{} must be finite and {rule}", crate::error::shown(value))))
         }
     };
     if id.trim().is_empty() {
@@ -178,7 +213,7 @@ fn validate(file: &str, base: &Path, id: String, raw: RawCase) -> Result<SeaStat
     }
     let (spectrum, spectrum_csv) = match (raw.spectrum_csv, raw.hs, raw.tp, raw.gamma) {
         (None, Some(hs), Some(tp), Some(gamma)) => {
-            check("hs", hs, hs > 0.0, "> 0 [m]")?;
+            check("hs", hs, hs > 0.0 && hs <= MAX_HS, "in (0, 100] [m]")?;
             check("tp", tp, tp > 0.0, "> 0 [s]")?;
             check("gamma", gamma, (1.0..=crate::waves::spectrum::MAX_GAMMA).contains(&gamma), "in [1, 20]")?;
             (Spectrum::jonswap(hs, tp, gamma)?, None)
@@ -205,12 +240,13 @@ fn validate(file: &str, base: &Path, id: String, raw: RawCase) -> Result<SeaStat
             ));
         }
     };
-    let direction_deg = check("direction_deg", raw.direction_deg, true, "a number [deg]")?;
+    let angle = |d: f64| d.abs() <= crate::model::args::MAX_ANGLE_DEG;
+    let direction_deg = check("direction_deg", raw.direction_deg, angle(raw.direction_deg), "in [-360, 360] [deg]")?;
     let duration = raw.duration_s.unwrap_or(DEFAULT_DURATION_S);
     let duration_s = check("duration_s", duration, duration > 0.0, "> 0 [s]")?;
     if let Some(c) = raw.current {
         check("current.speed_m_s", c.speed_m_s, c.speed_m_s >= 0.0, ">= 0 [m/s]")?;
-        check("current.direction_deg", c.direction_deg, true, "a number [deg]")?;
+        check("current.direction_deg", c.direction_deg, angle(c.direction_deg), "in [-360, 360] [deg]")?;
     }
     let spreading = match raw.spreading {
         None => None,
@@ -225,5 +261,14 @@ fn validate(file: &str, base: &Path, id: String, raw: RawCase) -> Result<SeaStat
             Some(SpreadingSpec { s: sp.s, n_directions })
         }
     };
-    Ok(SeaState { id, spectrum, spectrum_csv, direction_deg, duration_s, current: raw.current, spreading })
+    Ok(SeaState {
+        id,
+        source: file.to_string(),
+        spectrum,
+        spectrum_csv,
+        direction_deg,
+        duration_s,
+        current: raw.current,
+        spreading,
+    })
 }

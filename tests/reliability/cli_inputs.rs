@@ -41,6 +41,36 @@ fn non_finite_directions_are_refused_and_nothing_is_written() {
 }
 
 #[test]
+fn directions_beyond_one_turn_are_refused() {
+    let o = scratch("turn").display().to_string();
+    refused(&["rao", "--dirs", "0:720:90", "--out", &o], &["--dir", "[-360, 360]", "450"]);
+    refused(&["stats", "--case", "532", "--dir-offset", "400", "--out", &o], &["--dir-offset", "400"]);
+    refused(
+        &["stats", "--case", "532", "--set", "analysis.direction_offset=1e308", "--out", &o],
+        &["analysis.direction_offset", "[-360, 360]"],
+    );
+    refused(&["time", "--regular-period", "6", "--dir", "1e9", "--out", &o], &["--dir", "1e9"]);
+}
+
+/// A sea the analysis grid cannot see (Tp typed as 0.69 s for 6.89 s, or 69 s) would be
+/// rescaled to its Hs on the grid and analysed as another sea; it is refused, naming the field.
+#[test]
+fn a_spectrum_off_the_analysis_grid_is_refused_naming_its_field() {
+    let dir = scratch("offgrid");
+    let o = dir.join("out").display().to_string();
+    let paper = std::fs::read_to_string(floatbridge::analysis::paper_seastates_path()).unwrap();
+    for (tp, share) in [("0.69", "only 0.000 %"), ("69", "only 45.2")] {
+        let text = paper.replace("tp = 6.89", &format!("tp = {tp}"));
+        assert_ne!(text, paper);
+        let file = dir.join(format!("seas_{tp}.toml"));
+        std::fs::write(&file, text).unwrap();
+        let f = file.display().to_string();
+        refused(&["stats", "--case", "532", "--seastates", &f, "--out", &o], &[&f, "case.532.tp", share, "50 %"]);
+    }
+    assert!(!dir.join("out").join("stats.csv").exists());
+}
+
+#[test]
 fn an_existing_file_as_output_directory_is_refused_before_the_analysis() {
     let dir = scratch("outfile");
     let file = dir.join("taken");

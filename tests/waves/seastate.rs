@@ -76,12 +76,17 @@ fn invalid_values_name_the_field() {
     assert_eq!(input_field(&GOOD.replace("tp = 5.0", "tp = 0.0")), "case.1.tp");
     assert_eq!(input_field(&GOOD.replace("gamma = 3.3", "gamma = 0.5")), "case.1.gamma");
     assert_eq!(input_field(&GOOD.replace("direction_deg = -90.0", "direction_deg = inf")), "case.1.direction_deg");
+    assert_eq!(input_field(&GOOD.replace("hs = 1.0", "hs = 101.0")), "case.1.hs");
+    assert_eq!(input_field(&GOOD.replace("direction_deg = -90.0", "direction_deg = 361.0")), "case.1.direction_deg");
+    assert!(parse(&GOOD.replace("direction_deg = -90.0", "direction_deg = -360.0")).is_ok());
     assert_eq!(input_field(&format!("{GOOD}duration_s = 0.0\n")), "case.1.duration_s");
     assert_eq!(input_field(&GOOD.replace("gamma = 3.3\n", "")), "case.1.gamma");
     assert_eq!(input_field(&format!("{GOOD}spectrum_csv = \"x.csv\"\n")), "case.1.spectrum_csv");
     let current = |speed: &str| format!("{GOOD}[case.1.current]\nspeed_m_s = {speed}\ndirection_deg = 0.0\n");
     assert!(parse(&current("0.92")).is_ok());
     assert_eq!(input_field(&current("-0.1")), "case.1.current.speed_m_s");
+    let current_dir = format!("{GOOD}[case.1.current]\nspeed_m_s = 0.5\ndirection_deg = 1e6\n");
+    assert_eq!(input_field(&current_dir), "case.1.current.direction_deg");
     let spreading = |s: &str, n: &str| format!("{GOOD}[case.1.spreading]\ns = {s}\nn_directions = {n}\n");
     assert_eq!(parse(&spreading("2.0", "51")).unwrap().case("1").unwrap().directions(0.0).len(), 51);
     assert_eq!(input_field(&spreading("0.0", "51")), "case.1.spreading.s");
@@ -124,4 +129,37 @@ fn tabulated_spectrum_path_is_relative_to_the_toml_file() {
     assert_eq!(case.spectrum_csv.as_deref(), Some(dir.join("measured.csv").as_path()));
     std::fs::write(dir.join("bad.toml"), "[case.m]\nspectrum_csv = \"missing.csv\"\ndirection_deg = 0.0\n").unwrap();
     assert!(matches!(SeaStates::load(dir.join("bad.toml")), Err(Error::Io { .. })));
+}
+
+/// The discretised sea keeps the exact Hs when the grid holds most of its energy, and is refused
+/// (naming the file and the peak period) when the grid holds less than half of it: the rescaling
+/// to Hs would then make a different sea.
+#[test]
+fn a_sea_is_discretised_only_on_a_grid_that_holds_most_of_its_energy() {
+    use floatbridge::waves::seastate::MIN_CAPTURED_FRACTION;
+    let seas = parse(GOOD).unwrap();
+    let sea = seas.case("1").unwrap();
+    let grid = |lo: f64, hi: f64| -> Vec<f64> { (0..400).map(|i| lo + (hi - lo) * i as f64 / 399.0).collect() };
+    let trapezoid =
+        |w: &[f64], s: &[f64]| -> f64 { (1..w.len()).map(|i| 0.5 * (w[i] - w[i - 1]) * (s[i] + s[i - 1])).sum() };
+    // Tp = 5 s: ωp = 1.257 rad/s. The whole spectrum, and its upper half only, are accepted.
+    for (lo, hi) in [(0.1, 4.0), (1.257, 6.0)] {
+        let w = grid(lo, hi);
+        let fraction = sea.spectrum.captured_fraction(&w).unwrap();
+        assert!(fraction >= MIN_CAPTURED_FRACTION, "{lo}..{hi}: {fraction}");
+        let m0 = trapezoid(&w, &sea.discretise(&w).unwrap());
+        assert!((4.0 * m0.sqrt() - 1.0).abs() < 1e-12, "Hs on {lo}..{hi}: {}", 4.0 * m0.sqrt());
+    }
+    // Above 1.6 rad/s lies less than half of the energy, below 0.9 rad/s almost none.
+    for (lo, hi) in [(1.6, 6.0), (0.1, 0.9)] {
+        let w = grid(lo, hi);
+        assert!(sea.spectrum.captured_fraction(&w).unwrap() < MIN_CAPTURED_FRACTION);
+        match sea.discretise(&w) {
+            Err(Error::Input { file, field, message }) => {
+                assert_eq!((file.as_str(), field.as_str()), ("test/seastates.toml", "case.1.tp"));
+                assert!(message.contains("peak period 5 s"), "{message}");
+            }
+            other => panic!("{lo}..{hi}: expected an input error, got {other:?}"),
+        }
+    }
 }

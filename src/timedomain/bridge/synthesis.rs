@@ -208,7 +208,7 @@ impl WaveRecord {
             return Err(Error::input("wave synthesis", "length", "too short for the frequency range"));
         }
         let omegas: Vec<f64> = bins.iter().map(|&m| m as f64 * d_omega).collect();
-        let spectrum = sea.spectrum.discretise(&omegas)?;
+        let spectrum = sea.discretise(&omegas)?;
         let weights = quadrature_weights(&omegas)?;
         let dirs = sea_directions(bridge, sea, opts.offset_deg)?;
         // Random numbers drawn in a fixed order (frequency-major), then used in parallel.
