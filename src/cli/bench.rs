@@ -39,6 +39,23 @@ pub struct Args {
     pub results_only: bool,
 }
 
+/// The sizes a user's numbers ask for, within the limits of `floatbridge::model::limits`
+/// (refused before anything is built): frequencies, directions (the solver's and the results
+/// benchmark's), their product of kept complex values, and the repetitions.
+fn check_sizes(args: &Args) -> Result<()> {
+    use floatbridge::model::limits;
+    limits::usage_count(args.n_omega, limits::MAX_N_OMEGA, "--n-omega")?;
+    limits::usage_count(args.n_dir, limits::MAX_DIRECTIONS, "--n-dir")?;
+    limits::usage_count(args.rao_dirs, limits::MAX_DIRECTIONS, "--rao-dirs")?;
+    limits::usage_count(args.repeat, MAX_REPEAT, "--repeat")?;
+    // Per frequency and direction the sweep keeps one value per response (about 45).
+    let values = args.n_omega.saturating_mul(args.n_dir).saturating_mul(64);
+    limits::usage_count(values, limits::MAX_TRANSFER_VALUES, "--n-omega × --n-dir × responses")
+}
+
+/// Most repetitions of each timing (the fastest is reported; a hundred is already plenty).
+const MAX_REPEAT: usize = 100;
+
 fn best<F: FnMut() -> Result<()>>(n: usize, mut f: F) -> Result<f64> {
     let mut t = f64::INFINITY;
     for _ in 0..n.max(1) {
@@ -56,6 +73,7 @@ pub fn run(args: &Args) -> Result<()> {
             args.n_omega, args.n_dir
         )));
     }
+    check_sizes(args)?;
     if args.results_only {
         return results_bench(args);
     }

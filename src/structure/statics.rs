@@ -29,6 +29,11 @@ pub struct StaticLoad {
     pub value: f64,
 }
 
+/// Largest magnitude of a static load component \[kN, kN·m\]: about five million times the
+/// weight of the paper's bridge (its eight displacements, 8 × 2350 t, ≈ 1.8e5 kN); a larger
+/// number is a typo, and 1e308 would overflow the solution.
+pub const MAX_LOAD: f64 = 1e12;
+
 /// Parses `Pos3:FZ=-6396` or `s=12:FY=-6101,FZ=-10` into loads.
 pub fn parse_load(spec: &str) -> Result<Vec<StaticLoad>> {
     let bad =
@@ -53,8 +58,8 @@ pub fn parse_load(spec: &str) -> Result<Vec<StaticLoad>> {
                 .position(|n| n.eq_ignore_ascii_case(name.trim()))
                 .ok_or_else(|| bad(&format!("unknown component `{name}`")))?;
             let value: f64 = v.trim().parse().map_err(|_| bad("value is not a number"))?;
-            if !value.is_finite() {
-                return Err(bad("value must be finite"));
+            if !(value.is_finite() && value.abs() <= MAX_LOAD) {
+                return Err(bad("value must be finite and at most 1e12 in magnitude [kN, kN·m]"));
             }
             Ok(StaticLoad { point: point.clone(), component, value })
         })
@@ -84,11 +89,29 @@ pub fn load_vector(bridge: &Bridge, loads: &[StaticLoad]) -> Result<DVector<f64>
                 let known = bridge.positions.iter().map(|p| p.name.as_str()).collect::<Vec<_>>().join(", ");
                 Error::input("static load", n.as_str(), format!("unknown position (known: End1, End2, {known})"))
             })?,
-            LoadPoint::Arc(s) => nearest_node(bridge, *s),
+            LoadPoint::Arc(s) => on_girder(bridge, *s)?,
         };
         f[6 * node + l.component] += l.value;
     }
     Ok(f)
+}
+
+/// The girder node nearest arc position `s` \[m\], which must lie on the girder (between the
+/// end nodes, within half an element).
+fn on_girder(bridge: &Bridge, s: f64) -> Result<usize> {
+    let (first, last) = match (bridge.nodes.first(), bridge.nodes.last()) {
+        (Some(a), Some(b)) => (a.s, b.s),
+        _ => return Err(Error::Numerical("the bridge has no nodes".into())),
+    };
+    let slack = 0.5 * bridge.model().girder.element_length;
+    if !(s >= first - slack && s <= last + slack) {
+        return Err(Error::input(
+            "static load",
+            format!("s={}", crate::error::shown(s)),
+            format!("arc position outside the girder ({first} .. {last} m)"),
+        ));
+    }
+    Ok(nearest_node(bridge, s))
 }
 
 fn nearest_node(bridge: &Bridge, s: f64) -> usize {

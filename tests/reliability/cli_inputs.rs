@@ -99,6 +99,11 @@ fn huge_sizes_are_refused_with_the_limit_named() {
     refused(&["modes", "--n", "1000000", "--out", &o], &["--n", "limit"]);
     refused(&["modes", "--set", "girder.element_length=1e-6", "--out", &o], &["girder.element_length", "limit"]);
     refused(&["static", "--load", "s=nan:FZ=1", "--out", &o], &["s=nan", "arc position"]);
+    refused(&["static", "--load", "s=1e9:FZ=1", "--out", &o], &["s=1e9", "outside the girder"]);
+    refused(&["static", "--load", "Pos3:FZ=1e308", "--out", &o], &["Pos3:FZ=1e308", "1e12"]);
+    refused(&["bench", "--n-omega", "1000000000", "--n-dir", "1"], &["--n-omega", "limit of 10000"]);
+    refused(&["bench", "--n-omega", "10000", "--n-dir", "3601"], &["--n-omega × --n-dir", "limit"]);
+    refused(&["bench", "--repeat", "1000000000000"], &["--repeat", "limit of 100"]);
     // 64 × 64 drag strips per pontoon: the wave record of the time domain would hold 1.2e10
     // values; refused before the reduced model is built.
     refused(
