@@ -17,6 +17,12 @@ pub fn read_run(path: &Path) -> Result<Value> {
     })
 }
 
+/// Text as a Markdown table cell: a `|` (as in a filter `case=530|533`) escaped, so that it does
+/// not split the cell.
+fn cell(text: &str) -> String {
+    text.replace('|', "\\|")
+}
+
 /// Markdown summary of several finished calibration runs, each a name and the JSON of its
 /// `report.json` ([`read_run`]): a table of the effects found (parameters ± 1σ), the rms log
 /// errors and χ²/n before → after on the calibration and held-out observations and whether a
@@ -57,9 +63,10 @@ pub fn summary(runs: &[(String, Value)]) -> String {
             .unwrap_or_default();
         let _ = writeln!(
             s,
-            "| {name} | {} | {} | {:.3} → {:.3} | {:.1} → {:.1} | {} | {} | {} |",
-            j["holdout"].as_str().unwrap_or(""),
-            if effects.is_empty() { "none".into() } else { effects.join("; ") },
+            "| {} | {} | {} | {:.3} → {:.3} | {:.1} → {:.1} | {} | {} | {} |",
+            cell(name),
+            cell(j["holdout"].as_str().unwrap_or("")),
+            cell(&if effects.is_empty() { "none".into() } else { effects.join("; ") }),
             f(&j["error_before"]["rms_log"]),
             f(&j["error_after"]["rms_log"]),
             ratio(&j["error_before"]),
@@ -101,4 +108,30 @@ pub fn summary(runs: &[(String, Value)]) -> String {
     }
     s.push('\n');
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A filter with alternatives (`case=530|533`) stays in its cell: the row keeps the header's
+    /// eight columns.
+    #[test]
+    fn a_holdout_with_alternatives_keeps_the_columns() {
+        let run = serde_json::json!({
+            "holdout": "case=530|533",
+            "effects": [{"name": "pontoon_layout", "parameters": {"s_P5": 62.9}, "uncertainty": {"s_P5": 3.0}}],
+            "error_before": {"rms_log": 0.3, "chi2": 10.0, "n": 5},
+            "error_after": {"rms_log": 0.2, "chi2": 5.0, "n": 5},
+            "holdout_before": {"rms_log": 0.3, "chi2": 10.0, "n": 5},
+            "holdout_after": {"rms_log": 0.4, "chi2": 20.0, "n": 5},
+            "residual_remains": true,
+        });
+        let md = summary(&[("D: a|b".to_string(), run)]);
+        let columns = |line: &str| line.replace("\\|", "").matches('|').count() - 1;
+        let lines: Vec<&str> = md.lines().filter(|l| l.starts_with('|')).collect();
+        assert_eq!(columns(lines[0]), 8, "{md}");
+        assert_eq!(columns(lines[2]), 8, "{md}");
+        assert!(lines[2].contains("case=530\\|533") && lines[2].contains("D: a\\|b"), "{md}");
+    }
 }
