@@ -598,21 +598,41 @@ fn check(ok: bool, file: &str, field: impl Into<String>, msg: &str) -> Result<()
     if ok { Ok(()) } else { Err(Error::input(file, field, msg)) }
 }
 
+/// Largest magnitude of any physical number of a model file, in its units (kN, t, m, s): far
+/// above every real value (the girder's EA is 5.5e9 kN), and small enough that products of a few
+/// of them (a stiffness times a scale factor, a mass times a squared lever arm) stay finite. A
+/// larger number is a typo; 1e300 would overflow into infinities and a singular system.
+pub const MAX_MAGNITUDE: f64 = 1e15;
+
 fn positive(v: f64, file: &str, field: &str) -> Result<()> {
     check(
-        v.is_finite() && v > 0.0,
+        v.is_finite() && v > 0.0 && v <= MAX_MAGNITUDE,
         file,
         field,
-        &format!("must be a finite positive number, got {}", crate::error::shown(v)),
+        &format!("must be a finite positive number up to 1e15, got {}", crate::error::shown(v)),
     )
 }
 
 fn non_negative(v: f64, file: &str, field: &str) -> Result<()> {
     check(
-        v.is_finite() && v >= 0.0,
+        v.is_finite() && v >= 0.0 && v <= MAX_MAGNITUDE,
         file,
         field,
-        &format!("must be finite and non-negative, got {}", crate::error::shown(v)),
+        &format!("must be finite, non-negative and at most 1e15, got {}", crate::error::shown(v)),
+    )
+}
+
+/// Largest magnitude of a height or vertical offset \[m\] (`girder.z`, a point mass's `z`, a
+/// pontoon's centre of gravity): ten kilometres, beyond any floating structure's; a larger
+/// number is a typo, and its square in a moment of inertia would swamp the mass matrix.
+pub const MAX_HEIGHT: f64 = 1e4;
+
+fn height(v: f64, file: &str, field: &str) -> Result<()> {
+    check(
+        v.is_finite() && v.abs() <= MAX_HEIGHT,
+        file,
+        field,
+        &format!("must be a finite height within ±1e4 m, got {}", crate::error::shown(v)),
     )
 }
 
@@ -633,7 +653,7 @@ impl BridgeModel {
         let gd = &self.girder;
         positive(gd.radius, file, "girder.radius")?;
         positive(gd.arc_length, file, "girder.arc_length")?;
-        check(gd.z.is_finite(), file, "girder.z", "must be finite")?;
+        height(gd.z, file, "girder.z")?;
         positive(gd.element_length, file, "girder.element_length")?;
         self.validate_sizes(file)?;
         positive(gd.f_ei, file, "girder.f_ei")?;
@@ -807,7 +827,7 @@ impl BridgeModel {
         positive(t.draft, file, "pontoon_type.draft")?;
         positive(t.displacement, file, "pontoon_type.displacement")?;
         non_negative(t.cob_below_waterline, file, "pontoon_type.cob_below_waterline")?;
-        check(t.cog_above_keel.is_finite(), file, "pontoon_type.cog_above_keel", "must be finite")?;
+        height(t.cog_above_keel, file, "pontoon_type.cog_above_keel")?;
         positive(t.heave_stiffness, file, "pontoon_type.heave_stiffness")?;
         positive(t.roll_stiffness, file, "pontoon_type.roll_stiffness")?;
         positive(t.pitch_stiffness, file, "pontoon_type.pitch_stiffness")?;
@@ -824,7 +844,12 @@ impl BridgeModel {
                 f("s"),
                 &format!("pontoon `{}` at s = {} m lies outside the arc (±{:.3} m)", p.name, p.s, self.half_length()),
             )?;
-            check(p.heading_offset.is_finite(), file, f("heading_offset"), "must be finite")?;
+            check(
+                p.heading_offset.is_finite() && p.heading_offset.abs() <= args::MAX_ANGLE_DEG,
+                file,
+                f("heading_offset"),
+                "must be a finite angle in [-360, 360] deg",
+            )?;
             if let Some(m) = p.mass {
                 positive(m, file, &f("mass"))?;
             }
@@ -868,7 +893,7 @@ impl BridgeModel {
             let f = |n: &str| format!("point_masses.{i}.{n}");
             check(self.on_arc(m.s), file, f("s"), &format!("`{}` at s = {} m lies outside the arc", m.name, m.s))?;
             positive(m.mass, file, &f("mass"))?;
-            check(m.z.is_finite(), file, f("z"), "must be finite")?;
+            height(m.z, file, &f("z"))?;
             for (k, v) in m.inertia.iter().enumerate() {
                 non_negative(*v, file, &format!("point_masses.{i}.inertia.{k}"))?;
             }

@@ -30,6 +30,12 @@ fn bad_model_files_are_named_errors_with_exit_code_2() {
         (model_with("rho = 1.025", "rho = nan"), "environment.rho"),
         (model_with("f_bc = 1.0 ", "f_bc = 1.0\nsupport_stiffness = [inf, inf, 0.0] "), "ends.support_stiffness.2"),
         (model_with("f_bc = 1.0 ", "f_bc = 1.0\nspring_x = -5.0 "), "ends.spring_x"),
+        // Numbers far beyond any physical value: refused, not overflowed into a singular system.
+        (model_with("mass = 462.0", "mass = 1e300"), "point_masses.0.mass"),
+        (model_with("f_ei = 1.0 ", "f_ei = 1e300 "), "girder.f_ei"),
+        (model_with("z = 8.8 ", "z = 1e300 "), "girder.z"),
+        (model_with("z = 1.816", "z = -1e5"), "point_masses.0.z"),
+        (model_with("direction_offset = 0.0", "direction_offset = 1e308"), "analysis.direction_offset"),
     ];
     for (path, field) in &cases {
         let (code, err) =
