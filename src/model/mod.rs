@@ -615,7 +615,7 @@ fn positive(v: f64, file: &str, field: &str) -> Result<()> {
 
 fn non_negative(v: f64, file: &str, field: &str) -> Result<()> {
     check(
-        v.is_finite() && v >= 0.0 && v <= MAX_MAGNITUDE,
+        (0.0..=MAX_MAGNITUDE).contains(&v),
         file,
         field,
         &format!("must be finite, non-negative and at most 1e15, got {}", crate::error::shown(v)),
