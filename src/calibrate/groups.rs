@@ -90,6 +90,24 @@ pub struct ParameterGroups {
 }
 
 /// Group names of an observation in each partition (None: not in that partition).
+/// A note when every calibration standard deviation comes from one test (one sea state): the
+/// test partition and the cross-validation's folds (each test's stds one fold) then have
+/// nothing to compare, so nothing in the data can show that an effect fitted to that sea fails
+/// in another. `None` when the stds come from two or more tests, or there are none.
+pub fn single_sea_note(obs: &[Observation], cal: &[bool]) -> Option<String> {
+    let mut cases: Vec<&str> =
+        obs.iter().zip(cal).filter(|(o, c)| **c && o.kind == Kind::Std).map(|(o, _)| o.case.as_str()).collect();
+    cases.sort_unstable();
+    cases.dedup();
+    let [case] = cases[..] else { return None };
+    Some(format!(
+        "one sea state: every calibration standard deviation comes from test {case}, so no group of the \
+         data can show that an effect fitted to it fails in another sea (the test partition and the \
+         cross-validation have one test); an accepted effect on the structure may fit this sea alone, \
+         and holding out a test of another sea is its check"
+    ))
+}
+
 fn memberships(o: &Observation) -> [(&'static str, Option<String>); 3] {
     let is_std = o.kind == Kind::Std;
     let rtype = o.response.filter(|_| is_std).map(|q| {

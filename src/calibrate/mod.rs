@@ -243,6 +243,7 @@ pub fn calibrate(input: &Input) -> Result<Report> {
         plain
     };
     let mut sel_notes = sel.notes.clone();
+    sel_notes.extend(groups::single_sea_note(obs, &cal));
     if quasi {
         sel_notes.push(format!(
             "quasi-likelihood priors: the model selected with the stated priors leaves χ²/(n − K) = ĉ₁ = {c1:.2}, so the data carry 1/ĉ₁ of their stated information and every prior (parameter priors, the mass balance) counts ĉ₁ times more against them; the selection was run again with the prior σ divided by √ĉ₁ = {:.2} (the listed prior σ are these effective ones)",

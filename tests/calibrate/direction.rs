@@ -17,6 +17,11 @@ fn direction_offset_is_identified_recovered_and_predicts_another_test() {
         "rejected: {:?}",
         r.rejected.iter().map(|x| (&x.name, x.best_fit_improvement)).collect::<Vec<_>>()
     );
+    // Only test 532 calibrates: the report warns that no group can test another sea (530,
+    // held out, is that test here).
+    let one_sea = "one sea state: every calibration standard deviation comes from test 532";
+    assert!(r.notes.iter().any(|n| n.starts_with(one_sea)), "{:?}", r.notes);
+    assert!(r.markdown("t").contains(one_sea));
     let (v, u) = found(&r, "wave_direction_offset", "offset_deg");
     eprintln!(
         "offset {v:.3} ± {u:.3} (true 0.6); calibration rms {:.3} -> {:.3}, χ² {:.1} -> {:.1}; held out rms {:.3} -> {:.3}",

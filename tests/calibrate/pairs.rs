@@ -35,6 +35,8 @@ fn two_effects_that_mask_each_other_are_found_as_a_pair() {
     let mut inp = input(s, data, &CANDIDATES, &["case=531"]);
     let r = run(&inp);
     eprintln!("with pairs: {}", summary(&r));
+    // Two tests calibrate (532, 530): the test partition can compare seas, so no warning.
+    assert!(!r.notes.iter().any(|n| n.starts_with("one sea state")), "{:?}", r.notes);
     let mut found_names = names(&r);
     found_names.sort();
     assert_eq!(found_names, ["girder_bending_stiffness", "pontoon_added_mass.sway"]);
