@@ -89,7 +89,6 @@ pub struct ParameterGroups {
     pub conflicts: Vec<Conflict>,
 }
 
-/// Group names of an observation in each partition (None: not in that partition).
 /// A note when every calibration standard deviation comes from one test (one sea state): the
 /// test partition and the cross-validation's folds (each test's stds one fold) then have
 /// nothing to compare, so nothing in the data can show that an effect fitted to that sea fails
@@ -108,6 +107,7 @@ pub fn single_sea_note(obs: &[Observation], cal: &[bool]) -> Option<String> {
     ))
 }
 
+/// Group names of an observation in each partition (None: not in that partition).
 fn memberships(o: &Observation) -> [(&'static str, Option<String>); 3] {
     let is_std = o.kind == Kind::Std;
     let rtype = o.response.filter(|_| is_std).map(|q| {

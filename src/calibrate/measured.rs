@@ -267,11 +267,8 @@ fn check_row(o: &Observation) -> std::result::Result<(), String> {
             )?;
         }
     }
-    if o.direction_deg.is_some_and(|d| d.abs() > crate::model::args::MAX_ANGLE_DEG) {
-        return Err(format!(
-            "`direction_deg` must be an angle in [-360, 360] deg, got {}",
-            crate::error::shown(o.direction_deg.unwrap_or(0.0))
-        ));
+    if let Some(d) = o.direction_deg.filter(|d| !crate::model::args::is_angle(*d)) {
+        return Err(format!("`direction_deg` must be an angle in [-360, 360] deg, got {}", crate::error::shown(d)));
     }
     if o.kind.log_scale() && o.value <= 0.0 {
         return Err(format!("`value` must be > 0 for kind `{}`, got {}", o.kind.name(), o.value));

@@ -35,9 +35,15 @@ pub fn finite(v: f64, what: &str) -> Result<f64> {
     }
 }
 
+/// True for an angle \[deg\] the interface accepts: finite, within ±[`MAX_ANGLE_DEG`]. The one
+/// rule behind [`angle`] and the model, sea-state and measured-data checks of directions.
+pub fn is_angle(v: f64) -> bool {
+    v.abs() <= MAX_ANGLE_DEG
+}
+
 /// An angle \[deg\] (a wave direction, a direction offset): finite, within ±[`MAX_ANGLE_DEG`].
 pub fn angle(v: f64, what: &str) -> Result<f64> {
-    if v.is_finite() && v.abs() <= MAX_ANGLE_DEG {
+    if is_angle(v) {
         Ok(v)
     } else {
         Err(Error::Usage(format!("{what} must be a finite angle in [-360, 360] deg, got {}", crate::error::shown(v))))

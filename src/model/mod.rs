@@ -845,7 +845,7 @@ impl BridgeModel {
                 &format!("pontoon `{}` at s = {} m lies outside the arc (±{:.3} m)", p.name, p.s, self.half_length()),
             )?;
             check(
-                p.heading_offset.is_finite() && p.heading_offset.abs() <= args::MAX_ANGLE_DEG,
+                args::is_angle(p.heading_offset),
                 file,
                 f("heading_offset"),
                 "must be a finite angle in [-360, 360] deg",
@@ -949,7 +949,7 @@ impl BridgeModel {
         limits::count(a.n_omega, limits::MAX_N_OMEGA, "frequencies of the analysis grid")
             .map_err(|m| Error::input(file, "analysis.n_omega", m))?;
         check(
-            a.direction_offset.is_finite() && a.direction_offset.abs() <= args::MAX_ANGLE_DEG,
+            args::is_angle(a.direction_offset),
             file,
             "analysis.direction_offset",
             "must be a finite angle in [-360, 360] deg",

@@ -240,7 +240,7 @@ fn validate(file: &str, base: &Path, id: String, raw: RawCase) -> Result<SeaStat
             ));
         }
     };
-    let angle = |d: f64| d.abs() <= crate::model::args::MAX_ANGLE_DEG;
+    let angle = crate::model::args::is_angle;
     let direction_deg = check("direction_deg", raw.direction_deg, angle(raw.direction_deg), "in [-360, 360] [deg]")?;
     let duration = raw.duration_s.unwrap_or(DEFAULT_DURATION_S);
     let duration_s = check("duration_s", duration, duration > 0.0, "> 0 [s]")?;
